@@ -1,0 +1,286 @@
+//! Growing a crack by one straight segment.
+
+use super::{Arrangement, EdgeId, EdgeKind, VertexId};
+use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
+
+/// The result of [`Arrangement::extend`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Step {
+    /// The segment was added and ends at a new free vertex: the crack may go on.
+    Open(VertexId),
+    /// The segment met an existing crack or the frame and joined it at this
+    /// vertex: the crack stops here.
+    Joined(VertexId),
+    /// Nothing was added: the direction runs along an existing edge, leaves
+    /// the pane, or is shorter than the tolerance. The crack stops.
+    Blocked,
+}
+
+/// The first thing a new segment meets.
+#[derive(Clone, Copy, Debug)]
+enum Hit {
+    /// A vertex lies within the tolerance of the segment.
+    Vertex(VertexId),
+    /// The segment crosses the interior of an edge at `at`.
+    Edge(EdgeId, Point),
+}
+
+impl Arrangement {
+    /// Grows a crack from vertex `from` straight towards `to` (metres).
+    ///
+    /// The segment is clipped to the pane, then at the first vertex or edge
+    /// it meets (by exact predicates); an edge that is hit is split there.
+    /// A segment ending within the tolerance of a vertex or an edge joins it.
+    /// Before anything is changed, the new edge is checked to cross nothing:
+    /// if it would (only conceivable for near-degenerate input), nothing is
+    /// added and the result is [`Step::Blocked`].
+    pub fn extend(&mut self, from: VertexId, to: Point) -> Step {
+        if !to.is_finite() {
+            return Step::Blocked;
+        }
+        let a = self.position(from);
+        let Some(p) = self.clip_to_pane(a, to) else {
+            return Step::Blocked;
+        };
+        let tol = self.tolerance;
+        let lo = Point::new(a.x.min(p.x), a.y.min(p.y));
+        let hi = Point::new(a.x.max(p.x), a.y.max(p.y));
+        self.gather_candidates(lo, hi);
+
+        let len = a.distance(p);
+        let mut best: Option<(f64, Hit)> = None;
+        let mut end_on: Option<(f64, EdgeId)> = None;
+        let consider = |t: f64, hit: Hit, best: &mut Option<(f64, Hit)>| {
+            let better = match best {
+                None => true,
+                Some((bt, Hit::Edge(..))) => t < *bt || (t == *bt && matches!(hit, Hit::Vertex(_))),
+                Some((bt, Hit::Vertex(_))) => t < *bt,
+            };
+            if better {
+                *best = Some((t, hit));
+            }
+        };
+        for &id in &self.candidates {
+            let e = EdgeId(id);
+            let edge = self.edges[id as usize];
+            let (u, v) = (self.position(edge.a), self.position(edge.b));
+            if edge.a == from || edge.b == from {
+                // An edge at `from` can only be met by running along it.
+                let other = if edge.a == from { v } else { u };
+                if orient(a, p, other) == 0.0 && (other - a).dot(p - a) > 0.0 {
+                    return Step::Blocked;
+                }
+                continue;
+            }
+            for (w, wp) in [(edge.a, u), (edge.b, v)] {
+                let (t, d) = closest_on_segment(a, p, wp);
+                if d <= tol && t * len > tol {
+                    consider(t, Hit::Vertex(w), &mut best);
+                }
+            }
+            if segments_cross(a, p, u, v) {
+                let o3 = orient(u, v, a);
+                let o4 = orient(u, v, p);
+                let t = (o3 / (o3 - o4)).clamp(0.0, 1.0);
+                consider(t, Hit::Edge(e, a + (p - a) * t), &mut best);
+            } else {
+                let (_, d) = closest_on_segment(u, v, p);
+                if d <= tol && end_on.is_none_or(|(bd, _)| d < bd) {
+                    end_on = Some((d, e));
+                }
+            }
+        }
+
+        let hit = match (best, end_on) {
+            (Some((_, hit)), _) => Some(hit),
+            (None, Some((_, e))) => {
+                let [u, v] = self.segment(e);
+                let (t, _) = closest_on_segment(u, v, p);
+                Some(Hit::Edge(e, u + (v - u) * t))
+            }
+            (None, None) => None,
+        };
+        match hit {
+            None => {
+                if !self.is_clear(from, a, p, None) {
+                    return Step::Blocked;
+                }
+                let w = self.push_vertex(p);
+                self.push_edge(from, w, EdgeKind::Crack);
+                Step::Open(w)
+            }
+            Some(Hit::Vertex(w)) => self.join_vertex(from, w),
+            Some(Hit::Edge(e, x)) => {
+                let edge = self.edges[e.0 as usize];
+                for w in [edge.a, edge.b] {
+                    if self.position(w).distance(x) <= tol {
+                        return self.join_vertex(from, w);
+                    }
+                }
+                if !self.is_clear(from, a, x, Some(e)) || !self.split_is_clear(e, x) {
+                    return Step::Blocked;
+                }
+                let m = self.split_edge(e, x);
+                self.push_edge(from, m, EdgeKind::Crack);
+                Step::Joined(m)
+            }
+        }
+    }
+
+    /// Joins `from` to the existing vertex `w` with a new crack edge, unless
+    /// they are already joined or the edge would cross something.
+    fn join_vertex(&mut self, from: VertexId, w: VertexId) -> Step {
+        let (a, q) = (self.position(from), self.position(w));
+        let already = self.candidates.iter().any(|&id| {
+            let e = self.edges[id as usize];
+            (e.a == from && e.b == w) || (e.a == w && e.b == from)
+        });
+        if already || w == from || !self.is_clear(from, a, q, None) {
+            return Step::Blocked;
+        }
+        self.push_edge(from, w, EdgeKind::Crack);
+        Step::Joined(w)
+    }
+
+    /// True when the segment `a q` from vertex `from` would cross no
+    /// candidate edge and pass through no vertex. `ignore` is an edge that
+    /// is about to be split at `q`.
+    fn is_clear(&self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
+        if a.distance(q) <= self.tolerance {
+            return false;
+        }
+        self.candidates.iter().all(|&id| {
+            if Some(EdgeId(id)) == ignore {
+                return true;
+            }
+            let edge = self.edges[id as usize];
+            let (u, v) = (self.position(edge.a), self.position(edge.b));
+            let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);
+            !segments_cross(a, q, u, v) && !through(edge.a, u) && !through(edge.b, v)
+        })
+    }
+
+    /// True when splitting edge `e` at `x` leaves both halves crossing
+    /// nothing among the candidates.
+    fn split_is_clear(&self, e: EdgeId, x: Point) -> bool {
+        let edge = self.edges[e.0 as usize];
+        let (u, v) = (self.position(edge.a), self.position(edge.b));
+        self.candidates.iter().all(|&id| {
+            if id == e.0 {
+                return true;
+            }
+            let other = self.edges[id as usize];
+            let (p, q) = (self.position(other.a), self.position(other.b));
+            !segments_cross(u, x, p, q) && !segments_cross(x, v, p, q)
+        })
+    }
+
+    /// Clips the segment `a → to` to the pane rectangle. Returns the end
+    /// point, with a coordinate set exactly on the border where it was cut,
+    /// or `None` when less than the tolerance of it is inside.
+    fn clip_to_pane(&self, a: Point, to: Point) -> Option<Point> {
+        let (w, h) = (self.pane.width, self.pane.height);
+        let d = to - a;
+        let mut t_max = 1.0f64;
+        let mut side = None;
+        // (distance to the border along d, which border)
+        let limits = [
+            (d.x < 0.0, -a.x / d.x, 0u8),
+            (d.x > 0.0, (w - a.x) / d.x, 1),
+            (d.y < 0.0, -a.y / d.y, 2),
+            (d.y > 0.0, (h - a.y) / d.y, 3),
+        ];
+        for (active, t, s) in limits {
+            if active && t < t_max {
+                t_max = t.max(0.0);
+                side = Some(s);
+            }
+        }
+        let mut p = a + d * t_max;
+        match side {
+            Some(0) => p.x = 0.0,
+            Some(1) => p.x = w,
+            Some(2) => p.y = 0.0,
+            Some(3) => p.y = h,
+            _ => {}
+        }
+        p.x = p.x.clamp(0.0, w);
+        p.y = p.y.clamp(0.0, h);
+        (a.distance(p) > self.tolerance).then_some(p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::arrangement::BroadPhase;
+    use crate::pane::Pane;
+
+    fn unit_pane() -> Arrangement {
+        Arrangement::new(&Pane::new(1.0, 1.0, 0.006), 0.1, BroadPhase::Grid)
+    }
+
+    #[test]
+    fn a_crack_stops_on_the_frame() {
+        let mut arr = unit_pane();
+        let c = arr.insert_point(Point::new(0.5, 0.5));
+        let step = arr.extend(c, Point::new(2.0, 0.5));
+        let Step::Joined(v) = step else {
+            panic!("{step:?}")
+        };
+        assert_eq!(arr.position(v), Point::new(1.0, 0.5));
+        assert!(arr.validate().is_ok());
+    }
+
+    #[test]
+    fn axis_aligned_cracks_cross_detected_and_split() {
+        // The report's multiples-of-90-degrees bug: must join, not pass.
+        let mut arr = unit_pane();
+        let a = arr.insert_point(Point::new(0.5, 0.2));
+        assert!(matches!(arr.extend(a, Point::new(0.5, 0.8)), Step::Open(_)));
+        let b = arr.insert_point(Point::new(0.2, 0.5));
+        let Step::Joined(m) = arr.extend(b, Point::new(0.8, 0.5)) else {
+            panic!()
+        };
+        assert_eq!(arr.position(m), Point::new(0.5, 0.5));
+        assert_eq!(arr.crack_count(), 3);
+        assert!(arr.validate().is_ok());
+    }
+
+    #[test]
+    fn running_along_an_edge_is_blocked() {
+        let mut arr = unit_pane();
+        let corner = VertexId(0);
+        assert_eq!(arr.extend(corner, Point::new(0.5, 0.0)), Step::Blocked);
+        // Leaving the pane from its border is blocked too.
+        let edge_point = arr.insert_point(Point::new(0.5, 0.0));
+        assert_eq!(arr.extend(edge_point, Point::new(0.5, -0.3)), Step::Blocked);
+        assert!(arr.validate().is_ok());
+    }
+
+    #[test]
+    fn ending_near_a_vertex_snaps_to_it() {
+        let mut arr = unit_pane();
+        let a = arr.insert_point(Point::new(0.2, 0.2));
+        let Step::Open(v) = arr.extend(a, Point::new(0.4, 0.4)) else {
+            panic!()
+        };
+        let b = arr.insert_point(Point::new(0.6, 0.2));
+        let near = Point::new(0.4 + 1e-9, 0.4 - 1e-9);
+        assert_eq!(arr.extend(b, near), Step::Joined(v));
+        assert!(arr.validate().is_ok());
+    }
+
+    #[test]
+    fn grazing_a_vertex_joins_it() {
+        let mut arr = unit_pane();
+        let a = arr.insert_point(Point::new(0.2, 0.5));
+        let Step::Open(v) = arr.extend(a, Point::new(0.5, 0.5)) else {
+            panic!()
+        };
+        // Passes 1e-9 m from v: joins v rather than slipping past it.
+        let b = arr.insert_point(Point::new(0.5 + 1e-9, 0.1));
+        assert_eq!(arr.extend(b, Point::new(0.5 + 1e-9, 0.9)), Step::Joined(v));
+        assert!(arr.validate().is_ok());
+    }
+}

@@ -1,0 +1,90 @@
+//! The arrangement's invariants, checked from scratch (no grid involved).
+
+use super::{Arrangement, EdgeKind};
+use crate::geometry::{on_segment, segments_cross, Point};
+use crate::invalid::{ensure, Invalid};
+
+impl Arrangement {
+    /// Checks every invariant of the arrangement from scratch, without the
+    /// grid: endpoints valid and distinct, vertices on the pane, frame edges
+    /// on the border, no duplicate edges, no two edges crossing, no vertex
+    /// inside an edge. O(n log n + k) by a sweep over x.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        let n = self.vertices.len() as u32;
+        let (w, h) = (self.pane.width, self.pane.height);
+        for (i, p) in self.vertices.iter().enumerate() {
+            ensure!(
+                p.is_finite() && self.pane.contains(*p),
+                "vertex {i} at {p:?} is off the pane"
+            );
+        }
+        let mut pairs = Vec::with_capacity(self.edges.len());
+        for (i, e) in self.edges.iter().enumerate() {
+            ensure!(e.a.0 < n && e.b.0 < n, "edge {i} has a bad endpoint");
+            ensure!(e.a != e.b, "edge {i} is a loop");
+            let [p, q] = self.segment(super::EdgeId(i as u32));
+            ensure!(p != q, "edge {i} has zero length");
+            if e.kind == EdgeKind::Frame {
+                let on_border = (p.x == q.x && (p.x == 0.0 || p.x == w))
+                    || (p.y == q.y && (p.y == 0.0 || p.y == h));
+                ensure!(on_border, "frame edge {i} is not on the border");
+            }
+            pairs.push((e.a.min(e.b), e.a.max(e.b)));
+        }
+        pairs.sort();
+        ensure!(
+            pairs.windows(2).all(|w| w[0] != w[1]),
+            "two edges join the same vertices"
+        );
+
+        // Sweep: edges sorted by their left end; compare only overlapping x.
+        let boxes: Vec<(f64, f64, usize)> = (0..self.edges.len())
+            .map(|i| {
+                let [p, q] = self.segment(super::EdgeId(i as u32));
+                (p.x.min(q.x), p.x.max(q.x), i)
+            })
+            .collect();
+        let mut order = boxes.clone();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (k, &(_, x_max, i)) in order.iter().enumerate() {
+            let [p, q] = self.segment(super::EdgeId(i as u32));
+            for &(x_min_j, _, j) in &order[k + 1..] {
+                if x_min_j > x_max {
+                    break;
+                }
+                let [r, s] = self.segment(super::EdgeId(j as u32));
+                ensure!(
+                    !segments_cross(p, q, r, s),
+                    "edges {i} {p:?}-{q:?} and {j} {r:?}-{s:?} cross"
+                );
+            }
+        }
+        // Vertices inside edges: sweep vertices against edges by x.
+        let mut vertex_order: Vec<(f64, usize)> = self
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.x, i))
+            .collect();
+        vertex_order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for &(x_min, x_max, i) in &boxes {
+            let e = self.edges[i];
+            let [p, q] = self.segment(super::EdgeId(i as u32));
+            let start = vertex_order.partition_point(|&(x, _)| x < x_min);
+            for &(x, v) in &vertex_order[start..] {
+                if x > x_max {
+                    break;
+                }
+                if v as u32 == e.a.0 || v as u32 == e.b.0 {
+                    continue;
+                }
+                let r: Point = self.vertices[v];
+                ensure!(
+                    !on_segment(p, q, r),
+                    "vertex {v} at {r:?} lies inside edge {i}"
+                );
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,59 @@
+//! Fragments: every face of the pane as cut by the cracks.
+//!
+//! Built from the arrangement in three passes:
+//! 1. [`halfedges`]: angle-sorted half-edges and their `next` links;
+//! 2. [`faces`]: boundary cycles grouped into faces (holes and floating
+//!    crack trees assigned to the face that contains them);
+//! 3. [`rings`]: per face, the cracks with the face on both sides are set
+//!    aside as its internal cracks, and the rest of its boundary is walked
+//!    again into simple rings: one outer (counter-clockwise), holes
+//!    (clockwise).
+
+mod faces;
+mod halfedges;
+mod rings;
+mod validate;
+
+pub(crate) use validate::validate;
+
+use crate::arrangement::Arrangement;
+use crate::geometry::{Point, Segment};
+use crate::triangulate::Triangles;
+
+/// One piece of the pane: a face of the crack arrangement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fragment {
+    /// Identifier, unique within its fracture.
+    pub id: u32,
+    /// Outer ring, counter-clockwise, not closed (last ≠ first), metres.
+    pub outer: Vec<Point>,
+    /// Holes, each a clockwise ring, not closed, metres.
+    pub holes: Vec<Vec<Point>>,
+    /// Cracks inside the fragment that do not cut it apart: dead ends, and
+    /// bridges between its holes or between a hole and its outline.
+    pub cracks: Vec<Segment>,
+    /// Area, square metres (outer minus holes).
+    pub area: f64,
+    /// True when no edge of its outline is held by the frame.
+    pub loose: bool,
+    /// Triangles covering the fragment.
+    pub triangles: Triangles,
+}
+
+/// Builds every fragment of `arrangement` (triangles not yet filled).
+pub(crate) fn build(arrangement: &Arrangement) -> Vec<Fragment> {
+    let halves = halfedges::HalfEdges::new(arrangement);
+    let faces = faces::Faces::new(arrangement, &halves);
+    let mut fragments = Vec::with_capacity(faces.count());
+    let mut scratch = rings::Scratch::default();
+    for face in 0..faces.count() as u32 {
+        fragments.push(rings::fragment(
+            arrangement,
+            &halves,
+            &faces,
+            face,
+            &mut scratch,
+        ));
+    }
+    fragments
+}

@@ -1,0 +1,145 @@
+//! Crack growth: the plan turned into segments, all through the arrangement.
+//!
+//! 1. Radials: straight from the impact, through a vertex at each ring
+//!    distance, to their planned length (or until they meet the frame).
+//! 2. Rings: from each ring vertex a straight chord towards the same distance
+//!    on the clockwise neighbour, joining it there (the spider web).
+//! 3. Bending cracks: from each radial's end a walk of short steps whose
+//!    direction drifts a few degrees per step, spending energy per step; an
+//!    air bubble may turn it sharply or split it in two.
+//!
+//! Every crack stops where it meets another crack or the frame.
+
+use crate::arrangement::{Arrangement, Step, VertexId};
+use crate::geometry::Point;
+use crate::model::{CrackPlan, Model};
+use crate::rng::Random;
+
+/// Grows the cracks of `plan` from the impact vertex `origin`.
+/// `unit` is metres per model unit.
+pub(crate) fn grow(
+    arrangement: &mut Arrangement,
+    origin: VertexId,
+    plan: &CrackPlan,
+    model: &Model,
+    unit: f64,
+    rng: &mut Random,
+) {
+    let centre = arrangement.position(origin);
+    let min_gap = 4.0 * arrangement.tolerance();
+    let n = plan.radials.len();
+
+    // Radials, with the vertex at each ring distance (None past a stop).
+    let mut ring_vertices: Vec<Vec<(f64, VertexId)>> = Vec::with_capacity(n);
+    let mut tails: Vec<Option<VertexId>> = Vec::with_capacity(n);
+    for (i, radial) in plan.radials.iter().enumerate() {
+        let dir = Point::from_angle(radial.angle);
+        let mut at = origin;
+        let mut travelled = 0.0;
+        let mut rings = Vec::with_capacity(radial.rings.len());
+        let mut open = true;
+        let length = plan.radial_length(model, i) * unit;
+        let stops = radial.rings.iter().map(|d| d * unit).chain([length]);
+        for (k, distance) in stops.enumerate() {
+            if distance - travelled < min_gap {
+                continue;
+            }
+            match arrangement.extend(at, centre + dir * distance) {
+                Step::Open(v) => {
+                    at = v;
+                    travelled = distance;
+                    if k < radial.rings.len() {
+                        rings.push((distance, v));
+                    }
+                }
+                Step::Joined(_) | Step::Blocked => {
+                    open = false;
+                    break;
+                }
+            }
+        }
+        ring_vertices.push(rings);
+        tails.push((open && at != origin).then_some(at));
+    }
+
+    // Rings: chords to the clockwise neighbour at the same distance, aimed
+    // half as far again so they cross it cleanly and stop on it.
+    for i in 0..n {
+        if !plan.rings_join_clockwise(model, i) {
+            continue;
+        }
+        let neighbour = Point::from_angle(plan.radials[(i + n - 1) % n].angle);
+        for &(distance, v) in &ring_vertices[i] {
+            let from = arrangement.position(v);
+            let target = centre + neighbour * distance;
+            arrangement.extend(v, from + (target - from) * 1.5);
+        }
+    }
+
+    // Bending cracks from the tails of the radials.
+    for (radial, tail) in plan.radials.iter().zip(&tails) {
+        if let Some(v) = *tail {
+            if radial.bending_energy > 0.0 {
+                walk(
+                    arrangement,
+                    v,
+                    radial.angle,
+                    radial.bending_energy,
+                    model,
+                    unit,
+                    rng,
+                );
+            }
+        }
+    }
+}
+
+/// One bending crack and the branches its air bubbles split off, grown
+/// depth-first from vertex `start` heading `angle` radians with `energy`.
+fn walk(
+    arrangement: &mut Arrangement,
+    start: VertexId,
+    angle: f64,
+    energy: f64,
+    model: &Model,
+    unit: f64,
+    rng: &mut Random,
+) {
+    let step = model.step_length * unit;
+    let mut stack = vec![(start, angle, energy)];
+    let mut branches = Vec::with_capacity(2);
+    while let Some((at, heading, energy)) = stack.pop() {
+        branches.clear();
+        let bubble = energy >= model.bubble_min_energy && rng.chance(model.bubble_chance);
+        if bubble {
+            let count = if energy < model.bubble_split_energy {
+                1
+            } else {
+                1 + rng.below(2)
+            };
+            // Spread the new directions evenly over the circle, away from
+            // the way back, each jittered within its share.
+            let share = 360.0 / (count + 1) as f64;
+            let spread = share - model.min_radial_gap_deg / 2.0;
+            for k in 1..=count {
+                let turn = 180.0 + share * k as f64 + rng.range(-spread / 2.0, spread / 2.0);
+                branches.push(heading + turn.to_radians());
+            }
+        } else {
+            let turn = rng.range(model.turn_min_deg, model.turn_max_deg);
+            branches.push(heading + turn.to_radians());
+        }
+        let left = energy / branches.len() as f64 - model.energy_per_step;
+        // Push in reverse so the first branch grows first.
+        let from = arrangement.position(at);
+        let mut next = Vec::with_capacity(branches.len());
+        for &dir in &branches {
+            if let Step::Open(v) = arrangement.extend(at, from + Point::from_angle(dir) * step) {
+                if left >= 0.0 {
+                    next.push((v, dir, left));
+                }
+            }
+        }
+        stack.extend(next.into_iter().rev());
+    }
+}

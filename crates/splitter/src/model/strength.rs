@@ -1,0 +1,89 @@
+//! Will the glass break? Weibull strength, weaker towards the frame.
+
+use super::Model;
+use crate::geometry::Point;
+use crate::pane::Pane;
+use crate::rng::Random;
+
+/// The outcome of the break decision for one strike.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BreakDecision {
+    /// The velocity this strike had to exceed, m/s.
+    pub limit: f64,
+    /// Crack energy `E = velocity − limit` (m/s); the pane breaks when `> 0`.
+    pub energy: f64,
+}
+
+impl BreakDecision {
+    /// True when the strike breaks the pane.
+    pub fn broke(&self) -> bool {
+        self.energy > 0.0
+    }
+}
+
+/// The break limit (m/s) at `at` for a pane whose strength multiplier at the
+/// centre is `strength` (mean 1): the centre's limit minus
+/// `frame_weakening` per unit of distance from the centre, never below 0.
+pub fn break_limit(model: &Model, pane: &Pane, at: Point, strength: f64) -> f64 {
+    let distance_units = at.distance(pane.center()) / model.unit_length(pane);
+    (model.break_velocity * strength - model.frame_weakening * distance_units).max(0.0)
+}
+
+/// Draws a Weibull strength multiplier with modulus `m`, scaled to mean 1.
+///
+/// `P(multiplier < s) = 1 − exp(−(s·Γ(1 + 1/m))^m)`.
+pub(crate) fn weibull_multiplier(m: f64, rng: &mut Random) -> f64 {
+    let u = rng.unit();
+    let scale = 1.0 / libm::tgamma(1.0 + 1.0 / m);
+    scale * libm::pow(-libm::log1p(-u), 1.0 / m)
+}
+
+/// Decides whether `velocity` (m/s) at `at` breaks the pane.
+pub(crate) fn decide(
+    model: &Model,
+    pane: &Pane,
+    at: Point,
+    velocity: f64,
+    rng: &mut Random,
+) -> BreakDecision {
+    let strength = weibull_multiplier(model.weibull_modulus, rng);
+    let limit = break_limit(model, pane, at, strength);
+    BreakDecision {
+        limit,
+        energy: velocity - limit,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weibull_multiplier_has_mean_one_and_the_right_spread() {
+        let mut rng = Random::new(3);
+        let n = 200_000;
+        let draws: Vec<f64> = (0..n).map(|_| weibull_multiplier(6.0, &mut rng)).collect();
+        let mean = draws.iter().sum::<f64>() / n as f64;
+        assert!((mean - 1.0).abs() < 0.005, "mean {mean}");
+        // The report's table spans 0.55 ... 1.30; a modulus of 6 puts about
+        // 99% of panes inside that span.
+        let inside = draws.iter().filter(|s| (0.55..=1.30).contains(*s)).count();
+        assert!(inside as f64 / n as f64 > 0.97);
+    }
+
+    #[test]
+    fn the_frame_is_weaker_than_the_centre() {
+        let model = Model::splitter_2004();
+        let pane = Pane::default();
+        let centre = break_limit(&model, &pane, pane.center(), 1.0);
+        let edge = break_limit(&model, &pane, Point::new(0.7, 0.01), 1.0);
+        let corner = break_limit(&model, &pane, Point::new(0.0, 0.0), 1.0);
+        assert_eq!(centre, 10.0);
+        assert!(edge < centre && corner < edge);
+        // The weakening follows distance from the centre in both axes (the
+        // report's code used x twice).
+        let left = break_limit(&model, &pane, Point::new(0.2, 0.7), 1.0);
+        let low = break_limit(&model, &pane, Point::new(0.7, 0.2), 1.0);
+        assert!((left - low).abs() < 1e-12);
+    }
+}

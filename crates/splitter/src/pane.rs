@@ -1,0 +1,172 @@
+//! The glass pane and the strike that hits it.
+
+use crate::error::{check_positive, check_range, Error};
+use crate::geometry::Point;
+
+/// A rectangular glass pane held by a frame on all four sides.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pane {
+    /// Width, metres (x extent). Default 1.4.
+    pub width: f64,
+    /// Height, metres (y extent). Default 1.4.
+    pub height: f64,
+    /// Thickness, metres. Default 0.006 (6 mm float glass).
+    pub thickness: f64,
+}
+
+impl Default for Pane {
+    /// The default pane: 1.4 m × 1.4 m × 6 mm.
+    fn default() -> Self {
+        Pane {
+            width: 1.4,
+            height: 1.4,
+            thickness: 0.006,
+        }
+    }
+}
+
+/// Largest accepted pane side, metres.
+pub const MAX_PANE_SIDE: f64 = 100.0;
+/// Smallest accepted pane side, metres.
+pub const MIN_PANE_SIDE: f64 = 0.01;
+/// Largest accepted pane thickness, metres.
+pub const MAX_THICKNESS: f64 = 0.1;
+/// Largest accepted impact velocity, m/s.
+pub const MAX_VELOCITY: f64 = 2000.0;
+
+impl Pane {
+    /// A pane of the given size, metres. Validated when used.
+    pub fn new(width: f64, height: f64, thickness: f64) -> Self {
+        Pane {
+            width,
+            height,
+            thickness,
+        }
+    }
+
+    /// Checks that every dimension is finite and in range.
+    pub fn validate(&self) -> Result<(), Error> {
+        const SIDE: &str = "a pane side must be between 0.01 and 100 metres";
+        check_range("pane width", self.width, MIN_PANE_SIDE, MAX_PANE_SIDE, SIDE)?;
+        check_range(
+            "pane height",
+            self.height,
+            MIN_PANE_SIDE,
+            MAX_PANE_SIDE,
+            SIDE,
+        )?;
+        check_positive(
+            "pane thickness",
+            self.thickness,
+            MAX_THICKNESS,
+            "thickness must be more than 0 and at most 0.1 metres",
+        )
+    }
+
+    /// Area, square metres.
+    pub fn area(&self) -> f64 {
+        self.width * self.height
+    }
+
+    /// The pane's centre, metres.
+    pub fn center(&self) -> Point {
+        Point::new(0.5 * self.width, 0.5 * self.height)
+    }
+
+    /// The four corners, counter-clockwise from the lower-left.
+    pub fn corners(&self) -> [Point; 4] {
+        [
+            Point::new(0.0, 0.0),
+            Point::new(self.width, 0.0),
+            Point::new(self.width, self.height),
+            Point::new(0.0, self.height),
+        ]
+    }
+
+    /// True when `p` lies on the pane, its edge included.
+    pub fn contains(&self, p: Point) -> bool {
+        p.x >= 0.0 && p.x <= self.width && p.y >= 0.0 && p.y <= self.height
+    }
+}
+
+/// One projectile hit: where, how fast, and the seed of its randomness.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Strike {
+    /// Impact point, metres from the lower-left corner.
+    pub at: Point,
+    /// Impact velocity, m/s, in `[0, 2000]`. The report's ball breaks the
+    /// default pane at about 10 m/s at the centre.
+    pub velocity: f64,
+    /// Seed of every random choice this strike makes.
+    pub seed: u64,
+}
+
+impl Strike {
+    /// A strike at `at` with `velocity` m/s and `seed`.
+    pub fn new(at: Point, velocity: f64, seed: u64) -> Self {
+        Strike { at, velocity, seed }
+    }
+
+    /// Checks the strike against `pane`: finite numbers, velocity in range,
+    /// the point on the pane (its edge allowed).
+    pub fn validate(&self, pane: &Pane) -> Result<(), Error> {
+        check_range("strike x", self.at.x, f64::MIN, f64::MAX, "")?;
+        check_range("strike y", self.at.y, f64::MIN, f64::MAX, "")?;
+        check_range(
+            "velocity",
+            self.velocity,
+            0.0,
+            MAX_VELOCITY,
+            "velocity must be between 0 and 2000 m/s",
+        )?;
+        if !pane.contains(self.at) {
+            return Err(Error::StrikeOffPane {
+                x: self.at.x,
+                y: self.at.y,
+                width: pane.width,
+                height: pane.height,
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_pane_is_valid() {
+        assert_eq!(Pane::default().validate(), Ok(()));
+    }
+
+    #[test]
+    fn bad_panes_are_rejected() {
+        for (w, h, t) in [
+            (f64::NAN, 1.0, 0.006),
+            (1.0, f64::INFINITY, 0.006),
+            (0.0, 1.0, 0.006),
+            (-1.0, 1.0, 0.006),
+            (1.0, 1.0, 0.0),
+            (1.0, 1.0, -0.006),
+            (1e9, 1.0, 0.006),
+        ] {
+            assert!(Pane::new(w, h, t).validate().is_err(), "{w} {h} {t}");
+        }
+    }
+
+    #[test]
+    fn strikes_on_the_edge_are_allowed_off_it_are_not() {
+        let pane = Pane::default();
+        let ok = |x, y| Strike::new(Point::new(x, y), 20.0, 0).validate(&pane);
+        assert_eq!(ok(0.0, 0.0), Ok(()));
+        assert_eq!(ok(1.4, 0.7), Ok(()));
+        assert!(matches!(ok(1.5, 0.7), Err(Error::StrikeOffPane { .. })));
+        assert!(matches!(ok(-1e-9, 0.7), Err(Error::StrikeOffPane { .. })));
+        assert!(matches!(ok(f64::NAN, 0.7), Err(Error::NotFinite { .. })));
+        let fast = Strike::new(pane.center(), 2000.1, 0).validate(&pane);
+        assert!(matches!(fast, Err(Error::OutOfRange { .. })));
+        let slow = Strike::new(pane.center(), -1.0, 0).validate(&pane);
+        assert!(matches!(slow, Err(Error::OutOfRange { .. })));
+    }
+}
