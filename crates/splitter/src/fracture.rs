@@ -93,6 +93,7 @@ impl Fracture {
             radials = plan.radials.len();
             let origin = self.arrangement.insert_point(strike.at);
             let unit = model.unit_length(&pane);
+            self.arrangement.refine_grid(plan.grid_cell(model) * unit);
             growth::grow(&mut self.arrangement, origin, &plan, model, unit, &mut rng);
             self.rebuild_fragments();
         }

@@ -107,39 +107,38 @@ fn walk(
 ) {
     let step = model.step_length * unit;
     let mut stack = vec![(start, angle, energy)];
-    let mut branches = Vec::with_capacity(2);
     while let Some((at, heading, energy)) = stack.pop() {
-        branches.clear();
+        // At most two new directions: a bubble may split the crack.
+        let mut headings = [0.0f64; 2];
+        let mut count = 1usize;
         let bubble = energy >= model.bubble_min_energy && rng.chance(model.bubble_chance);
         if bubble {
-            let count = if energy < model.bubble_split_energy {
-                1
-            } else {
-                1 + rng.below(2)
-            };
+            if energy >= model.bubble_split_energy {
+                count += rng.below(2) as usize;
+            }
             // Spread the new directions evenly over the circle, away from
             // the way back, each jittered within its share.
             let share = 360.0 / (count + 1) as f64;
             let spread = share - model.min_radial_gap_deg / 2.0;
-            for k in 1..=count {
-                let turn = 180.0 + share * k as f64 + rng.range(-spread / 2.0, spread / 2.0);
-                branches.push(heading + turn.to_radians());
+            for (k, h) in headings.iter_mut().enumerate().take(count) {
+                let turn = 180.0 + share * (k + 1) as f64 + rng.range(-spread / 2.0, spread / 2.0);
+                *h = heading + turn.to_radians();
             }
         } else {
             let turn = rng.range(model.turn_min_deg, model.turn_max_deg);
-            branches.push(heading + turn.to_radians());
+            headings[0] = heading + turn.to_radians();
         }
-        let left = energy / branches.len() as f64 - model.energy_per_step;
-        // Push in reverse so the first branch grows first.
+        let left = energy / count as f64 - model.energy_per_step;
         let from = arrangement.position(at);
-        let mut next = Vec::with_capacity(branches.len());
-        for &dir in &branches {
+        let mut grown = [None; 2];
+        for (k, &dir) in headings.iter().enumerate().take(count) {
             if let Step::Open(v) = arrangement.extend(at, from + Point::from_angle(dir) * step) {
                 if left >= 0.0 {
-                    next.push((v, dir, left));
+                    grown[k] = Some((v, dir, left));
                 }
             }
         }
-        stack.extend(next.into_iter().rev());
+        // Pushed in reverse so that the first branch grows first.
+        stack.extend(grown.into_iter().rev().flatten());
     }
 }

@@ -2,9 +2,11 @@
 //!
 //! Coordinates are quantised to a fixed integer grid (an eighth of the
 //! arrangement's tolerance, so distinct vertices stay distinct), handed to
-//! `i_triangle`'s integer triangulator (which repairs the rare ring that
-//! quantisation makes touch itself), and mapped back to the exact original
-//! vertices.
+//! `i_triangle`'s integer triangulator, and mapped back to the exact original
+//! vertices. Small hole-free rings that an exact integer test proves simple
+//! skip `i_triangle`'s validation pass (most fragments are such cells); the
+//! rest go through it, which also repairs the rare ring that quantisation
+//! makes touch itself.
 
 use crate::fragments::Fragment;
 use crate::geometry::Point;
@@ -51,47 +53,63 @@ impl Triangles {
     }
 }
 
+/// Rings up to this many points may be proven simple and skip validation.
+const SMALL_RING: usize = 32;
+
 /// A reusable triangulator for the fragments of one pane.
 pub(crate) struct Triangulator {
     quantum: f64,
     inner: IntTriangulator<i32, u32>,
     output: IntTriangulation<i32, u32>,
     lookup: Vec<(i32, i32, Point)>,
+    shape: Vec<Vec<IntPoint<i32>>>,
 }
 
 impl Triangulator {
     /// A triangulator whose integer grid step is `quantum` metres.
     pub fn new(quantum: f64) -> Self {
+        let mut inner = IntTriangulator::default();
+        inner.earcut = true;
         Triangulator {
             quantum,
-            inner: IntTriangulator::default(),
+            inner,
             output: IntTriangulation::default(),
             lookup: Vec::new(),
+            shape: Vec::new(),
         }
-    }
-
-    fn quantise(&self, p: Point) -> IntPoint<i32> {
-        IntPoint::new(
-            (p.x / self.quantum).round() as i32,
-            (p.y / self.quantum).round() as i32,
-        )
     }
 
     /// Fills `fragment.triangles`.
     pub fn triangulate(&mut self, fragment: &mut Fragment) {
         self.lookup.clear();
-        let mut shape = Vec::with_capacity(1 + fragment.holes.len());
-        for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
-            let mut contour = Vec::with_capacity(ring.len());
+        let rings = 1 + fragment.holes.len();
+        self.shape.resize_with(rings, Vec::new);
+        self.shape.truncate(rings);
+        for (contour, ring) in self
+            .shape
+            .iter_mut()
+            .zip(std::iter::once(&fragment.outer).chain(&fragment.holes))
+        {
+            contour.clear();
             for &p in ring {
-                let q = self.quantise(p);
+                let q = IntPoint::new(
+                    (p.x / self.quantum).round() as i32,
+                    (p.y / self.quantum).round() as i32,
+                );
                 contour.push(q);
                 self.lookup.push((q.x, q.y, p));
             }
-            shape.push(contour);
         }
-        self.lookup.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
-        self.inner.triangulate_shape_into(&shape, &mut self.output);
+        self.lookup
+            .sort_unstable_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+        let contour = &self.shape[0];
+        if rings == 1 && contour.len() <= SMALL_RING && is_simple_ccw(contour) {
+            self.inner
+                .uncheck_triangulate_contour_into(contour, &mut self.output);
+        } else {
+            self.inner
+                .triangulate_shape_into(&self.shape, &mut self.output);
+        }
         let vertices = self
             .output
             .points
@@ -110,5 +128,109 @@ impl Triangulator {
             vertices,
             indices: self.output.indices.clone(),
         };
+    }
+}
+
+/// Twice the signed area of the integer triangle `a b c`, exactly.
+fn cross(a: IntPoint<i32>, b: IntPoint<i32>, c: IntPoint<i32>) -> i128 {
+    let (abx, aby) = (b.x as i128 - a.x as i128, b.y as i128 - a.y as i128);
+    let (acx, acy) = (c.x as i128 - a.x as i128, c.y as i128 - a.y as i128);
+    abx * acy - aby * acx
+}
+
+/// True when the integer ring is simple (no repeated point, no two edges
+/// touching except neighbours at their shared corner, no spike) and
+/// counter-clockwise. Exact; O(n²), for small rings.
+fn is_simple_ccw(ring: &[IntPoint<i32>]) -> bool {
+    let n = ring.len();
+    if n < 3 {
+        return false;
+    }
+    let mut area2: i128 = 0;
+    for i in 0..n {
+        area2 += cross(ring[0], ring[i], ring[(i + 1) % n]);
+    }
+    if area2 <= 0 {
+        return false;
+    }
+    let on_box = |p: IntPoint<i32>, a: IntPoint<i32>, b: IntPoint<i32>| {
+        p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
+    };
+    let touch = |a, b, c, d| {
+        let (d1, d2) = (cross(a, b, c), cross(a, b, d));
+        let (d3, d4) = (cross(c, d, a), cross(c, d, b));
+        if ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))
+        {
+            return true;
+        }
+        (d1 == 0 && on_box(c, a, b))
+            || (d2 == 0 && on_box(d, a, b))
+            || (d3 == 0 && on_box(a, c, d))
+            || (d4 == 0 && on_box(b, c, d))
+    };
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if a == b {
+            return false;
+        }
+        // Neighbours share a corner; they must not fold back onto each other.
+        let c = ring[(i + 2) % n];
+        if cross(a, b, c) == 0
+            && (c.x - b.x) as i64 * (a.x - b.x) as i64 + (c.y - b.y) as i64 * (a.y - b.y) as i64 > 0
+        {
+            return false;
+        }
+        for j in i + 2..n {
+            if i == 0 && j == n - 1 {
+                continue;
+            }
+            if touch(a, b, ring[j], ring[(j + 1) % n]) {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ring(points: &[(i32, i32)]) -> Vec<IntPoint<i32>> {
+        points.iter().map(|&(x, y)| IntPoint::new(x, y)).collect()
+    }
+
+    #[test]
+    fn simple_rings_are_recognised() {
+        assert!(is_simple_ccw(&ring(&[(0, 0), (4, 0), (4, 4), (0, 4)])));
+        // Collinear points on a side are fine.
+        assert!(is_simple_ccw(&ring(&[
+            (0, 0),
+            (2, 0),
+            (4, 0),
+            (4, 4),
+            (0, 4)
+        ])));
+        // Clockwise is not accepted.
+        assert!(!is_simple_ccw(&ring(&[(0, 0), (0, 4), (4, 4), (4, 0)])));
+        // A bow tie crosses itself.
+        assert!(!is_simple_ccw(&ring(&[
+            (0, 0),
+            (4, 4),
+            (4, 0),
+            (0, 4),
+            (-1, 2)
+        ])));
+        // A ring touching itself at a vertex is not simple.
+        assert!(!is_simple_ccw(&ring(&[
+            (0, 0),
+            (4, 0),
+            (2, 2),
+            (4, 4),
+            (0, 4),
+            (2, 2)
+        ])));
+        // A spike folding back on its own edge.
+        assert!(!is_simple_ccw(&ring(&[(0, 0), (4, 0), (2, 0), (2, 3)])));
     }
 }

@@ -48,6 +48,9 @@ impl Arrangement {
         self.gather_candidates(lo, hi);
 
         let len = a.distance(p);
+        let reach = Bounds::of(a, p).grown(tol);
+        let near_p = Bounds::of(p, p).grown(tol);
+        let lim = tol * len;
         let mut best: Option<(f64, Hit)> = None;
         let mut end_on: Option<(f64, EdgeId)> = None;
         let consider = |t: f64, hit: Hit, best: &mut Option<(f64, Hit)>| {
@@ -64,6 +67,9 @@ impl Arrangement {
             let e = EdgeId(id);
             let edge = self.edges[id as usize];
             let (u, v) = (self.position(edge.a), self.position(edge.b));
+            if !reach.overlaps(&Bounds::of(u, v)) {
+                continue;
+            }
             if edge.a == from || edge.b == from {
                 // An edge at `from` can only be met by running along it.
                 let other = if edge.a == from { v } else { u };
@@ -72,18 +78,29 @@ impl Arrangement {
                 }
                 continue;
             }
-            for (w, wp) in [(edge.a, u), (edge.b, v)] {
-                let (t, d) = closest_on_segment(a, p, wp);
-                if d <= tol && t * len > tol {
-                    consider(t, Hit::Vertex(w), &mut best);
+            // Signed distances (times `len`) of the edge's ends from the
+            // line a → p; an edge wholly farther than the tolerance on one
+            // side can neither touch nor cross the segment.
+            let o1 = orient(a, p, u);
+            let o2 = orient(a, p, v);
+            if (o1 > lim && o2 > lim) || (o1 < -lim && o2 < -lim) {
+                continue;
+            }
+            for (w, wp, o) in [(edge.a, u, o1), (edge.b, v, o2)] {
+                if o.abs() <= lim {
+                    let (t, d) = closest_on_segment(a, p, wp);
+                    if d <= tol && t * len > tol {
+                        consider(t, Hit::Vertex(w), &mut best);
+                    }
                 }
             }
-            if segments_cross(a, p, u, v) {
-                let o3 = orient(u, v, a);
-                let o4 = orient(u, v, p);
+            let straddles = (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0);
+            let o3 = if straddles { orient(u, v, a) } else { 0.0 };
+            let o4 = if straddles { orient(u, v, p) } else { 0.0 };
+            if (o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0) {
                 let t = (o3 / (o3 - o4)).clamp(0.0, 1.0);
                 consider(t, Hit::Edge(e, a + (p - a) * t), &mut best);
-            } else {
+            } else if near_p.overlaps(&Bounds::of(u, v)) {
                 let (_, d) = closest_on_segment(u, v, p);
                 if d <= tol && end_on.is_none_or(|(bd, _)| d < bd) {
                     end_on = Some((d, e));
@@ -102,9 +119,7 @@ impl Arrangement {
         };
         match hit {
             None => {
-                if !self.is_clear(from, a, p, None) {
-                    return Step::Blocked;
-                }
+                // Nothing crossed a → p and no vertex is near it: clear.
                 let w = self.push_vertex(p);
                 self.push_edge(from, w, EdgeKind::Crack);
                 Step::Open(w)
@@ -145,16 +160,25 @@ impl Arrangement {
     /// True when the segment `a q` from vertex `from` would cross no
     /// candidate edge and pass through no vertex. `ignore` is an edge that
     /// is about to be split at `q`.
+    ///
+    /// `q` is the first hit on `a → p`, moved by at most the tolerance onto
+    /// the vertex or edge it hit. Anything crossing `a q` but not `a p`
+    /// before the hit must pass within the tolerance of `q`, so only edges
+    /// near `q` are tested.
     fn is_clear(&self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
         if a.distance(q) <= self.tolerance {
             return false;
         }
+        let near_q = Bounds::of(q, q).grown(2.0 * self.tolerance);
         self.candidates.iter().all(|&id| {
             if Some(EdgeId(id)) == ignore {
                 return true;
             }
             let edge = self.edges[id as usize];
             let (u, v) = (self.position(edge.a), self.position(edge.b));
+            if !near_q.overlaps(&Bounds::of(u, v)) {
+                return true;
+            }
             let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);
             !segments_cross(a, q, u, v) && !through(edge.a, u) && !through(edge.b, v)
         })
@@ -162,15 +186,30 @@ impl Arrangement {
 
     /// True when splitting edge `e` at `x` leaves both halves crossing
     /// nothing among the candidates.
+    ///
+    /// The halves differ from the edge by a sliver of rounding width at `x`;
+    /// an edge that does not cross `e` can only cross a half by passing near
+    /// `x` or by ending near `e`, so only those are tested.
     fn split_is_clear(&self, e: EdgeId, x: Point) -> bool {
+        let tol = self.tolerance;
         let edge = self.edges[e.0 as usize];
         let (u, v) = (self.position(edge.a), self.position(edge.b));
+        let near_x = Bounds::of(x, x).grown(2.0 * tol);
+        let reach = Bounds::of(u, v).grown(tol);
         self.candidates.iter().all(|&id| {
             if id == e.0 {
                 return true;
             }
             let other = self.edges[id as usize];
             let (p, q) = (self.position(other.a), self.position(other.b));
+            let span = Bounds::of(p, q);
+            if !reach.overlaps(&span) {
+                return true;
+            }
+            let ends_near = |w: Point| closest_on_segment(u, v, w).1 <= tol;
+            if !near_x.overlaps(&span) && !ends_near(p) && !ends_near(q) {
+                return true;
+            }
             !segments_cross(u, x, p, q) && !segments_cross(x, v, p, q)
         })
     }
@@ -207,6 +246,34 @@ impl Arrangement {
         p.x = p.x.clamp(0.0, w);
         p.y = p.y.clamp(0.0, h);
         (a.distance(p) > self.tolerance).then_some(p)
+    }
+}
+
+/// An axis-aligned box, for cheap rejection before exact tests.
+#[derive(Clone, Copy)]
+struct Bounds {
+    lo: Point,
+    hi: Point,
+}
+
+impl Bounds {
+    fn of(a: Point, b: Point) -> Self {
+        Bounds {
+            lo: Point::new(a.x.min(b.x), a.y.min(b.y)),
+            hi: Point::new(a.x.max(b.x), a.y.max(b.y)),
+        }
+    }
+
+    fn grown(self, d: f64) -> Self {
+        Bounds {
+            lo: Point::new(self.lo.x - d, self.lo.y - d),
+            hi: Point::new(self.hi.x + d, self.hi.y + d),
+        }
+    }
+
+    /// True when the closed boxes share a point.
+    fn overlaps(&self, o: &Bounds) -> bool {
+        self.lo.x <= o.hi.x && o.lo.x <= self.hi.x && self.lo.y <= o.hi.y && o.lo.y <= self.hi.y
     }
 }
 

@@ -11,6 +11,9 @@ use crate::geometry::Point;
 
 const NONE: u32 = u32::MAX;
 
+/// Most cells along one side of the grid (memory: 4 bytes a cell).
+pub const MAX_CELLS_PER_SIDE: usize = 512;
+
 /// How the arrangement finds the edges a new segment may touch.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum BroadPhase {
@@ -38,12 +41,12 @@ pub(crate) struct Grid {
 
 impl Grid {
     /// A grid over `[0, width] × [0, height]` metres with cells of about
-    /// `cell` metres, at most 1024 cells a side.
+    /// `cell` metres, at most [`MAX_CELLS_PER_SIDE`] cells a side.
     pub fn new(width: f64, height: f64, cell: f64) -> Self {
         let side = width.max(height);
-        let cell = cell.clamp(side / 1024.0, side);
-        let nx = ((width / cell).ceil() as usize).clamp(1, 1024);
-        let ny = ((height / cell).ceil() as usize).clamp(1, 1024);
+        let cell = cell.clamp(side / MAX_CELLS_PER_SIDE as f64, side);
+        let nx = ((width / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+        let ny = ((height / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
         Grid {
             nx,
             ny,
@@ -51,6 +54,11 @@ impl Grid {
             heads: vec![NONE; nx * ny],
             entries: Vec::new(),
         }
+    }
+
+    /// Side of a cell, metres.
+    pub fn cell_size(&self) -> f64 {
+        1.0 / self.inv_cell
     }
 
     fn cell_range(&self, lo: Point, hi: Point) -> (usize, usize, usize, usize) {

@@ -144,6 +144,19 @@ impl Arrangement {
         EdgeId(id)
     }
 
+    /// Makes the grid's cells at most `cell` metres (never coarser than
+    /// before), re-listing every edge. Growth calls this before a strike
+    /// whose cracks are denser than the grid was made for.
+    pub fn refine_grid(&mut self, cell: f64) {
+        if self.broad_phase == BroadPhase::AllPairs || cell >= self.grid.cell_size() {
+            return;
+        }
+        self.grid = Grid::new(self.pane.width, self.pane.height, cell);
+        for id in 0..self.edges.len() as u32 {
+            self.index_edge(id);
+        }
+    }
+
     /// Lists edge `id` in the grid under its current geometry.
     fn index_edge(&mut self, id: u32) {
         if self.broad_phase == BroadPhase::AllPairs {

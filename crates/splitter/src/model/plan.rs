@@ -59,6 +59,17 @@ impl CrackPlan {
         (carry + model.radial_overshoot).max(model.step_length)
     }
 
+    /// A good grid cell for this plan's cracks, units: two bending steps,
+    /// or a sixth of the nearest ring distance where rings are denser.
+    pub fn grid_cell(&self, model: &Model) -> f64 {
+        let nearest_ring = self
+            .radials
+            .iter()
+            .filter_map(|r| r.rings.first().copied())
+            .fold(f64::INFINITY, f64::min);
+        (2.0 * model.step_length).min(nearest_ring / 12.0)
+    }
+
     /// True when rings of radial `i` join its clockwise neighbour: the two
     /// are at most `max_ring_gap_deg` apart.
     pub fn rings_join_clockwise(&self, model: &Model, i: usize) -> bool {

@@ -65,10 +65,18 @@ mod tests {
         let draws: Vec<f64> = (0..n).map(|_| weibull_multiplier(6.0, &mut rng)).collect();
         let mean = draws.iter().sum::<f64>() / n as f64;
         assert!((mean - 1.0).abs() < 0.005, "mean {mean}");
-        // The report's table spans 0.55 ... 1.30; a modulus of 6 puts about
-        // 99% of panes inside that span.
-        let inside = draws.iter().filter(|s| (0.55..=1.30).contains(*s)).count();
-        assert!(inside as f64 / n as f64 > 0.97);
+        // Quantiles of Weibull(m = 6) scaled to mean 1:
+        // q(P) = (−ln(1 − P))^(1/6) / Γ(7/6). The report's 20-step table
+        // runs from 0.55 (lowest 5%) to 1.30 (highest 5%).
+        let mut sorted = draws;
+        sorted.sort_by(f64::total_cmp);
+        let q = |p: f64| sorted[(p * n as f64) as usize];
+        let gamma = libm::tgamma(7.0 / 6.0);
+        let expected = |p: f64| libm::pow(-libm::log1p(-p), 1.0 / 6.0) / gamma;
+        for p in [0.05, 0.5, 0.95] {
+            assert!((q(p) - expected(p)).abs() < 0.01, "quantile {p}: {}", q(p));
+        }
+        assert!((0.6..0.7).contains(&q(0.05)) && (1.25..1.35).contains(&q(0.95)));
     }
 
     #[test]

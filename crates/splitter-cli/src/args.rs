@@ -1,0 +1,139 @@
+//! Command-line arguments (clap).
+
+use clap::{Args, Parser, Subcommand};
+use splitter::{Pane, Point};
+use std::path::PathBuf;
+
+/// Break glass panes: crack patterns, loose pieces, images and benchmarks.
+///
+/// Lengths are in metres and velocities in m/s. The origin is the pane's
+/// lower-left corner, x to the right, y up.
+#[derive(Parser, Debug)]
+#[command(name = "splitter", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Strike a pane once and write the fracture (JSON, SVG or PNG).
+    Break(BreakArgs),
+    /// Draw the report's gallery: patterns at 10, 13, 16, 19, 22, 25, 30 and 40 m/s.
+    Gallery(GalleryArgs),
+    /// Time the pipeline (break decision to triangles) over many strikes; prints one JSON line.
+    Bench(BenchArgs),
+}
+
+/// The pane's size.
+#[derive(Args, Debug, Clone)]
+pub struct PaneArgs {
+    /// Pane width, metres (0.01 to 100).
+    #[arg(
+        long,
+        default_value_t = 1.4,
+        value_name = "M",
+        allow_negative_numbers = true
+    )]
+    pub width: f64,
+    /// Pane height, metres (0.01 to 100).
+    #[arg(
+        long,
+        default_value_t = 1.4,
+        value_name = "M",
+        allow_negative_numbers = true
+    )]
+    pub height: f64,
+    /// Pane thickness, metres (more than 0, at most 0.1).
+    #[arg(
+        long,
+        default_value_t = 0.006,
+        value_name = "M",
+        allow_negative_numbers = true
+    )]
+    pub thickness: f64,
+}
+
+impl PaneArgs {
+    pub fn pane(&self) -> Pane {
+        Pane::new(self.width, self.height, self.thickness)
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct BreakArgs {
+    #[command(flatten)]
+    pub pane: PaneArgs,
+    /// Impact point "X,Y", metres from the lower-left corner (default: the pane's centre).
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_negative_numbers = true)]
+    pub at: Option<Point>,
+    /// Impact velocity, m/s (0 to 2000; about 10 breaks the default pane at its centre).
+    #[arg(
+        long,
+        default_value_t = 20.0,
+        value_name = "V",
+        allow_negative_numbers = true
+    )]
+    pub velocity: f64,
+    /// Seed of the strike's randomness (same seed, same fracture).
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub seed: u64,
+    /// Output file; its extension picks the format: .json, .svg or .png.
+    /// Without it, JSON goes to stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct GalleryArgs {
+    #[command(flatten)]
+    pub pane: PaneArgs,
+    /// Output PNG file.
+    #[arg(short = 'o', long = "output", value_name = "FILE.png")]
+    pub output: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    #[command(flatten)]
+    pub pane: PaneArgs,
+    /// Impact velocity, m/s (0 to 2000).
+    #[arg(
+        long,
+        default_value_t = 20.0,
+        value_name = "V",
+        allow_negative_numbers = true
+    )]
+    pub velocity: f64,
+    /// Number of strikes, seeds 0 to N-1 (1 to 1000000).
+    #[arg(long, default_value_t = 200, value_name = "N")]
+    pub strikes: u32,
+    /// Scale of the bending-crack step length (0.5: finer cracks, about twice the segments).
+    /// Between 0.01 and 10.
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
+    pub step_scale: f64,
+    /// Test every new segment against all edges instead of using the grid (baseline).
+    #[arg(long)]
+    pub all_pairs: bool,
+    /// Impact point "X,Y", metres (default: the pane's centre).
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_negative_numbers = true)]
+    pub at: Option<Point>,
+}
+
+/// Parses "X,Y" into a point; the numbers are checked later against the pane.
+fn parse_point(s: &str) -> Result<Point, String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("expected X,Y in metres (e.g. 0.7,0.7), got '{s}'"))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("'{}' is not a number (expected X,Y in metres)", t.trim()))
+    };
+    Ok(Point::new(num(x)?, num(y)?))
+}

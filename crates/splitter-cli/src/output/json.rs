@@ -1,0 +1,60 @@
+//! The `splitter.fracture/1` JSON document.
+
+use serde_json::{json, Value};
+use splitter::{Fracture, Point};
+
+fn point(p: Point) -> Value {
+    json!([p.x, p.y])
+}
+
+fn ring(r: &[Point]) -> Value {
+    Value::Array(r.iter().map(|&p| point(p)).collect())
+}
+
+fn segment(s: &[Point; 2]) -> Value {
+    json!([point(s[0]), point(s[1])])
+}
+
+/// The fracture as a JSON value (full float precision).
+pub fn to_value(fracture: &Fracture) -> Value {
+    let pane = fracture.pane();
+    let strikes: Vec<Value> = fracture
+        .strikes()
+        .iter()
+        .map(|s| {
+            json!({
+                "at": point(s.strike.at),
+                "velocity": s.strike.velocity,
+                "seed": s.strike.seed,
+                "broke": s.broke,
+            })
+        })
+        .collect();
+    let cracks: Vec<Value> = fracture.cracks().map(|s| segment(&s)).collect();
+    let fragments: Vec<Value> = fracture
+        .fragments()
+        .iter()
+        .map(|f| {
+            json!({
+                "id": f.id,
+                "outer": ring(&f.outer),
+                "holes": Value::Array(f.holes.iter().map(|h| ring(h)).collect()),
+                "cracks": Value::Array(f.cracks.iter().map(segment).collect()),
+                "area": f.area,
+                "loose": f.loose,
+            })
+        })
+        .collect();
+    json!({
+        "schema": "splitter.fracture/1",
+        "pane": {"width": pane.width, "height": pane.height, "thickness": pane.thickness},
+        "strikes": strikes,
+        "cracks": cracks,
+        "fragments": fragments,
+    })
+}
+
+/// The fracture as a JSON string.
+pub fn to_string(fracture: &Fracture) -> String {
+    to_value(fracture).to_string()
+}
