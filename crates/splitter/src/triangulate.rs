@@ -81,7 +81,6 @@ impl Triangulator {
 
     /// Fills `fragment.triangles`.
     pub fn triangulate(&mut self, fragment: &mut Fragment) {
-        self.lookup.clear();
         let rings = 1 + fragment.holes.len();
         self.shape.resize_with(rings, Vec::new);
         self.shape.truncate(rings);
@@ -91,17 +90,8 @@ impl Triangulator {
             .zip(std::iter::once(&fragment.outer).chain(&fragment.holes))
         {
             contour.clear();
-            for &p in ring {
-                let q = IntPoint::new(
-                    (p.x / self.quantum).round() as i32,
-                    (p.y / self.quantum).round() as i32,
-                );
-                contour.push(q);
-                self.lookup.push((q.x, q.y, p));
-            }
+            contour.extend(ring.iter().map(|&p| quantise(p, self.quantum)));
         }
-        self.lookup
-            .sort_unstable_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
         let contour = &self.shape[0];
         if rings == 1 && contour.len() <= SMALL_RING && is_simple_ccw(contour) {
             self.inner
@@ -110,6 +100,27 @@ impl Triangulator {
             self.inner
                 .triangulate_shape_into(&self.shape, &mut self.output);
         }
+        if rings == 1 && self.output.points == self.shape[0] {
+            // Output points are the input ring, in order: use it exactly.
+            fragment.triangles = Triangles {
+                vertices: fragment.outer.clone(),
+                indices: self.output.indices.clone(),
+            };
+            return;
+        }
+        // Otherwise map each output point back to the exact vertex it came
+        // from (points the triangulator made itself are dequantised).
+        self.lookup.clear();
+        for (contour, ring) in self
+            .shape
+            .iter()
+            .zip(std::iter::once(&fragment.outer).chain(&fragment.holes))
+        {
+            let pairs = contour.iter().zip(ring);
+            self.lookup.extend(pairs.map(|(q, &p)| (q.x, q.y, p)));
+        }
+        self.lookup
+            .sort_unstable_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
         let vertices = self
             .output
             .points
@@ -131,10 +142,23 @@ impl Triangulator {
     }
 }
 
+/// `p` on the integer grid of step `quantum` metres, rounded to nearest
+/// (without calling `round`, which is slow on baseline x86-64).
+fn quantise(p: Point, quantum: f64) -> IntPoint<i32> {
+    let nearest = |v: f64| {
+        let r = v / quantum;
+        (r + if r >= 0.0 { 0.5 } else { -0.5 }) as i32
+    };
+    IntPoint::new(nearest(p.x), nearest(p.y))
+}
+
 /// Twice the signed area of the integer triangle `a b c`, exactly.
-fn cross(a: IntPoint<i32>, b: IntPoint<i32>, c: IntPoint<i32>) -> i128 {
-    let (abx, aby) = (b.x as i128 - a.x as i128, b.y as i128 - a.y as i128);
-    let (acx, acy) = (c.x as i128 - a.x as i128, c.y as i128 - a.y as i128);
+///
+/// Quantised coordinates are below 2^27 in magnitude (the pane's diagonal is
+/// 8·10^7 quanta), so differences fit 28 bits and products 56: `i64` is exact.
+fn cross(a: IntPoint<i32>, b: IntPoint<i32>, c: IntPoint<i32>) -> i64 {
+    let (abx, aby) = (b.x as i64 - a.x as i64, b.y as i64 - a.y as i64);
+    let (acx, acy) = (c.x as i64 - a.x as i64, c.y as i64 - a.y as i64);
     abx * acy - aby * acx
 }
 
@@ -148,7 +172,7 @@ fn is_simple_ccw(ring: &[IntPoint<i32>]) -> bool {
     }
     let mut area2: i128 = 0;
     for i in 0..n {
-        area2 += cross(ring[0], ring[i], ring[(i + 1) % n]);
+        area2 += cross(ring[0], ring[i], ring[(i + 1) % n]) as i128;
     }
     if area2 <= 0 {
         return false;

@@ -43,12 +43,12 @@ impl Arrangement {
             return Step::Blocked;
         };
         let tol = self.tolerance;
-        let lo = Point::new(a.x.min(p.x), a.y.min(p.y));
-        let hi = Point::new(a.x.max(p.x), a.y.max(p.y));
-        self.gather_candidates(lo, hi);
+        self.gather_candidates(a, p);
 
         let len = a.distance(p);
-        let reach = Bounds::of(a, p).grown(tol);
+        let reach = Bounds::of(a, p).grown(super::CANDIDATE_REACH * tol);
+        let mut near = std::mem::take(&mut self.near);
+        near.clear();
         let near_p = Bounds::of(p, p).grown(tol);
         let lim = tol * len;
         let mut best: Option<(f64, Hit)> = None;
@@ -63,6 +63,7 @@ impl Arrangement {
                 *best = Some((t, hit));
             }
         };
+        let mut runs_along = false;
         for &id in &self.candidates {
             let e = EdgeId(id);
             let edge = self.edges[id as usize];
@@ -70,12 +71,11 @@ impl Arrangement {
             if !reach.overlaps(&Bounds::of(u, v)) {
                 continue;
             }
+            near.push(Near { id, edge, u, v });
             if edge.a == from || edge.b == from {
                 // An edge at `from` can only be met by running along it.
                 let other = if edge.a == from { v } else { u };
-                if orient(a, p, other) == 0.0 && (other - a).dot(p - a) > 0.0 {
-                    return Step::Blocked;
-                }
+                runs_along |= orient(a, p, other) == 0.0 && (other - a).dot(p - a) > 0.0;
                 continue;
             }
             // Signed distances (times `len`) of the edge's ends from the
@@ -108,6 +108,10 @@ impl Arrangement {
             }
         }
 
+        self.near = near;
+        if runs_along {
+            return Step::Blocked;
+        }
         let hit = match (best, end_on) {
             (Some((_, hit)), _) => Some(hit),
             (None, Some((_, e))) => {
@@ -146,8 +150,8 @@ impl Arrangement {
     /// they are already joined or the edge would cross something.
     fn join_vertex(&mut self, from: VertexId, w: VertexId) -> Step {
         let (a, q) = (self.position(from), self.position(w));
-        let already = self.candidates.iter().any(|&id| {
-            let e = self.edges[id as usize];
+        let already = self.near.iter().any(|n| {
+            let e = n.edge;
             (e.a == from && e.b == w) || (e.a == w && e.b == from)
         });
         if already || w == from || !self.is_clear(from, a, q, None) {
@@ -170,13 +174,8 @@ impl Arrangement {
             return false;
         }
         let near_q = Bounds::of(q, q).grown(2.0 * self.tolerance);
-        self.candidates.iter().all(|&id| {
-            if Some(EdgeId(id)) == ignore {
-                return true;
-            }
-            let edge = self.edges[id as usize];
-            let (u, v) = (self.position(edge.a), self.position(edge.b));
-            if !near_q.overlaps(&Bounds::of(u, v)) {
+        self.near.iter().all(|&Near { id, edge, u, v }| {
+            if Some(EdgeId(id)) == ignore || !near_q.overlaps(&Bounds::of(u, v)) {
                 return true;
             }
             let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);
@@ -185,32 +184,19 @@ impl Arrangement {
     }
 
     /// True when splitting edge `e` at `x` leaves both halves crossing
-    /// nothing among the candidates.
+    /// nothing among the candidates near `x`.
     ///
     /// The halves differ from the edge by a sliver of rounding width at `x`;
-    /// an edge that does not cross `e` can only cross a half by passing near
-    /// `x` or by ending near `e`, so only those are tested.
+    /// an edge that does not cross `e` and keeps its ends away from `e` can
+    /// only cross a half by passing near `x`.
     fn split_is_clear(&self, e: EdgeId, x: Point) -> bool {
-        let tol = self.tolerance;
         let edge = self.edges[e.0 as usize];
         let (u, v) = (self.position(edge.a), self.position(edge.b));
-        let near_x = Bounds::of(x, x).grown(2.0 * tol);
-        let reach = Bounds::of(u, v).grown(tol);
-        self.candidates.iter().all(|&id| {
-            if id == e.0 {
-                return true;
-            }
-            let other = self.edges[id as usize];
-            let (p, q) = (self.position(other.a), self.position(other.b));
-            let span = Bounds::of(p, q);
-            if !reach.overlaps(&span) {
-                return true;
-            }
-            let ends_near = |w: Point| closest_on_segment(u, v, w).1 <= tol;
-            if !near_x.overlaps(&span) && !ends_near(p) && !ends_near(q) {
-                return true;
-            }
-            !segments_cross(u, x, p, q) && !segments_cross(x, v, p, q)
+        let near_x = Bounds::of(x, x).grown(2.0 * self.tolerance);
+        self.near.iter().all(|&Near { id, u: p, v: q, .. }| {
+            id == e.0
+                || !near_x.overlaps(&Bounds::of(p, q))
+                || (!segments_cross(u, x, p, q) && !segments_cross(x, v, p, q))
         })
     }
 
@@ -247,6 +233,16 @@ impl Arrangement {
         p.y = p.y.clamp(0.0, h);
         (a.distance(p) > self.tolerance).then_some(p)
     }
+}
+
+/// A candidate edge that came near the segment being added, with its
+/// endpoints' positions.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Near {
+    id: u32,
+    edge: super::Edge,
+    u: Point,
+    v: Point,
 }
 
 /// An axis-aligned box, for cheap rejection before exact tests.

@@ -62,12 +62,19 @@ pub struct Arrangement {
     stamp: u32,
     /// Scratch list of candidate edges, reused between insertions.
     candidates: Vec<u32>,
+    /// Scratch list of the candidates that came near the last segment.
+    near: Vec<extend::Near>,
 }
 
 /// The arrangement's length tolerance as a fraction of the pane's diagonal:
 /// points closer than this are one point. 1e-7 of 2 m is 0.2 µm:
 /// numerically significant, visually nothing.
 pub const RELATIVE_TOLERANCE: f64 = 1e-7;
+
+/// How far (in tolerances) from a new segment candidates are gathered: a hit
+/// may move the segment's end by one tolerance, and the checks after it look
+/// two tolerances around that end.
+pub(crate) const CANDIDATE_REACH: f64 = 3.0;
 
 impl Arrangement {
     /// An uncracked pane: four corners, four frame edges. `cell` is the grid's
@@ -84,6 +91,7 @@ impl Arrangement {
             stamps: Vec::new(),
             stamp: 0,
             candidates: Vec::new(),
+            near: Vec::new(),
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
         for i in 0..4 {
@@ -163,10 +171,7 @@ impl Arrangement {
             return;
         }
         let [p, q] = self.segment(EdgeId(id));
-        let t = self.tolerance;
-        let lo = Point::new(p.x.min(q.x) - t, p.y.min(q.y) - t);
-        let hi = Point::new(p.x.max(q.x) + t, p.y.max(q.y) + t);
-        self.grid.insert(id, lo, hi);
+        self.grid.insert(id, p, q, self.tolerance);
     }
 
     /// Splits edge `e` at `at` (a point on it, away from its ends); returns
@@ -180,9 +185,9 @@ impl Arrangement {
         m
     }
 
-    /// Fills `self.candidates` with each edge whose box may touch the box
-    /// `[lo, hi]` (grown by the tolerance), once.
-    fn gather_candidates(&mut self, lo: Point, hi: Point) {
+    /// Fills `self.candidates` with each edge that may come within
+    /// [`CANDIDATE_REACH`] tolerances of the segment `a b`, once.
+    fn gather_candidates(&mut self, a: Point, b: Point) {
         let mut candidates = std::mem::take(&mut self.candidates);
         candidates.clear();
         match self.broad_phase {
@@ -193,18 +198,14 @@ impl Arrangement {
                     self.stamps.iter_mut().for_each(|s| *s = 0);
                     self.stamp = 1;
                 }
-                let t = self.tolerance;
                 let (stamp, stamps) = (self.stamp, &mut self.stamps);
-                self.grid.for_each(
-                    Point::new(lo.x - t, lo.y - t),
-                    Point::new(hi.x + t, hi.y + t),
-                    |e| {
-                        if stamps[e as usize] != stamp {
-                            stamps[e as usize] = stamp;
-                            candidates.push(e);
-                        }
-                    },
-                );
+                let reach = CANDIDATE_REACH * self.tolerance;
+                self.grid.for_each(a, b, reach, |e| {
+                    if stamps[e as usize] != stamp {
+                        stamps[e as usize] = stamp;
+                        candidates.push(e);
+                    }
+                });
             }
         }
         self.candidates = candidates;

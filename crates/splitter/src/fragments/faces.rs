@@ -11,14 +11,22 @@ pub(crate) const OUTSIDE: u32 = u32::MAX;
 pub(crate) struct Faces {
     /// The face on the left of each half-edge, or [`OUTSIDE`].
     pub face_of: Vec<u32>,
-    /// For each face, the first half-edge of each of its boundary cycles
-    /// (outer first).
-    pub cycles: Vec<Vec<Half>>,
+    /// For each face, the first half-edge of its outer boundary cycle.
+    pub outer: Vec<Half>,
+    /// (face, first half-edge) of every inner cycle: holes and floating
+    /// crack trees. Few; listed in cycle order.
+    pub inner: Vec<(u32, Half)>,
 }
 
 impl Faces {
     pub fn count(&self) -> usize {
-        self.cycles.len()
+        self.outer.len()
+    }
+
+    /// The first half-edge of every boundary cycle of `face`, outer first.
+    pub fn cycles_of(&self, face: u32) -> impl Iterator<Item = Half> + '_ {
+        let inner = self.inner.iter().filter(move |(f, _)| *f == face);
+        std::iter::once(self.outer[face as usize]).chain(inner.map(|&(_, h)| h))
     }
 
     pub fn new(arrangement: &Arrangement, halves: &HalfEdges) -> Self {
@@ -46,29 +54,42 @@ impl Faces {
         // area), and the rest (holes, floating crack trees).
         let outside_cycle = cycle_of[1];
         let mut face_of_cycle = vec![OUTSIDE; firsts.len()];
-        let mut cycles: Vec<Vec<Half>> = Vec::new();
-        let mut rings: Vec<Vec<Point>> = Vec::new();
+        let mut cycles: Vec<Half> = Vec::new();
+        let mut attached: Vec<(u32, Half)> = Vec::new();
+        let mut areas: Vec<f64> = Vec::new();
+        let mut boxes: Vec<[f64; 4]> = Vec::new();
         let mut inner: Vec<u32> = Vec::new();
-        let mut ring = Vec::new();
+        let position = |g: Half| points[halves.origin[g as usize] as usize];
         for (c, &first) in firsts.iter().enumerate() {
             if c as u32 == outside_cycle {
                 continue;
             }
-            ring.clear();
+            let o = position(first);
             let mut tree = true;
+            let mut area2 = 0.0;
+            let mut bounds = [o.x, o.y, o.x, o.y];
             let mut g = first;
             loop {
-                ring.push(points[halves.origin[g as usize] as usize]);
+                let next = halves.next[g as usize];
+                let (p, q) = (position(g), position(next));
+                area2 += (p - o).cross(q - o);
+                bounds = [
+                    bounds[0].min(p.x),
+                    bounds[1].min(p.y),
+                    bounds[2].max(p.x),
+                    bounds[3].max(p.y),
+                ];
                 tree &= cycle_of[twin(g) as usize] == c as u32;
-                g = halves.next[g as usize];
+                g = next;
                 if g == first {
                     break;
                 }
             }
-            if !tree && crate::geometry::ring_area2(&ring) > 0.0 {
+            if !tree && area2 > 0.0 {
                 face_of_cycle[c] = cycles.len() as u32;
-                cycles.push(vec![first]);
-                rings.push(ring.clone());
+                cycles.push(first);
+                areas.push(0.5 * area2);
+                boxes.push(bounds);
             } else {
                 inner.push(c as u32);
             }
@@ -76,30 +97,36 @@ impl Faces {
         // Each inner cycle belongs to the smallest face ring containing its
         // lowest-left vertex (a vertex of another component is never on
         // that ring, so strict containment is exact).
-        let areas: Vec<f64> = rings
-            .iter()
-            .map(|r| crate::geometry::ring_area(r))
-            .collect();
-        let boxes: Vec<[f64; 4]> = rings.iter().map(|r| bounds(r)).collect();
+        let mut ring: Vec<Point> = Vec::new();
         for c in inner {
             let first = firsts[c as usize];
-            let mut probe = points[halves.origin[first as usize] as usize];
+            let mut probe = position(first);
             let mut g = halves.next[first as usize];
             while g != first {
-                let p = points[halves.origin[g as usize] as usize];
+                let p = position(g);
                 if (p.x, p.y) < (probe.x, probe.y) {
                     probe = p;
                 }
                 g = halves.next[g as usize];
             }
             let mut best: Option<usize> = None;
-            for (f, ring) in rings.iter().enumerate() {
+            for f in 0..cycles.len() {
                 let [x0, y0, x1, y1] = boxes[f];
                 let inside_box = probe.x > x0 && probe.x < x1 && probe.y > y0 && probe.y < y1;
-                if inside_box
-                    && best.is_none_or(|b| areas[f] < areas[b])
-                    && point_in_ring(ring, probe)
-                {
+                if !inside_box || best.is_some_and(|b| areas[f] >= areas[b]) {
+                    continue;
+                }
+                ring.clear();
+                let start = cycles[f];
+                let mut g = start;
+                loop {
+                    ring.push(position(g));
+                    g = halves.next[g as usize];
+                    if g == start {
+                        break;
+                    }
+                }
+                if point_in_ring(&ring, probe) {
                     best = Some(f);
                 }
             }
@@ -108,29 +135,17 @@ impl Faces {
             // reports the area mismatch).
             if let Some(f) = best {
                 face_of_cycle[c as usize] = f as u32;
-                cycles[f].push(first);
+                attached.push((f as u32, first));
             }
         }
         let face_of = cycle_of
             .iter()
             .map(|&c| face_of_cycle[c as usize])
             .collect();
-        Faces { face_of, cycles }
+        Faces {
+            face_of,
+            outer: cycles,
+            inner: attached,
+        }
     }
-}
-
-fn bounds(ring: &[Point]) -> [f64; 4] {
-    let mut b = [
-        f64::INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::NEG_INFINITY,
-    ];
-    for p in ring {
-        b[0] = b[0].min(p.x);
-        b[1] = b[1].min(p.y);
-        b[2] = b[2].max(p.x);
-        b[3] = b[3].max(p.y);
-    }
-    b
 }

@@ -60,7 +60,7 @@ impl HalfEdges {
         for v in 0..vertices.len() {
             let o = vertices[v];
             let slice = &mut around[start[v] as usize..start[v + 1] as usize];
-            slice.sort_by(|&g, &h| {
+            slice.sort_unstable_by(|&g, &h| {
                 ccw_order(o, vertices[dest(g) as usize], vertices[dest(h) as usize])
             });
         }

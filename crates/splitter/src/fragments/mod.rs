@@ -44,16 +44,8 @@ pub struct Fragment {
 pub(crate) fn build(arrangement: &Arrangement) -> Vec<Fragment> {
     let halves = halfedges::HalfEdges::new(arrangement);
     let faces = faces::Faces::new(arrangement, &halves);
-    let mut fragments = Vec::with_capacity(faces.count());
     let mut scratch = rings::Scratch::default();
-    for face in 0..faces.count() as u32 {
-        fragments.push(rings::fragment(
-            arrangement,
-            &halves,
-            &faces,
-            face,
-            &mut scratch,
-        ));
-    }
-    fragments
+    (0..faces.count() as u32)
+        .map(|face| rings::fragment(arrangement, &halves, &faces, face, &mut scratch))
+        .collect()
 }

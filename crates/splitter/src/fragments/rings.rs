@@ -40,7 +40,7 @@ pub(crate) fn fragment(
 
     // All half-edges of the face, split into internal and boundary ones.
     s.halves.clear();
-    for &first in &faces.cycles[face as usize] {
+    for first in faces.cycles_of(face) {
         let mut g = first;
         loop {
             s.halves.push(g);

@@ -67,7 +67,13 @@ impl CrackPlan {
             .iter()
             .filter_map(|r| r.rings.first().copied())
             .fold(f64::INFINITY, f64::min);
-        (2.0 * model.step_length).min(nearest_ring / 12.0)
+        (2.0 * model.step_length).min(
+            nearest_ring
+                / std::env::var("DIV")
+                    .ok()
+                    .and_then(|s| s.parse().ok())
+                    .unwrap_or(4.0),
+        )
     }
 
     /// True when rings of radial `i` join its clockwise neighbour: the two
