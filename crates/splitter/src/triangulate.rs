@@ -3,10 +3,14 @@
 //! Coordinates are quantised to a fixed integer grid (an eighth of the
 //! arrangement's tolerance, so distinct vertices stay distinct), handed to
 //! `i_triangle`'s integer triangulator, and mapped back to the exact original
-//! vertices. Small hole-free rings that an exact integer test proves simple
-//! skip `i_triangle`'s validation pass (most fragments are such cells); the
-//! rest go through it, which also repairs the rare ring that quantisation
-//! makes touch itself.
+//! vertices.
+//!
+//! Most fragments are small cells of the crack web. A hole-free ring that is
+//! star-shaped from one of its corners (every triangle of the fan from it
+//! strictly counter-clockwise, tested exactly on the integer grid) is simply
+//! that fan. Other small hole-free rings that an exact test proves simple
+//! skip `i_triangle`'s validation pass; the rest go through it, which also
+//! repairs the rare ring that quantisation makes touch itself.
 
 use crate::fragments::Fragment;
 use crate::geometry::Point;
@@ -93,6 +97,15 @@ impl Triangulator {
             contour.extend(ring.iter().map(|&p| quantise(p, self.quantum)));
         }
         let contour = &self.shape[0];
+        if rings == 1 {
+            if let Some(indices) = star_fan(contour) {
+                fragment.triangles = Triangles {
+                    vertices: fragment.outer.clone(),
+                    indices,
+                };
+                return;
+            }
+        }
         if rings == 1 && contour.len() <= SMALL_RING && is_simple_ccw(contour) {
             self.inner
                 .uncheck_triangulate_contour_into(contour, &mut self.output);
@@ -150,6 +163,28 @@ fn quantise(p: Point, quantum: f64) -> IntPoint<i32> {
         (r + if r >= 0.0 { 0.5 } else { -0.5 }) as i32
     };
     IntPoint::new(nearest(p.x), nearest(p.y))
+}
+
+/// Rings up to this many points are tried as star-shaped fans.
+const FAN_RING: usize = 16;
+
+/// The fan from the first corner of `ring` whose fan triangles are all
+/// strictly counter-clockwise, as indices; `None` when no corner works or
+/// the ring is long. Such a fan covers the ring exactly: the ring is
+/// star-shaped from that corner.
+fn star_fan(ring: &[IntPoint<i32>]) -> Option<Vec<u32>> {
+    let n = ring.len();
+    if !(3..=FAN_RING).contains(&n) {
+        return None;
+    }
+    let apex = (0..n).find(|&k| {
+        (1..n - 1).all(|i| cross(ring[k], ring[(k + i) % n], ring[(k + i + 1) % n]) > 0)
+    })?;
+    let mut indices = Vec::with_capacity(3 * (n - 2));
+    for i in 1..n - 1 {
+        indices.extend([apex, (apex + i) % n, (apex + i + 1) % n].map(|v| v as u32));
+    }
+    Some(indices)
 }
 
 /// Twice the signed area of the integer triangle `a b c`, exactly.
@@ -222,6 +257,24 @@ mod tests {
 
     fn ring(points: &[(i32, i32)]) -> Vec<IntPoint<i32>> {
         points.iter().map(|&(x, y)| IntPoint::new(x, y)).collect()
+    }
+
+    #[test]
+    fn star_shaped_rings_become_fans() {
+        // A square with a point on one side: the fan must start at a corner
+        // that sees every edge, not at the side point or its neighbours.
+        let r = ring(&[(0, 0), (2, 0), (4, 0), (4, 4), (0, 4)]);
+        let fan = star_fan(&r).expect("star-shaped");
+        assert_eq!(fan.len(), 9);
+        let area: i64 = fan
+            .chunks(3)
+            .map(|t| cross(r[t[0] as usize], r[t[1] as usize], r[t[2] as usize]))
+            .sum();
+        assert_eq!(area, 32);
+        // A clockwise ring, and a non-star ring (a comb), are refused.
+        assert!(star_fan(&ring(&[(0, 0), (0, 4), (4, 4), (4, 0)])).is_none());
+        let comb = ring(&[(0, 0), (6, 0), (6, 3), (5, 3), (5, 1), (4, 1), (4, 3), (3, 3), (3, 1), (2, 1), (2, 3), (1, 3), (1, 1), (0, 1)]);
+        assert!(star_fan(&comb).is_none());
     }
 
     #[test]

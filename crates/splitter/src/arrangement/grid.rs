@@ -28,17 +28,11 @@ pub enum BroadPhase {
 /// The grid: cell heads and a flat pool of singly linked entries.
 #[derive(Clone, Debug)]
 pub(crate) struct Grid {
-    /// Cells along x and y.
-    nx: usize,
-    ny: usize,
-    /// Inverse cell size, cells per metre.
-    inv_cell: f64,
+    shape: Shape,
     /// First entry of each cell, or `NONE`.
     heads: Vec<u32>,
     /// (edge id, next entry) pairs.
     entries: Vec<(u32, u32)>,
-    /// Cell list reused by `insert`.
-    scratch: Vec<u32>,
 }
 
 impl Grid {
@@ -50,17 +44,63 @@ impl Grid {
         let nx = ((width / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
         let ny = ((height / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
         Grid {
-            nx,
-            ny,
-            inv_cell: 1.0 / cell,
+            shape: Shape {
+                nx,
+                ny,
+                inv_cell: 1.0 / cell,
+            },
             heads: vec![NONE; nx * ny],
             entries: Vec::new(),
-            scratch: Vec::new(),
         }
     }
 
     /// Side of a cell, metres.
     pub fn cell_size(&self) -> f64 {
+        self.shape.cell_size()
+    }
+
+    /// Lists edge `id` (the segment `a b`) in every cell within `margin`
+    /// of it.
+    pub fn insert(&mut self, id: u32, a: Point, b: Point, margin: f64) {
+        let (heads, entries) = (&mut self.heads, &mut self.entries);
+        let nx = self.shape.nx;
+        self.shape.spans(a, b, margin, |r, c0, c1| {
+            for cell in r * nx + c0..=r * nx + c1 {
+                entries.push((id, heads[cell]));
+                heads[cell] = (entries.len() - 1) as u32;
+            }
+        });
+    }
+
+    /// Calls `visit` with every edge listed in a cell within `margin` of the
+    /// segment `a b` (an edge may come more than once).
+    pub fn for_each(&self, a: Point, b: Point, margin: f64, mut visit: impl FnMut(u32)) {
+        let nx = self.shape.nx;
+        self.shape.spans(a, b, margin, |r, c0, c1| {
+            for cell in r * nx + c0..=r * nx + c1 {
+                let mut e = self.heads[cell];
+                while e != NONE {
+                    let (id, next) = self.entries[e as usize];
+                    visit(id);
+                    e = next;
+                }
+            }
+        });
+    }
+}
+
+/// The grid's geometry without its contents: cells along x and y, and the
+/// inverse cell size (cells per metre).
+#[derive(Clone, Copy, Debug)]
+struct Shape {
+    nx: usize,
+    ny: usize,
+    inv_cell: f64,
+}
+
+impl Shape {
+    /// Side of a cell, metres.
+    fn cell_size(&self) -> f64 {
         1.0 / self.inv_cell
     }
 
@@ -72,21 +112,18 @@ impl Grid {
         (clamp_x(lo.x), clamp_x(hi.x), clamp_y(lo.y), clamp_y(hi.y))
     }
 
-    /// Calls `cell` with the index of every cell holding a point within
-    /// `margin` (per axis) of the segment `a b`. Row by row, only the cells
-    /// the segment actually passes near, not its whole bounding box.
-    fn for_each_cell_near(&self, a: Point, b: Point, margin: f64, mut cell: impl FnMut(usize)) {
+    /// The cells, per row, holding a point within `margin` (per axis) of
+    /// the segment `a b`: only those the segment passes near, not its whole
+    /// bounding box. Calls `row(r, c0, c1)` for each row `r` it touches.
+    #[inline]
+    fn spans(&self, a: Point, b: Point, margin: f64, mut row: impl FnMut(usize, usize, usize)) {
         let (y_lo, y_hi) = (a.y.min(b.y) - margin, a.y.max(b.y) + margin);
         let lo = Point::new(a.x.min(b.x) - margin, y_lo);
         let hi = Point::new(a.x.max(b.x) + margin, y_hi);
         let (c0, c1, r0, r1) = self.cell_range(lo, hi);
         if c0 == c1 || r0 == r1 {
-            // One row or column: the box is what the segment passes.
-            for r in r0..=r1 {
-                for c in c0..=c1 {
-                    cell(r * self.nx + c);
-                }
-            }
+            // One row or one column: the box is what the segment passes.
+            (r0..=r1).for_each(|r| row(r, c0, c1));
             return;
         }
         let size = self.cell_size();
@@ -95,49 +132,17 @@ impl Grid {
             // The part of the segment within `margin` of this row, in x.
             let band_lo = (r as f64 * size - margin).max(y_lo);
             let band_hi = ((r + 1) as f64 * size + margin).min(y_hi);
-            let (x_lo, x_hi) = if dy == 0.0 {
-                (a.x.min(b.x), a.x.max(b.x))
-            } else {
-                let t0 = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
-                let t1 = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
-                let (x0, x1) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
-                (x0.min(x1), x0.max(x1))
-            };
-            let (c0, c1, _, _) = self.cell_range(
-                Point::new(x_lo - margin, 0.0),
-                Point::new(x_hi + margin, 0.0),
+            let t0 = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
+            let t1 = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
+            let (x0, x1) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
+            let (s0, s1, _, _) = self.cell_range(
+                Point::new(x0.min(x1) - margin, 0.0),
+                Point::new(x0.max(x1) + margin, 0.0),
             );
-            for c in c0..=c1 {
-                cell(r * self.nx + c);
-            }
+            row(r, s0, s1);
         }
     }
 
-    /// Lists edge `id` (the segment `a b`) in every cell within `margin`
-    /// of it.
-    pub fn insert(&mut self, id: u32, a: Point, b: Point, margin: f64) {
-        let mut cells = std::mem::take(&mut self.scratch);
-        cells.clear();
-        self.for_each_cell_near(a, b, margin, |c| cells.push(c as u32));
-        for &c in &cells {
-            self.entries.push((id, self.heads[c as usize]));
-            self.heads[c as usize] = (self.entries.len() - 1) as u32;
-        }
-        self.scratch = cells;
-    }
-
-    /// Calls `visit` with every edge listed in a cell within `margin` of the
-    /// segment `a b` (an edge may come more than once).
-    pub fn for_each(&self, a: Point, b: Point, margin: f64, mut visit: impl FnMut(u32)) {
-        self.for_each_cell_near(a, b, margin, |c| {
-            let mut e = self.heads[c];
-            while e != NONE {
-                let (id, next) = self.entries[e as usize];
-                visit(id);
-                e = next;
-            }
-        });
-    }
 }
 
 #[cfg(test)]
