@@ -18,7 +18,9 @@ pub struct StrikeOutcome {
     pub strike: Strike,
     /// The break decision: limit and crack energy.
     pub decision: BreakDecision,
-    /// True when the pane broke.
+    /// True when the pane cracked: the crack energy was positive and at
+    /// least one crack ran into the glass (a strike exactly on a corner can
+    /// aim all of its few cracks off the pane).
     pub broke: bool,
     /// Number of radial cracks planned (0 when it did not break).
     pub radials: usize,
@@ -88,19 +90,25 @@ impl Fracture {
         let mut rng = Random::new(strike.seed);
         let decision = strength::decide(model, &pane, strike.at, strike.velocity, &mut rng);
         let mut radials = 0;
+        let mut broke = false;
         if decision.broke() {
             let plan = CrackPlan::new(model, decision.energy, &mut rng);
             radials = plan.radials.len();
             let origin = self.arrangement.insert_point(strike.at);
             let unit = model.unit_length(&pane);
             self.arrangement.refine_grid(plan.grid_cell(model) * unit);
+            let before = self.arrangement.crack_count();
             growth::grow(&mut self.arrangement, origin, &plan, model, unit, &mut rng);
-            self.rebuild_fragments();
+            // A strike exactly on a corner can aim every crack off the pane.
+            broke = self.arrangement.crack_count() > before;
+            if broke {
+                self.rebuild_fragments();
+            }
         }
         self.strikes.push(StrikeOutcome {
             strike: *strike,
             decision,
-            broke: decision.broke(),
+            broke,
             radials,
         });
         Ok(self.strikes.last().expect("just pushed"))

@@ -15,6 +15,11 @@ use crate::geometry::Point;
 use crate::model::{CrackPlan, Model};
 use crate::rng::Random;
 
+/// How far past its neighbour a ring chord is aimed, as a multiple of the
+/// chord. The chord stops where it meets the neighbour; aiming past makes it
+/// a clean crossing, and a neighbour cut short leaves a short dead end.
+const CHORD_OVERSHOOT: f64 = 1.1;
+
 /// Grows the cracks of `plan` from the impact vertex `origin`.
 /// `unit` is metres per model unit.
 pub(crate) fn grow(
@@ -29,41 +34,39 @@ pub(crate) fn grow(
     let min_gap = 4.0 * arrangement.tolerance();
     let n = plan.radials.len();
 
-    // Radials, with the vertex at each ring distance (None past a stop).
+    // Radials: one straight edge each (clipped where it meets something),
+    // then a vertex at each ring distance along it.
     let mut ring_vertices: Vec<Vec<(f64, VertexId)>> = Vec::with_capacity(n);
     let mut tails: Vec<Option<VertexId>> = Vec::with_capacity(n);
     for (i, radial) in plan.radials.iter().enumerate() {
         let dir = Point::from_angle(radial.angle);
-        let mut at = origin;
-        let mut travelled = 0.0;
-        let mut rings = Vec::with_capacity(radial.rings.len());
-        let mut open = true;
         let length = plan.radial_length(model, i) * unit;
-        let stops = radial.rings.iter().map(|d| d * unit).chain([length]);
-        for (k, distance) in stops.enumerate() {
-            if distance - travelled < min_gap {
-                continue;
-            }
-            match arrangement.extend(at, centre + dir * distance) {
-                Step::Open(v) => {
-                    at = v;
-                    travelled = distance;
-                    if k < radial.rings.len() {
-                        rings.push((distance, v));
-                    }
+        let mut rings = Vec::with_capacity(radial.rings.len());
+        let (end, open) = match arrangement.extend(origin, centre + dir * length) {
+            Step::Open(v) => (Some(v), true),
+            Step::Joined(v) => (Some(v), false),
+            Step::Blocked => (None, false),
+        };
+        if let Some(end) = end {
+            let reach = arrangement.position(end).distance(centre);
+            let mut edge = arrangement.last_edge();
+            let mut travelled = 0.0;
+            for distance in radial.rings.iter().map(|d| d * unit) {
+                if distance - travelled < min_gap || reach - distance < min_gap {
+                    continue;
                 }
-                Step::Joined(_) | Step::Blocked => {
-                    open = false;
-                    break;
-                }
+                let v = arrangement.subdivide(edge, centre + dir * distance);
+                edge = arrangement.last_edge();
+                travelled = distance;
+                rings.push((distance, v));
             }
         }
         ring_vertices.push(rings);
-        tails.push((open && at != origin).then_some(at));
+        tails.push(if open { end } else { None });
     }
 
     // Rings: chords to the clockwise neighbour at the same distance, aimed
-    // half as far again so they cross it cleanly and stop on it.
+    // a little past it (`CHORD_OVERSHOOT`) so they cross it and stop on it.
     for i in 0..n {
         if !plan.rings_join_clockwise(model, i) {
             continue;
@@ -72,7 +75,7 @@ pub(crate) fn grow(
         for &(distance, v) in &ring_vertices[i] {
             let from = arrangement.position(v);
             let target = centre + neighbour * distance;
-            arrangement.extend(v, from + (target - from) * 1.5);
+            arrangement.extend(v, from + (target - from) * CHORD_OVERSHOOT);
         }
     }
 

@@ -273,7 +273,22 @@ mod tests {
         assert_eq!(area, 32);
         // A clockwise ring, and a non-star ring (a comb), are refused.
         assert!(star_fan(&ring(&[(0, 0), (0, 4), (4, 4), (4, 0)])).is_none());
-        let comb = ring(&[(0, 0), (6, 0), (6, 3), (5, 3), (5, 1), (4, 1), (4, 3), (3, 3), (3, 1), (2, 1), (2, 3), (1, 3), (1, 1), (0, 1)]);
+        let comb = ring(&[
+            (0, 0),
+            (6, 0),
+            (6, 3),
+            (5, 3),
+            (5, 1),
+            (4, 1),
+            (4, 3),
+            (3, 3),
+            (3, 1),
+            (2, 1),
+            (2, 3),
+            (1, 3),
+            (1, 1),
+            (0, 1),
+        ]);
         assert!(star_fan(&comb).is_none());
     }
 

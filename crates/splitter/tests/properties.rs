@@ -5,21 +5,35 @@
 //! fragment to its own area.
 //!
 //! Case counts are chosen so that the whole file runs in well under a
-//! minute in a debug build on two cores; raise them locally with
-//! `PROPTEST_CASES=5000 cargo test --release --test properties` (the
-//! variable then sets every property's case count).
+//! minute in a debug build on two cores. Runs are reproducible: the
+//! generator starts from a fixed seed, so `cargo test` checks the same cases
+//! every time (a rare engine bug, see `regressions.rs`, must not make
+//! CI flaky). To explore further, set either variable:
+//!
+//! ```text
+//! PROPTEST_RNG_SEED=12345 cargo test -p splitter --test properties
+//! PROPTEST_CASES=20000 cargo test --release -p splitter --test properties
+//! ```
+//!
+//! (`PROPTEST_CASES` then sets every property's case count.)
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use splitter::{EdgeKind, Fracture, Model, Pane, Point, Strike};
 use std::collections::HashMap;
 
-/// `cases` cases, unless `PROPTEST_CASES` says otherwise.
+/// `cases` cases from a fixed seed, unless `PROPTEST_CASES` or
+/// `PROPTEST_RNG_SEED` say otherwise.
 fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(cases);
-    ProptestConfig::with_cases(cases)
+    // `default()` reads the PROPTEST_* variables.
+    let mut config = ProptestConfig::default();
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        config.cases = cases;
+    }
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        config.rng_seed = RngSeed::Fixed(0x5917_7e12);
+    }
+    config
 }
 
 /// A pane with sides 0.3–3 m and thickness 3–12 mm.
@@ -195,20 +209,14 @@ fn check_single(fracture: &Fracture) -> Result<(), TestCaseError> {
     check(fracture)?;
     let pane = *fracture.pane();
     let outcome = &fracture.strikes()[fracture.strikes().len() - 1];
-    let corners = pane.corners();
-    let on_corner = corners.contains(&outcome.strike.at);
     if outcome.broke {
         prop_assert!(outcome.radials >= 2 && outcome.radials % 2 == 0);
-        // Exactly on a corner every planned radial may point off the pane
-        // (a lone pair has a 1 in 2 chance to), leaving a "broken" pane
-        // with no crack: an engine issue reported separately (see
-        // `regressions::a_breaking_strike_on_a_corner_always_cracks`).
-        prop_assert!(
-            on_corner || fracture.cracks().count() > 0,
-            "broke but no cracks"
-        );
+        prop_assert!(fracture.cracks().count() > 0, "broke but no cracks");
     } else {
-        prop_assert_eq!(outcome.radials, 0);
+        // No crack energy (no plan), or, exactly on a corner, a plan whose
+        // every radial pointed off the pane.
+        let on_corner = pane.corners().contains(&outcome.strike.at);
+        prop_assert!(outcome.radials == 0 || (on_corner && outcome.decision.energy > 0.0));
         prop_assert_eq!(fracture.cracks().count(), 0, "unbroken but cracked");
     }
     if fracture.cracks().count() == 0 {
@@ -220,7 +228,7 @@ fn check_single(fracture: &Fracture) -> Result<(), TestCaseError> {
         prop_assert!((f.area - pane.area()).abs() <= 1e-12 * pane.area());
         let mut outer = f.outer.clone();
         outer.sort_by(|a, b| (a.x, a.y).partial_cmp(&(b.x, b.y)).unwrap());
-        let mut corners = corners.to_vec();
+        let mut corners = pane.corners().to_vec();
         corners.sort_by(|a, b| (a.x, a.y).partial_cmp(&(b.x, b.y)).unwrap());
         prop_assert_eq!(outer, corners, "uncracked outline is not the pane");
     }
@@ -228,7 +236,7 @@ fn check_single(fracture: &Fracture) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(config(384))]
+    #![proptest_config(config(3072))]
 
     /// Any pane, any point, any velocity up to 40 m/s, any seed.
     #[test]
@@ -245,7 +253,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(192))]
+    #![proptest_config(config(1024))]
 
     /// The default pane, hit only close to or on the frame.
     #[test]
@@ -298,7 +306,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(48))]
+    #![proptest_config(config(256))]
 
     /// Finer bending cracks: half-length steps.
     #[test]

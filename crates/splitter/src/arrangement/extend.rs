@@ -3,6 +3,9 @@
 use super::{Arrangement, EdgeId, EdgeKind, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
 
+/// How far (in tolerances) a crowded split point may move to a vertex.
+const SNAP_REACH: f64 = 8.0;
+
 /// The result of [`Arrangement::extend`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Step {
@@ -136,6 +139,17 @@ impl Arrangement {
                         return self.join_vertex(from, w);
                     }
                 }
+                // A split point that would sit within the tolerance of a
+                // third edge (where `e` meets it at a small angle) is moved
+                // onto the nearest vertex there instead, or refused: no
+                // vertex is ever left closer than the tolerance to an edge
+                // it is not on.
+                if let Some(w) = self.crowding(e, x) {
+                    return match w {
+                        Some(w) => self.join_vertex(from, w),
+                        None => Step::Blocked,
+                    };
+                }
                 if !self.is_clear(from, a, x, Some(e)) || !self.split_is_clear(e, x) {
                     return Step::Blocked;
                 }
@@ -144,6 +158,36 @@ impl Arrangement {
                 Step::Joined(m)
             }
         }
+    }
+
+    /// When some near edge other than `e` passes within the tolerance of `x`
+    /// (a point on `e`), returns the vertex to join instead: the nearest
+    /// endpoint of `e` or of such an edge within `SNAP_REACH` tolerances of
+    /// `x`, or `Some(None)` when there is none. `None` when `x` is clear.
+    fn crowding(&self, e: EdgeId, x: Point) -> Option<Option<VertexId>> {
+        let tol = self.tolerance;
+        let near_x = Bounds::of(x, x).grown(tol);
+        let mut crowded = false;
+        let edge = self.edges[e.0 as usize];
+        let mut best = [edge.a, edge.b]
+            .map(|w| (self.position(w).distance(x), w))
+            .into_iter()
+            .min_by(|p, q| p.0.total_cmp(&q.0));
+        for n in &self.near {
+            if n.id == e.0 || !near_x.overlaps(&Bounds::of(n.u, n.v)) {
+                continue;
+            }
+            if closest_on_segment(n.u, n.v, x).1 < tol {
+                crowded = true;
+                for (w, wp) in [(n.edge.a, n.u), (n.edge.b, n.v)] {
+                    let d = wp.distance(x);
+                    if best.is_none_or(|(bd, _)| d < bd) {
+                        best = Some((d, w));
+                    }
+                }
+            }
+        }
+        crowded.then(|| best.filter(|(d, _)| *d <= SNAP_REACH * tol).map(|(_, w)| w))
     }
 
     /// Joins `from` to the existing vertex `w` with a new crack edge, unless

@@ -142,7 +142,6 @@ impl Shape {
             row(r, s0, s1);
         }
     }
-
 }
 
 #[cfg(test)]

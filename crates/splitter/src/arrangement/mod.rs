@@ -174,6 +174,29 @@ impl Arrangement {
         self.grid.insert(id, p, q, self.tolerance);
     }
 
+    /// The most recently added edge (the one an [`Arrangement::extend`] that
+    /// added something just made).
+    pub fn last_edge(&self) -> EdgeId {
+        EdgeId(self.edges.len() as u32 - 1)
+    }
+
+    /// Puts a vertex on edge `e` at `at`, which must lie on the edge (up to
+    /// rounding) and more than the tolerance from its ends; returns it.
+    /// Used for points along a crack just grown through [`Arrangement::extend`],
+    /// which has already checked that nothing comes within the tolerance of
+    /// it. The part from the edge's first endpoint keeps the id; the rest is
+    /// the new [`Arrangement::last_edge`].
+    pub(crate) fn subdivide(&mut self, e: EdgeId, at: Point) -> VertexId {
+        debug_assert!({
+            let [u, v] = self.segment(e);
+            let (_, d) = crate::geometry::closest_on_segment(u, v, at);
+            d <= self.tolerance
+                && u.distance(at) > self.tolerance
+                && v.distance(at) > self.tolerance
+        });
+        self.split_edge(e, at)
+    }
+
     /// Splits edge `e` at `at` (a point on it, away from its ends); returns
     /// the new vertex. The edge keeps its id for the part from its first
     /// endpoint; the rest becomes a new edge of the same kind.

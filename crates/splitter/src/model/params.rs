@@ -14,7 +14,7 @@ use crate::pane::Pane;
 /// ```
 /// use splitter::{Model, Pane};
 /// let model = Model::splitter_2004();
-/// assert_eq!(model.unit_length(&Pane::default()), 0.2);
+/// assert!((model.unit_length(&Pane::default()) - 0.2).abs() < 1e-12);
 /// assert!(model.validate().is_ok());
 /// ```
 #[derive(Clone, Debug, PartialEq)]

@@ -60,20 +60,14 @@ impl CrackPlan {
     }
 
     /// A good grid cell for this plan's cracks, units: two bending steps,
-    /// or a sixth of the nearest ring distance where rings are denser.
+    /// or a quarter of the nearest ring distance where rings are denser.
     pub fn grid_cell(&self, model: &Model) -> f64 {
         let nearest_ring = self
             .radials
             .iter()
             .filter_map(|r| r.rings.first().copied())
             .fold(f64::INFINITY, f64::min);
-        (2.0 * model.step_length).min(
-            nearest_ring
-                / std::env::var("DIV")
-                    .ok()
-                    .and_then(|s| s.parse().ok())
-                    .unwrap_or(4.0),
-        )
+        (2.0 * model.step_length).min(nearest_ring / 4.0)
     }
 
     /// True when rings of radial `i` join its clockwise neighbour: the two
@@ -87,7 +81,8 @@ impl CrackPlan {
 }
 
 /// Number of radial cracks: `2·⌊E·radials_per_energy⌋`, at least one pair
-/// (a pane that breaks always cracks), at most `max_radials`.
+/// (a strike that breaks the glass makes at least one crack), at most
+/// `max_radials`.
 pub fn radial_count(model: &Model, energy: f64) -> usize {
     let pairs = (energy * model.radials_per_energy).floor().max(1.0);
     let max_pairs = (model.max_radials / 2).max(1) as f64;

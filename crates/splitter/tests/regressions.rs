@@ -1,0 +1,585 @@
+//! Named regression tests for the report's known issues, and for engine
+//! bugs found while writing this suite.
+//!
+//! Tests marked `#[ignore = "engine bug: ..."]` reproduce open engine bugs
+//! with exact inputs; run them with `cargo test --test regressions --
+//! --ignored` and un-ignore them once fixed.
+
+use splitter::{
+    Arrangement, BroadPhase, EdgeKind, Fracture, Fragment, Model, Pane, Point, Step, Strike,
+    VertexId,
+};
+use std::collections::{BTreeSet, HashMap};
+
+fn key(p: Point) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
+fn segment_key(a: Point, b: Point) -> [(u64, u64); 2] {
+    let (a, b) = (key(a), key(b));
+    if a <= b {
+        [a, b]
+    } else {
+        [b, a]
+    }
+}
+
+/// True when `p` is strictly inside `ring` (crossing number; `p` must not
+/// lie on the ring).
+fn inside(ring: &[Point], p: Point) -> bool {
+    let mut odd = false;
+    for i in 0..ring.len() {
+        let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
+/// Every side of every ring of every fragment, with the fragment's id.
+fn ring_sides(fragments: &[Fragment]) -> HashMap<[(u64, u64); 2], Vec<u32>> {
+    let mut sides: HashMap<_, Vec<u32>> = HashMap::new();
+    for f in fragments {
+        for ring in std::iter::once(&f.outer).chain(&f.holes) {
+            for i in 0..ring.len() {
+                let k = segment_key(ring[i], ring[(i + 1) % ring.len()]);
+                sides.entry(k).or_default().push(f.id);
+            }
+        }
+    }
+    sides
+}
+
+/// How many edges meet at each vertex position.
+fn degrees(arrangement: &Arrangement) -> HashMap<(u64, u64), usize> {
+    let mut d = HashMap::new();
+    for e in arrangement.edges() {
+        for v in [e.a, e.b] {
+            *d.entry(key(arrangement.position(v))).or_default() += 1;
+        }
+    }
+    d
+}
+
+/// Asserts that every vertex and every crack of `f` is on its pane.
+fn assert_on_pane(f: &Fracture, what: &str) {
+    let pane = f.pane();
+    for (i, &p) in f.arrangement().vertices().iter().enumerate() {
+        assert!(
+            pane.contains(p),
+            "{what}: vertex {i} at {p:?} is off the pane"
+        );
+    }
+    for [a, b] in f.cracks() {
+        assert!(
+            pane.contains(a) && pane.contains(b),
+            "{what}: crack {a:?}-{b:?}"
+        );
+    }
+}
+
+// --------------------------------------------------------------------------
+// The report's multiples-of-90-degrees bug: axis-aligned cracks slipped
+// through each other.
+
+#[test]
+fn axis_aligned_radials_and_rings_join_instead_of_slipping_through() {
+    let pane = Pane::default();
+    let mut arr = Arrangement::new(&pane, 0.08, BroadPhase::Grid);
+    let centre = pane.center();
+    let origin = arr.insert_point(centre);
+    // Radials at exactly 0°, 90°, 180°, 270°, each with ring vertices at
+    // 0.1, 0.2 and 0.3 m, grown the way the engine grows them.
+    let dirs = [
+        Point::new(1.0, 0.0),
+        Point::new(0.0, 1.0),
+        Point::new(-1.0, 0.0),
+        Point::new(0.0, -1.0),
+    ];
+    let mut rings: Vec<Vec<VertexId>> = Vec::new();
+    for d in dirs {
+        let mut at = origin;
+        let mut vertices = Vec::new();
+        for r in [0.1, 0.2, 0.3] {
+            let Step::Open(v) = arr.extend(at, centre + d * r) else {
+                panic!("radial {d:?} blocked at {r}")
+            };
+            assert_eq!(arr.position(v), centre + d * r);
+            vertices.push(v);
+            at = v;
+        }
+        rings.push(vertices);
+    }
+    // Ring chords from each radial to its clockwise neighbour, aimed half
+    // as far again: each must stop exactly on the neighbour's ring vertex.
+    for i in 0..4 {
+        let prev = (i + 3) % 4;
+        for (k, (&from, &to)) in rings[i].iter().zip(&rings[prev]).enumerate() {
+            let (p, target) = (arr.position(from), arr.position(to));
+            let step = arr.extend(from, p + (target - p) * 1.5);
+            assert_eq!(step, Step::Joined(to), "chord {i} ring {k}");
+        }
+    }
+    // Axis-aligned cracks across the axis-aligned radials, inside the
+    // innermost ring (|dx| + |dy| < 0.1 m): a horizontal crack crosses the
+    // downward radial and must stop on it, splitting it exactly there;
+    // likewise a vertical one across the rightward radial.
+    let a = arr.insert_point(Point::new(0.68, 0.65));
+    let Step::Joined(m) = arr.extend(a, Point::new(0.74, 0.65)) else {
+        panic!("the horizontal crack slipped through the vertical radial")
+    };
+    assert_eq!(arr.position(m), Point::new(0.7, 0.65));
+    let b = arr.insert_point(Point::new(0.75, 0.68));
+    let Step::Joined(m) = arr.extend(b, Point::new(0.75, 0.74)) else {
+        panic!("the vertical crack slipped through the horizontal radial")
+    };
+    assert_eq!(arr.position(m), Point::new(0.75, 0.7));
+    // 4 radials × 3 segments, 12 chords, 2 crossings each splitting a
+    // radial: 12 + 12 + 2 + 2 edges.
+    assert_eq!(arr.crack_count(), 28);
+    // Running exactly along an axis-aligned radial is blocked, not doubled.
+    assert_eq!(arr.extend(origin, centre + dirs[0] * 0.05), Step::Blocked);
+    // A diagonal through the centre joins the centre vertex.
+    let c = arr.insert_point(Point::new(0.66, 0.66));
+    assert_eq!(arr.extend(c, Point::new(0.74, 0.74)), Step::Joined(origin));
+    arr.validate().unwrap();
+}
+
+#[test]
+fn axis_aligned_cracks_meeting_end_on_and_at_the_frame_join() {
+    let pane = Pane::new(1.0, 1.0, 0.006);
+    let mut arr = Arrangement::new(&pane, 0.1, BroadPhase::Grid);
+    // A vertical crack from the bottom frame up to the middle.
+    let bottom = arr.insert_point(Point::new(0.5, 0.0));
+    let Step::Open(top) = arr.extend(bottom, Point::new(0.5, 0.5)) else {
+        panic!()
+    };
+    // A horizontal crack ending exactly on it (a T) joins, splitting it.
+    let left = arr.insert_point(Point::new(0.2, 0.25));
+    let Step::Joined(t) = arr.extend(left, Point::new(0.5, 0.25)) else {
+        panic!("the T-junction did not join")
+    };
+    assert_eq!(arr.position(t), Point::new(0.5, 0.25));
+    // A horizontal crack aimed past the frame stops on it, exactly.
+    let Step::Joined(f) = arr.extend(top, Point::new(3.0, 0.5)) else {
+        panic!()
+    };
+    assert_eq!(arr.position(f), Point::new(1.0, 0.5));
+    // ...and the same with the grid broad phase replaced by all pairs.
+    let mut all = Arrangement::new(&pane, 0.1, BroadPhase::AllPairs);
+    let a = all.insert_point(Point::new(0.5, 0.2));
+    assert!(matches!(all.extend(a, Point::new(0.5, 0.8)), Step::Open(_)));
+    let b = all.insert_point(Point::new(0.2, 0.5));
+    let Step::Joined(m) = all.extend(b, Point::new(0.8, 0.5)) else {
+        panic!()
+    };
+    assert_eq!(all.position(m), Point::new(0.5, 0.5));
+    arr.validate().unwrap();
+    all.validate().unwrap();
+}
+
+// --------------------------------------------------------------------------
+// Cracks ran past the frame.
+
+/// Strike points at, and a few millimetres from, every edge and corner.
+fn frame_points(pane: &Pane) -> Vec<Point> {
+    let (w, h) = (pane.width, pane.height);
+    let mut points = Vec::new();
+    for gap in [0.0, 0.001, 0.003, 0.005] {
+        points.extend([
+            Point::new(gap, 0.5 * h),
+            Point::new(w - gap, 0.37 * h),
+            Point::new(0.61 * w, gap),
+            Point::new(0.5 * w, h - gap),
+            Point::new(gap, gap),
+            Point::new(w - gap, gap),
+            Point::new(w - gap, h - gap),
+            Point::new(gap, h - gap),
+        ]);
+    }
+    points
+}
+
+#[test]
+fn cracks_never_run_past_the_frame() {
+    let model = Model::splitter_2004();
+    for pane in [Pane::default(), Pane::new(2.0, 0.5, 0.004)] {
+        for at in frame_points(&pane) {
+            for v in [40.0, 2000.0] {
+                for seed in 0..3 {
+                    let f = Fracture::of(&pane, &Strike::new(at, v, seed), &model).unwrap();
+                    let what = format!("{pane:?} at {at:?}, {v} m/s, seed {seed}");
+                    f.validate().unwrap_or_else(|e| panic!("{what}: {e}"));
+                    assert!(f.strikes()[0].broke, "{what}");
+                    assert_on_pane(&f, &what);
+                }
+            }
+        }
+    }
+}
+
+// --------------------------------------------------------------------------
+// Dead ends inside loose pieces.
+
+#[test]
+fn a_dead_end_inside_a_loose_piece_is_listed_there_and_drawn_nowhere_else() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    // Loose pieces with a dead end inside are rare (about 1 strike in
+    // 250 between 12 and 33 m/s); these inputs had one when this test was
+    // written. Should a model change remove them all, search again.
+    let cases = [
+        (pane.center(), 20.0, 42),
+        (pane.center(), 20.0, 90),
+        (pane.center(), 16.0, 73),
+        (pane.center(), 18.0, 72),
+        (Point::new(0.3, 0.4), 20.0, 51),
+        (Point::new(0.05, 0.7), 18.0, 66),
+    ];
+    let mut checked = 0;
+    for (at, v, seed) in cases {
+        let f = Fracture::of(&pane, &Strike::new(at, v, seed), &model).unwrap();
+        f.validate().unwrap();
+        let sides = ring_sides(f.fragments());
+        let degree = degrees(f.arrangement());
+        let listed: Vec<_> = f
+            .fragments()
+            .iter()
+            .flat_map(|fr| {
+                fr.cracks
+                    .iter()
+                    .map(move |&[a, b]| (segment_key(a, b), fr.id))
+            })
+            .collect();
+        for fr in f.fragments().iter().filter(|fr| fr.loose) {
+            for &[a, b] in &fr.cracks {
+                let dead_end = degree[&key(a)] == 1 || degree[&key(b)] == 1;
+                if !dead_end {
+                    continue;
+                }
+                checked += 1;
+                let k = segment_key(a, b);
+                let what = format!(
+                    "{at:?}, {v} m/s, seed {seed}, fragment {}: {a:?}-{b:?}",
+                    fr.id
+                );
+                // Not a side of any ring, in any fragment.
+                assert!(
+                    !sides.contains_key(&k),
+                    "{what} is also drawn as an outline"
+                );
+                // Listed exactly once, here.
+                let owners: Vec<u32> = listed
+                    .iter()
+                    .filter(|(s, _)| *s == k)
+                    .map(|&(_, id)| id)
+                    .collect();
+                assert_eq!(owners, vec![fr.id], "{what}");
+                // And it lies inside this fragment: its midpoint is
+                // inside the outline and outside every hole.
+                let mid = (a + b) * 0.5;
+                assert!(inside(&fr.outer, mid), "{what} lies outside its fragment");
+                assert!(
+                    fr.holes.iter().all(|h| !inside(h, mid)),
+                    "{what} is in a hole"
+                );
+            }
+        }
+    }
+    assert!(
+        checked > 0,
+        "no dead end inside a loose piece in the sample"
+    );
+}
+
+// --------------------------------------------------------------------------
+// Two holes joined by a crack.
+
+/// The hand-built case: two square holes joined corner to corner.
+#[test]
+fn two_holes_joined_corner_to_corner_build_a_valid_arrangement() {
+    // Fragments are built only inside `Fracture` (there is no public way
+    // to turn a hand-built `Arrangement` into fragments), so this checks the
+    // arrangement alone; `two_webs_bridged_by_a_crack_...` below covers the
+    // fragments through real strikes.
+    let pane = Pane::default();
+    let mut arr = Arrangement::new(&pane, 0.08, BroadPhase::Grid);
+    let square = |arr: &mut Arrangement, x: f64, y: f64, s: f64| -> Vec<VertexId> {
+        let start = arr.insert_point(Point::new(x, y));
+        let mut corners = vec![start];
+        let mut at = start;
+        for p in [
+            Point::new(x + s, y),
+            Point::new(x + s, y + s),
+            Point::new(x, y + s),
+        ] {
+            let Step::Open(v) = arr.extend(at, p) else {
+                panic!("square side to {p:?} blocked")
+            };
+            corners.push(v);
+            at = v;
+        }
+        assert_eq!(arr.extend(at, Point::new(x, y)), Step::Joined(start));
+        corners
+    };
+    let a = square(&mut arr, 0.3, 0.3, 0.2);
+    let b = square(&mut arr, 0.8, 0.8, 0.2);
+    // Upper-right corner of A to lower-left corner of B.
+    assert_eq!(arr.extend(a[2], arr.position(b[0])), Step::Joined(b[0]));
+    assert_eq!(arr.crack_count(), 9);
+    // Joining them again is refused: the edge exists.
+    assert_eq!(arr.extend(a[2], arr.position(b[0])), Step::Blocked);
+    arr.validate().unwrap();
+}
+
+fn find(parent: &mut [usize], mut x: usize) -> usize {
+    while parent[x] != x {
+        parent[x] = parent[parent[x]];
+        x = parent[x];
+    }
+    x
+}
+
+/// The most holes of `f` that one connected tree of its internal cracks
+/// touches.
+fn holes_bridged(f: &Fragment) -> usize {
+    let mut index: HashMap<(u64, u64), usize> = HashMap::new();
+    let mut pairs = Vec::new();
+    for &[a, b] in &f.cracks {
+        let n = index.len();
+        let i = *index.entry(key(a)).or_insert(n);
+        let n = index.len();
+        let j = *index.entry(key(b)).or_insert(n);
+        pairs.push((i, j));
+    }
+    let mut parent: Vec<usize> = (0..index.len()).collect();
+    for (i, j) in pairs {
+        let (a, b) = (find(&mut parent, i), find(&mut parent, j));
+        parent[a] = b;
+    }
+    let mut holes: HashMap<usize, BTreeSet<usize>> = HashMap::new();
+    for (h, ring) in f.holes.iter().enumerate() {
+        for p in ring {
+            if let Some(&i) = index.get(&key(*p)) {
+                holes.entry(find(&mut parent, i)).or_default().insert(h);
+            }
+        }
+    }
+    holes.values().map(|s| s.len()).max().unwrap_or(0)
+}
+
+#[test]
+fn two_webs_bridged_by_a_crack_stay_two_holes_of_one_fragment() {
+    // Two compact 40 m/s webs (no bending cracks, about 6 cm across) punch
+    // two holes in the held pane; a soft strike between them sends bending
+    // cracks into both, so the held fragment has two holes joined by a
+    // chain of internal cracks. The bridge must be listed in the fragment's
+    // `cracks`, the holes must stay two simple rings (not one ring running
+    // along the bridge twice), and the area must still add up.
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    let mut bridged = 0;
+    for seed in 0..40 {
+        let mut f = Fracture::new(&pane, &model).unwrap();
+        f.strike(&Strike::new(Point::new(0.55, 0.7), 40.0, 1))
+            .unwrap();
+        f.strike(&Strike::new(Point::new(0.85, 0.7), 40.0, 2))
+            .unwrap();
+        f.strike(&Strike::new(Point::new(0.7, 0.7), 9.0, seed))
+            .unwrap();
+        f.validate().unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+        let sides = ring_sides(f.fragments());
+        for fr in f.fragments() {
+            if fr.holes.len() < 2 || holes_bridged(fr) < 2 {
+                continue;
+            }
+            bridged += 1;
+            assert!(
+                !fr.loose,
+                "seed {seed}: the bridged fragment is held by the frame"
+            );
+            let rings: f64 = splitter::ring_area(&fr.outer)
+                + fr.holes.iter().map(|h| splitter::ring_area(h)).sum::<f64>();
+            assert!((rings - fr.area).abs() <= 1e-12 * pane.area());
+            assert!((fr.triangles.area() - fr.area).abs() <= 1e-6 * fr.area);
+            for &[a, b] in &fr.cracks {
+                assert!(
+                    !sides.contains_key(&segment_key(a, b)),
+                    "seed {seed}: bridge drawn twice"
+                );
+            }
+            // The holes do not share a vertex: the bridge is not folded
+            // into a ring.
+            let mut seen = BTreeSet::new();
+            for ring in &fr.holes {
+                for p in ring {
+                    assert!(seen.insert(key(*p)), "seed {seed}: holes share {p:?}");
+                }
+            }
+        }
+    }
+    assert!(
+        bridged >= 3,
+        "only {bridged} bridged configurations in the sample"
+    );
+}
+
+// --------------------------------------------------------------------------
+// Strikes exactly on the edge and exactly on the corner.
+
+#[test]
+fn a_strike_exactly_on_an_edge_starts_its_cracks_on_the_frame() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    for at in [
+        Point::new(0.0, 0.7),
+        Point::new(1.4, 0.7),
+        Point::new(0.7, 0.0),
+        Point::new(0.7, 1.4),
+    ] {
+        for v in [6.0, 10.0, 16.0, 25.0, 40.0, 2000.0] {
+            for seed in 0..4 {
+                let f = Fracture::of(&pane, &Strike::new(at, v, seed), &model).unwrap();
+                let what = format!("{at:?}, {v} m/s, seed {seed}");
+                f.validate().unwrap_or_else(|e| panic!("{what}: {e}"));
+                assert_on_pane(&f, &what);
+                if !f.strikes()[0].broke {
+                    continue;
+                }
+                // On an edge one radial of every pair points into the pane,
+                // so a break always cracks, from the strike point.
+                assert!(f.cracks().count() > 0, "{what}: broke without a crack");
+                let arr = f.arrangement();
+                let frame_here = arr.edges().iter().any(|e| {
+                    e.kind == EdgeKind::Frame
+                        && (arr.position(e.a) == at || arr.position(e.b) == at)
+                });
+                assert!(frame_here, "{what}: the frame is not split at the strike");
+                assert!(
+                    f.cracks().any(|[a, b]| a == at || b == at),
+                    "{what}: no crack starts at the strike"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_strike_exactly_on_a_corner_gives_a_valid_fracture() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    for at in pane.corners() {
+        for v in [6.0, 10.0, 16.0, 25.0, 40.0, 2000.0] {
+            for seed in 0..4 {
+                let f = Fracture::of(&pane, &Strike::new(at, v, seed), &model).unwrap();
+                let what = format!("{at:?}, {v} m/s, seed {seed}");
+                f.validate().unwrap_or_else(|e| panic!("{what}: {e}"));
+                assert_on_pane(&f, &what);
+                // The corner is the corner vertex, not a new one beside it.
+                let at_corner = f.arrangement().vertices().iter().filter(|&&p| p == at);
+                assert_eq!(at_corner.count(), 1, "{what}");
+                // With many radials some point into the pane.
+                if f.strikes()[0].radials >= 8 {
+                    assert!(f.cracks().any(|[a, b]| a == at || b == at), "{what}");
+                }
+            }
+        }
+    }
+}
+
+// --------------------------------------------------------------------------
+// Open engine bugs found by this suite.
+
+/// A breaking strike exactly on a corner may make no crack at all: with a
+/// lone pair of radials (crack energy below 2), both point off the pane
+/// about half the time, and `StrikeOutcome { broke: true, radials: 2 }`
+/// comes with an intact, held pane. `radial_count` documents "a pane that
+/// breaks always cracks".
+#[test]
+fn a_strike_on_a_corner_whose_cracks_all_miss_the_glass_does_not_break_it() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    // Default pane, (0, 0), 5.5 m/s: seeds 4, 7, 12, 16, 17 and 19 of 0..20
+    // have positive crack energy (0.3–2.7) but aim their one pair of
+    // radials off the pane. Every strike reports `broke` exactly when it
+    // made a crack.
+    let mut missed = 0;
+    for seed in 0..20 {
+        let f = Fracture::of(&pane, &Strike::new(Point::new(0.0, 0.0), 5.5, seed), &model).unwrap();
+        let outcome = &f.strikes()[0];
+        assert_eq!(outcome.broke, f.cracks().count() > 0, "seed {seed}");
+        if outcome.decision.energy > 0.0 && !outcome.broke {
+            missed += 1;
+            assert_eq!(f.fragments().len(), 1);
+        }
+    }
+    assert!(missed >= 6, "expected the known misses, got {missed}");
+}
+
+/// A crack vertex is left closer than the arrangement's tolerance to a frame
+/// edge without being put on it (0.06, 0.1 and 0.02 tolerances away; found
+/// by `properties.rs` at about 1 case in 100 000). The
+/// triangulator's integer grid (tolerance/8) then rounds it onto the frame,
+/// so its sliver fragment loses a triangle and `validate()` fails with
+/// "triangles cover ... of ...".
+///
+/// In the first case a ring chord joins the bottom frame at a shallow angle
+/// (about 2°); a later chord crosses it 2.9e-7 m (1.75 tolerances) from that
+/// junction, too far to snap to the junction vertex, but only 9.7e-9 m from
+/// the frame, and the crack is split there.
+#[test]
+fn no_vertex_is_left_within_the_tolerance_of_the_frame() {
+    let cases = [
+        // (width, height, x, y, velocity, seed, step scale)
+        (
+            1.1699281234671683,
+            1.200049145264552,
+            0.61460764058598,
+            0.0017593804201503419,
+            34.77960473608393,
+            4483698671503069823,
+            1.0,
+        ),
+        (
+            2.391482997417717,
+            1.4533693230700975,
+            2.3876705774005775,
+            0.20503984317519433,
+            31.09850545594557,
+            7900831530894837193,
+            0.25,
+        ),
+        // A bending crack meeting the top frame far from the strike.
+        (
+            1.6979672080004073,
+            2.149085847608756,
+            1.694047878702895,
+            2.1443749191069625,
+            23.14196009640365,
+            2631555725850635442,
+            1.0,
+        ),
+    ];
+    let mut broken = Vec::new();
+    for (w, h, x, y, v, seed, scale) in cases {
+        let pane = Pane::new(w, h, 0.003);
+        let model = Model::splitter_2004().with_step_scale(scale);
+        let f = Fracture::of(&pane, &Strike::new(Point::new(x, y), v, seed), &model).unwrap();
+        let what = format!("{w}×{h} at ({x}, {y}), {v} m/s, seed {seed}, step scale {scale}");
+        let tol = f.arrangement().tolerance();
+        for &p in f.arrangement().vertices() {
+            for d in [p.x, w - p.x, p.y, h - p.y] {
+                if d != 0.0 && d <= tol {
+                    broken.push(format!(
+                        "{what}: vertex {p:?} is {d:e} m from the frame (tolerance {tol:e})"
+                    ));
+                }
+            }
+        }
+        if let Err(e) = f.validate() {
+            broken.push(format!("{what}: {e}"));
+        }
+    }
+    assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
