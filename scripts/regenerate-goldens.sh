@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 out=$(GOLDEN_PRINT=1 cargo test --release -q -p splitter --test goldens -- --nocapture 2>&1 || true)
 python3 - "$out" <<'PY'
 import re, sys
-printed = dict(re.findall(r"^(\w+)\s+fingerprint: (0x[0-9a-f_]+)", sys.argv[1], re.M))
+printed = dict(re.findall(r"(\w+)\s+fingerprint: (0x[0-9a-f_]+)", sys.argv[1]))
 path = "crates/splitter/tests/goldens.rs"
 src = open(path).read()
 def pin(m):
