@@ -49,17 +49,18 @@ pub(crate) fn grow(
         };
         if let Some(end) = end {
             let reach = arrangement.position(end).distance(centre);
-            let mut edge = arrangement.last_edge();
             let mut travelled = 0.0;
+            let mut distances = Vec::with_capacity(radial.rings.len());
             for distance in radial.rings.iter().map(|d| d * unit) {
-                if distance - travelled < min_gap || reach - distance < min_gap {
-                    continue;
+                if distance - travelled >= min_gap && reach - distance >= min_gap {
+                    distances.push(distance);
+                    travelled = distance;
                 }
-                let v = arrangement.subdivide(edge, centre + dir * distance);
-                edge = arrangement.last_edge();
-                travelled = distance;
-                rings.push((distance, v));
             }
+            let points: Vec<Point> = distances.iter().map(|&d| centre + dir * d).collect();
+            let edge = arrangement.last_edge();
+            let made = arrangement.subdivide(edge, &points);
+            rings.extend(distances.into_iter().zip(made));
         }
         ring_vertices.push(rings);
         tails.push(if open { end } else { None });

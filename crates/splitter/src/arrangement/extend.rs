@@ -46,12 +46,9 @@ impl Arrangement {
             return Step::Blocked;
         };
         let tol = self.tolerance;
-        self.gather_candidates(a, p);
+        self.gather_near(a, p);
 
         let len = a.distance(p);
-        let reach = Bounds::of(a, p).grown(super::CANDIDATE_REACH * tol);
-        let mut near = std::mem::take(&mut self.near);
-        near.clear();
         let near_p = Bounds::of(p, p).grown(tol);
         let lim = tol * len;
         let mut best: Option<(f64, Hit)> = None;
@@ -67,14 +64,8 @@ impl Arrangement {
             }
         };
         let mut runs_along = false;
-        for &id in &self.candidates {
+        for &Near { id, edge, u, v } in &self.near {
             let e = EdgeId(id);
-            let edge = self.edges[id as usize];
-            let (u, v) = (self.position(edge.a), self.position(edge.b));
-            if !reach.overlaps(&Bounds::of(u, v)) {
-                continue;
-            }
-            near.push(Near { id, edge, u, v });
             if edge.a == from || edge.b == from {
                 // An edge at `from` can only be met by running along it.
                 let other = if edge.a == from { v } else { u };
@@ -111,7 +102,6 @@ impl Arrangement {
             }
         }
 
-        self.near = near;
         if runs_along {
             return Step::Blocked;
         }
@@ -283,28 +273,28 @@ impl Arrangement {
 /// endpoints' positions.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Near {
-    id: u32,
-    edge: super::Edge,
-    u: Point,
-    v: Point,
+    pub id: u32,
+    pub edge: super::Edge,
+    pub u: Point,
+    pub v: Point,
 }
 
 /// An axis-aligned box, for cheap rejection before exact tests.
 #[derive(Clone, Copy)]
-struct Bounds {
+pub(super) struct Bounds {
     lo: Point,
     hi: Point,
 }
 
 impl Bounds {
-    fn of(a: Point, b: Point) -> Self {
+    pub fn of(a: Point, b: Point) -> Self {
         Bounds {
             lo: Point::new(a.x.min(b.x), a.y.min(b.y)),
             hi: Point::new(a.x.max(b.x), a.y.max(b.y)),
         }
     }
 
-    fn grown(self, d: f64) -> Self {
+    pub fn grown(self, d: f64) -> Self {
         Bounds {
             lo: Point::new(self.lo.x - d, self.lo.y - d),
             hi: Point::new(self.hi.x + d, self.hi.y + d),
@@ -312,7 +302,7 @@ impl Bounds {
     }
 
     /// True when the closed boxes share a point.
-    fn overlaps(&self, o: &Bounds) -> bool {
+    pub fn overlaps(&self, o: &Bounds) -> bool {
         self.lo.x <= o.hi.x && o.lo.x <= self.hi.x && self.lo.y <= o.hi.y && o.lo.y <= self.hi.y
     }
 }

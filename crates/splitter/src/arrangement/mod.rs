@@ -13,6 +13,7 @@ mod extend;
 mod grid;
 mod validate;
 
+use extend::Near;
 pub use extend::Step;
 pub use grid::BroadPhase;
 
@@ -60,10 +61,11 @@ pub struct Arrangement {
     /// Per-edge visit stamps that deduplicate grid candidates.
     stamps: Vec<u32>,
     stamp: u32,
-    /// Scratch list of candidate edges, reused between insertions.
-    candidates: Vec<u32>,
-    /// Scratch list of the candidates that came near the last segment.
-    near: Vec<extend::Near>,
+    /// Endpoint positions of each edge, beside `edges` for fast scans.
+    segs: Vec<[Point; 2]>,
+    /// The edges near the last segment looked at, with their endpoints
+    /// (scratch, reused between insertions).
+    near: Vec<Near>,
 }
 
 /// The arrangement's length tolerance as a fraction of the pane's diagonal:
@@ -90,7 +92,7 @@ impl Arrangement {
             grid: Grid::new(pane.width, pane.height, cell),
             stamps: Vec::new(),
             stamp: 0,
-            candidates: Vec::new(),
+            segs: Vec::new(),
             near: Vec::new(),
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
@@ -147,9 +149,16 @@ impl Arrangement {
     fn push_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
         let id = self.edges.len() as u32;
         self.edges.push(Edge { a, b, kind });
+        self.segs.push([self.position(a), self.position(b)]);
         self.stamps.push(0);
         self.index_edge(id);
         EdgeId(id)
+    }
+
+    /// Moves the second endpoint of edge `e` to vertex `m`.
+    fn shorten(&mut self, e: EdgeId, m: VertexId) {
+        self.edges[e.0 as usize].b = m;
+        self.segs[e.0 as usize][1] = self.position(m);
     }
 
     /// Makes the grid's cells at most `cell` metres (never coarser than
@@ -180,21 +189,40 @@ impl Arrangement {
         EdgeId(self.edges.len() as u32 - 1)
     }
 
-    /// Puts a vertex on edge `e` at `at`, which must lie on the edge (up to
-    /// rounding) and more than the tolerance from its ends; returns it.
-    /// Used for points along a crack just grown through [`Arrangement::extend`],
-    /// which has already checked that nothing comes within the tolerance of
-    /// it. The part from the edge's first endpoint keeps the id; the rest is
-    /// the new [`Arrangement::last_edge`].
-    pub(crate) fn subdivide(&mut self, e: EdgeId, at: Point) -> VertexId {
-        debug_assert!({
-            let [u, v] = self.segment(e);
-            let (_, d) = crate::geometry::closest_on_segment(u, v, at);
-            d <= self.tolerance
-                && u.distance(at) > self.tolerance
-                && v.distance(at) > self.tolerance
-        });
-        self.split_edge(e, at)
+    /// Puts vertices on edge `e` at `points`, in order from its first
+    /// endpoint; returns them. The points must lie on the edge (up to
+    /// rounding), in order, and more than the tolerance from each other and
+    /// from the edge's ends. Used for the points along a crack just grown by
+    /// [`Arrangement::extend`], which has already checked that nothing comes
+    /// within the tolerance of it. The first piece keeps the id `e`; each
+    /// piece is listed in the grid once, along its own extent.
+    pub(crate) fn subdivide(&mut self, e: EdgeId, points: &[Point]) -> Vec<VertexId> {
+        let Edge { b, kind, .. } = self.edges[e.0 as usize];
+        let mut made = Vec::with_capacity(points.len());
+        let mut piece = e;
+        for &at in points {
+            debug_assert!({
+                let [u, v] = self.segment(piece);
+                let (_, d) = crate::geometry::closest_on_segment(u, v, at);
+                d <= self.tolerance
+                    && u.distance(at) > self.tolerance
+                    && v.distance(at) > self.tolerance
+            });
+            let m = self.push_vertex(at);
+            self.shorten(piece, m);
+            if piece != e {
+                self.index_edge(piece.0);
+            }
+            self.edges.push(Edge { a: m, b, kind });
+            self.segs.push([at, self.position(b)]);
+            self.stamps.push(0);
+            piece = self.last_edge();
+            made.push(m);
+        }
+        if piece != e {
+            self.index_edge(piece.0);
+        }
+        made
     }
 
     /// Splits edge `e` at `at` (a point on it, away from its ends); returns
@@ -203,18 +231,29 @@ impl Arrangement {
     fn split_edge(&mut self, e: EdgeId, at: Point) -> VertexId {
         let m = self.push_vertex(at);
         let Edge { b, kind, .. } = self.edges[e.0 as usize];
-        self.edges[e.0 as usize].b = m;
+        self.shorten(e, m);
         self.push_edge(m, b, kind);
         m
     }
 
-    /// Fills `self.candidates` with each edge that may come within
-    /// [`CANDIDATE_REACH`] tolerances of the segment `a b`, once.
-    fn gather_candidates(&mut self, a: Point, b: Point) {
-        let mut candidates = std::mem::take(&mut self.candidates);
-        candidates.clear();
+    /// Fills `self.near` with every edge that comes within
+    /// [`CANDIDATE_REACH`] tolerances of the segment `a b`'s bounding box,
+    /// once each, with its endpoints.
+    fn gather_near(&mut self, a: Point, b: Point) {
+        let mut near = std::mem::take(&mut self.near);
+        near.clear();
+        let reach = CANDIDATE_REACH * self.tolerance;
+        let bounds = extend::Bounds::of(a, b).grown(reach);
+        let (edges, segs) = (&self.edges, &self.segs);
+        let mut keep = |id: u32| {
+            let [u, v] = segs[id as usize];
+            if bounds.overlaps(&extend::Bounds::of(u, v)) {
+                let edge = edges[id as usize];
+                near.push(Near { id, edge, u, v });
+            }
+        };
         match self.broad_phase {
-            BroadPhase::AllPairs => candidates.extend(0..self.edges.len() as u32),
+            BroadPhase::AllPairs => (0..edges.len() as u32).for_each(keep),
             BroadPhase::Grid => {
                 self.stamp = self.stamp.wrapping_add(1);
                 if self.stamp == 0 {
@@ -222,16 +261,15 @@ impl Arrangement {
                     self.stamp = 1;
                 }
                 let (stamp, stamps) = (self.stamp, &mut self.stamps);
-                let reach = CANDIDATE_REACH * self.tolerance;
                 self.grid.for_each(a, b, reach, |e| {
                     if stamps[e as usize] != stamp {
                         stamps[e as usize] = stamp;
-                        candidates.push(e);
+                        keep(e);
                     }
                 });
             }
         }
-        self.candidates = candidates;
+        self.near = near;
     }
 
     /// Adds the point `p` (on the pane) as a vertex and returns it: an
@@ -242,21 +280,18 @@ impl Arrangement {
             p.x.clamp(0.0, self.pane.width),
             p.y.clamp(0.0, self.pane.height),
         );
-        self.gather_candidates(p, p);
+        self.gather_near(p, p);
         let tol = self.tolerance;
         let mut nearest_edge: Option<(f64, EdgeId)> = None;
-        for i in 0..self.candidates.len() {
-            let e = EdgeId(self.candidates[i]);
-            let edge = self.edges[e.0 as usize];
-            for v in [edge.a, edge.b] {
-                if self.position(v).distance(p) <= tol {
-                    return v;
+        for &Near { id, edge, u, v } in &self.near {
+            for (w, wp) in [(edge.a, u), (edge.b, v)] {
+                if wp.distance(p) <= tol {
+                    return w;
                 }
             }
-            let [a, b] = self.segment(e);
-            let (_, d) = crate::geometry::closest_on_segment(a, b, p);
+            let (_, d) = crate::geometry::closest_on_segment(u, v, p);
             if d <= tol && nearest_edge.is_none_or(|(best, _)| d < best) {
-                nearest_edge = Some((d, e));
+                nearest_edge = Some((d, EdgeId(id)));
             }
         }
         match nearest_edge {

@@ -8,7 +8,8 @@ impl Arrangement {
     /// Checks every invariant of the arrangement from scratch, without the
     /// grid: endpoints valid and distinct, vertices on the pane, frame edges
     /// on the border, no duplicate edges, no two edges crossing, no vertex
-    /// inside an edge. O(n log n + k) by a sweep over x.
+    /// inside an edge, the cached endpoint positions up to date.
+    /// O(n log n + k) by a sweep over x.
     pub fn validate(&self) -> Result<(), Invalid> {
         let n = self.vertices.len() as u32;
         let (w, h) = (self.pane.width, self.pane.height);
@@ -24,6 +25,10 @@ impl Arrangement {
             ensure!(e.a != e.b, "edge {i} is a loop");
             let [p, q] = self.segment(super::EdgeId(i as u32));
             ensure!(p != q, "edge {i} has zero length");
+            ensure!(
+                self.segs[i] == [p, q],
+                "edge {i}'s cached endpoints are stale"
+            );
             if e.kind == EdgeKind::Frame {
                 let on_border = (p.x == q.x && (p.x == 0.0 || p.x == w))
                     || (p.y == q.y && (p.y == 0.0 || p.y == h));
