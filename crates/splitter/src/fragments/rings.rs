@@ -68,6 +68,35 @@ pub(crate) fn fragment(
         }
     }
 
+    // The common case, a face bounded by one simple cycle with nothing
+    // inside: that cycle is the outer ring.
+    if cracks.is_empty() && faces.inner.iter().all(|&(f, _)| f != face) {
+        let simple = s.halves.iter().all(|&h| {
+            let v = halves.origin[h as usize] as usize;
+            std::mem::replace(&mut s.stack_slot[v], 0) == UNSEEN
+        });
+        for &h in &s.halves {
+            s.stack_slot[halves.origin[h as usize] as usize] = UNSEEN;
+        }
+        if simple {
+            let outer: Vec<Point> = s
+                .halves
+                .iter()
+                .map(|&h| points[halves.origin[h as usize] as usize])
+                .collect();
+            let area = ring_area(&outer);
+            return Fragment {
+                id: face,
+                outer,
+                holes: Vec::new(),
+                cracks,
+                area,
+                loose,
+                triangles: Triangles::default(),
+            };
+        }
+    }
+
     // Walk the boundary with the internal cracks removed: at each vertex
     // turn clockwise past them to the next boundary half-edge of the face.
     let on_boundary =

@@ -60,14 +60,14 @@ impl CrackPlan {
     }
 
     /// A good grid cell for this plan's cracks, units: two bending steps,
-    /// or a quarter of the nearest ring distance where rings are denser.
+    /// or a third of the nearest ring distance where rings are denser.
     pub fn grid_cell(&self, model: &Model) -> f64 {
         let nearest_ring = self
             .radials
             .iter()
             .filter_map(|r| r.rings.first().copied())
             .fold(f64::INFINITY, f64::min);
-        (2.0 * model.step_length).min(nearest_ring / 4.0)
+        (2.0 * model.step_length).min(nearest_ring / 3.0)
     }
 
     /// True when rings of radial `i` join its clockwise neighbour: the two
