@@ -123,6 +123,7 @@ impl Arrangement {
             }
             Some(Hit::Vertex(w)) => self.join_vertex(from, w),
             Some(Hit::Edge(e, x)) => {
+                self.gather_close(x);
                 let edge = self.edges[e.0 as usize];
                 for w in [edge.a, edge.b] {
                     if self.position(w).distance(x) <= tol {
@@ -154,6 +155,8 @@ impl Arrangement {
     /// (a point on `e`), returns the vertex to join instead: the nearest
     /// endpoint of `e` or of such an edge within `SNAP_REACH` tolerances of
     /// `x`, or `Some(None)` when there is none. `None` when `x` is clear.
+    ///
+    /// Looks at `self.close` (filled around `x`).
     fn crowding(&self, e: EdgeId, x: Point) -> Option<Option<VertexId>> {
         let tol = self.tolerance;
         let near_x = Bounds::of(x, x).grown(tol);
@@ -163,7 +166,7 @@ impl Arrangement {
             .map(|w| (self.position(w).distance(x), w))
             .into_iter()
             .min_by(|p, q| p.0.total_cmp(&q.0));
-        for n in &self.near {
+        for n in &self.close {
             if n.id == e.0 || !near_x.overlaps(&Bounds::of(n.u, n.v)) {
                 continue;
             }
@@ -184,7 +187,8 @@ impl Arrangement {
     /// they are already joined or the edge would cross something.
     fn join_vertex(&mut self, from: VertexId, w: VertexId) -> Step {
         let (a, q) = (self.position(from), self.position(w));
-        let already = self.near.iter().any(|n| {
+        self.gather_close(q);
+        let already = self.close.iter().any(|n| {
             let e = n.edge;
             (e.a == from && e.b == w) || (e.a == w && e.b == from)
         });
@@ -202,14 +206,13 @@ impl Arrangement {
     /// `q` is the first hit on `a → p`, moved by at most the tolerance onto
     /// the vertex or edge it hit. Anything crossing `a q` but not `a p`
     /// before the hit must pass within the tolerance of `q`, so only edges
-    /// near `q` are tested.
+    /// near `q` (`self.close`, filled around `q`) are tested.
     fn is_clear(&self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
         if a.distance(q) <= self.tolerance {
             return false;
         }
-        let near_q = Bounds::of(q, q).grown(2.0 * self.tolerance);
-        self.near.iter().all(|&Near { id, edge, u, v }| {
-            if Some(EdgeId(id)) == ignore || !near_q.overlaps(&Bounds::of(u, v)) {
+        self.close.iter().all(|&Near { id, edge, u, v }| {
+            if Some(EdgeId(id)) == ignore {
                 return true;
             }
             let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);
@@ -222,22 +225,32 @@ impl Arrangement {
     ///
     /// The halves differ from the edge by a sliver of rounding width at `x`;
     /// an edge that does not cross `e` and keeps its ends away from `e` can
-    /// only cross a half by passing near `x`.
+    /// only cross a half by passing near `x` (`self.close`, filled around
+    /// `x`).
     fn split_is_clear(&self, e: EdgeId, x: Point) -> bool {
         let edge = self.edges[e.0 as usize];
         let (u, v) = (self.position(edge.a), self.position(edge.b));
-        let near_x = Bounds::of(x, x).grown(2.0 * self.tolerance);
-        self.near.iter().all(|&Near { id, u: p, v: q, .. }| {
-            id == e.0
-                || !near_x.overlaps(&Bounds::of(p, q))
-                || (!segments_cross(u, x, p, q) && !segments_cross(x, v, p, q))
+        self.close.iter().all(|&Near { id, u: p, v: q, .. }| {
+            id == e.0 || (!segments_cross(u, x, p, q) && !segments_cross(x, v, p, q))
         })
+    }
+
+    /// Fills `self.close` with the entries of `self.near` whose boxes come
+    /// within two tolerances of `q`.
+    fn gather_close(&mut self, q: Point) {
+        let around = Bounds::of(q, q).grown(2.0 * self.tolerance);
+        self.close.clear();
+        let near = self.near.iter().filter(|n| around.overlaps(&Bounds::of(n.u, n.v)));
+        self.close.extend(near);
     }
 
     /// Clips the segment `a → to` to the pane rectangle. Returns the end
     /// point, with a coordinate set exactly on the border where it was cut,
     /// or `None` when less than the tolerance of it is inside.
     fn clip_to_pane(&self, a: Point, to: Point) -> Option<Point> {
+        if self.pane.contains(to) {
+            return (a.distance(to) > self.tolerance).then_some(to);
+        }
         let (w, h) = (self.pane.width, self.pane.height);
         let d = to - a;
         let mut t_max = 1.0f64;

@@ -66,6 +66,8 @@ pub struct Arrangement {
     /// The edges near the last segment looked at, with their endpoints
     /// (scratch, reused between insertions).
     near: Vec<Near>,
+    /// The part of `near` around the point where the last segment ends.
+    close: Vec<Near>,
 }
 
 /// The arrangement's length tolerance as a fraction of the pane's diagonal:
@@ -94,6 +96,7 @@ impl Arrangement {
             stamp: 0,
             segs: Vec::new(),
             near: Vec::new(),
+            close: Vec::new(),
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
         for i in 0..4 {
