@@ -127,14 +127,22 @@ impl Shape {
             return;
         }
         let size = self.cell_size();
-        let dy = b.y - a.y;
+        // x along the segment as a function of y. A horizontal segment can
+        // reach this far only by lying within the margin of a row boundary:
+        // then all of it is in each row.
+        let (y_min, y_max) = (a.y.min(b.y), a.y.max(b.y));
+        let horizontal = y_max == y_min;
+        let slope = if horizontal { 0.0 } else { (b.x - a.x) / (b.y - a.y) };
+        let x_at = |y: f64| a.x + (y.clamp(y_min, y_max) - a.y) * slope;
         for r in r0..=r1 {
             // The part of the segment within `margin` of this row, in x.
             let band_lo = (r as f64 * size - margin).max(y_lo);
             let band_hi = ((r + 1) as f64 * size + margin).min(y_hi);
-            let t0 = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
-            let t1 = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
-            let (x0, x1) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
+            let (x0, x1) = if horizontal {
+                (a.x, b.x)
+            } else {
+                (x_at(band_lo), x_at(band_hi))
+            };
             let (s0, s1, _, _) = self.cell_range(
                 Point::new(x0.min(x1) - margin, 0.0),
                 Point::new(x0.max(x1) + margin, 0.0),

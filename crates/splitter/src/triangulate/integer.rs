@@ -6,11 +6,11 @@ use crate::geometry::Point;
 
 type P = IntPoint<i32>;
 
-/// `p` on the integer grid of step `quantum` metres, rounded to nearest
-/// (without calling `round`, which is slow on baseline x86-64).
-pub(super) fn quantise(p: Point, quantum: f64) -> P {
+/// `p` on the integer grid of `per_metre` steps a metre, rounded to
+/// nearest (without calling `round`, which is slow on baseline x86-64).
+pub(super) fn quantise(p: Point, per_metre: f64) -> P {
     let nearest = |v: f64| {
-        let r = v / quantum;
+        let r = v * per_metre;
         (r + if r >= 0.0 { 0.5 } else { -0.5 }) as i32
     };
     IntPoint::new(nearest(p.x), nearest(p.y))
@@ -103,11 +103,15 @@ pub(super) fn shape_is_valid(shape: &[Vec<P>]) -> bool {
     };
     for (e, &(_, right, k, i)) in edges.iter().enumerate() {
         let (a, b) = end(k, i);
+        let (low, high) = (a.y.min(b.y), a.y.max(b.y));
         for &(left, _, l, j) in &edges[e + 1..] {
             if left > right {
                 break;
             }
             let (c, d) = end(l, j);
+            if c.y.max(d.y) < low || c.y.min(d.y) > high {
+                continue;
+            }
             let n = shape[k].len();
             if k == l && (j + 1) % n == i {
                 // c d is just before a b: they share c·d's end `a`.

@@ -95,7 +95,8 @@ impl Triangulator {
             .zip(std::iter::once(&fragment.outer).chain(&fragment.holes))
         {
             contour.clear();
-            contour.extend(ring.iter().map(|&p| quantise(p, self.quantum)));
+            let per_metre = 1.0 / self.quantum;
+            contour.extend(ring.iter().map(|&p| quantise(p, per_metre)));
         }
         let contour = &self.shape[0];
         if rings == 1 {
