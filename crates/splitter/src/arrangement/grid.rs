@@ -20,8 +20,8 @@ pub enum BroadPhase {
     /// A uniform grid: O(1) candidates per insertion on average.
     #[default]
     Grid,
-    /// Every edge is a candidate: O(n) per insertion. Kept only as the
-    /// benchmark's baseline.
+    /// No broad phase: every edge gets the exact tests, O(n) per insertion,
+    /// as in the 2004 report. Kept only as the benchmark's baseline.
     AllPairs,
 }
 
@@ -105,10 +105,12 @@ impl Shape {
     }
 
     fn cell_range(&self, lo: Point, hi: Point) -> (usize, usize, usize, usize) {
-        // `as usize` truncates, which is floor for the non-negative values
-        // left after `max(0.0)` (and much cheaper than `floor`).
-        let clamp_x = |v: f64| ((v * self.inv_cell).max(0.0) as usize).min(self.nx - 1);
-        let clamp_y = |v: f64| ((v * self.inv_cell).max(0.0) as usize).min(self.ny - 1);
+        // `as i32` truncates towards zero (saturating), which is floor for
+        // the cells that matter, and much cheaper than `floor`; the clamp
+        // puts everything off the grid into its border cells.
+        let cell = |v: f64, n: usize| ((v * self.inv_cell) as i32).clamp(0, n as i32 - 1) as usize;
+        let clamp_x = |v: f64| cell(v, self.nx);
+        let clamp_y = |v: f64| cell(v, self.ny);
         (clamp_x(lo.x), clamp_x(hi.x), clamp_y(lo.y), clamp_y(hi.y))
     }
 

@@ -256,7 +256,13 @@ impl Arrangement {
             }
         };
         match self.broad_phase {
-            BroadPhase::AllPairs => (0..edges.len() as u32).for_each(keep),
+            // No broad phase at all: every edge goes to the exact tests.
+            BroadPhase::AllPairs => near.extend((0..edges.len()).map(|i| Near {
+                id: i as u32,
+                edge: edges[i],
+                u: segs[i][0],
+                v: segs[i][1],
+            })),
             BroadPhase::Grid => {
                 self.stamp = self.stamp.wrapping_add(1);
                 if self.stamp == 0 {
