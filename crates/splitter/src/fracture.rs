@@ -117,8 +117,9 @@ impl Fracture {
     fn rebuild_fragments(&mut self) {
         self.fragments = fragments::build(&self.arrangement);
         let mut triangulator = Triangulator::new(self.quantum());
+        let separated = self.arrangement.is_well_separated();
         for f in &mut self.fragments {
-            triangulator.triangulate(f);
+            triangulator.triangulate(f, separated);
         }
     }
 

@@ -146,6 +146,7 @@ impl Arrangement {
                 }
                 let m = self.split_edge(e, x);
                 self.push_edge(from, m, EdgeKind::Crack);
+                self.note_clearance(from, m);
                 Step::Joined(m)
             }
         }
@@ -196,7 +197,25 @@ impl Arrangement {
             return Step::Blocked;
         }
         self.push_edge(from, w, EdgeKind::Crack);
+        self.note_clearance(from, w);
         Step::Joined(w)
+    }
+
+    /// After a crack edge `from → to` was added that ends where
+    /// `self.close` was gathered: if a vertex of another edge there lies
+    /// within half the tolerance of it, the arrangement is no longer
+    /// [well separated](Arrangement::is_well_separated).
+    fn note_clearance(&mut self, from: VertexId, to: VertexId) {
+        let (a, q) = (self.position(from), self.position(to));
+        let limit = 0.5 * self.tolerance;
+        let close = self
+            .close
+            .iter()
+            .flat_map(|n| [(n.edge.a, n.u), (n.edge.b, n.v)]);
+        let crowded = close
+            .filter(|&(w, _)| w != from && w != to)
+            .any(|(_, wp)| closest_on_segment(a, q, wp).1 < limit);
+        self.separated &= !crowded;
     }
 
     /// True when the segment `a q` from vertex `from` would cross no
@@ -240,7 +259,10 @@ impl Arrangement {
     fn gather_close(&mut self, q: Point) {
         let around = Bounds::of(q, q).grown(2.0 * self.tolerance);
         self.close.clear();
-        let near = self.near.iter().filter(|n| around.overlaps(&Bounds::of(n.u, n.v)));
+        let near = self
+            .near
+            .iter()
+            .filter(|n| around.overlaps(&Bounds::of(n.u, n.v)));
         self.close.extend(near);
     }
 

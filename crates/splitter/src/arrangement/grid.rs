@@ -134,7 +134,11 @@ impl Shape {
         // then all of it is in each row.
         let (y_min, y_max) = (a.y.min(b.y), a.y.max(b.y));
         let horizontal = y_max == y_min;
-        let slope = if horizontal { 0.0 } else { (b.x - a.x) / (b.y - a.y) };
+        let slope = if horizontal {
+            0.0
+        } else {
+            (b.x - a.x) / (b.y - a.y)
+        };
         let x_at = |y: f64| a.x + (y.clamp(y_min, y_max) - a.y) * slope;
         for r in r0..=r1 {
             // The part of the segment within `margin` of this row, in x.

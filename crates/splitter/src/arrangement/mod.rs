@@ -68,6 +68,8 @@ pub struct Arrangement {
     near: Vec<Near>,
     /// The part of `near` around the point where the last segment ends.
     close: Vec<Near>,
+    /// No vertex lies within half the tolerance of an edge it is not on.
+    separated: bool,
 }
 
 /// The arrangement's length tolerance as a fraction of the pane's diagonal:
@@ -97,12 +99,22 @@ impl Arrangement {
             segs: Vec::new(),
             near: Vec::new(),
             close: Vec::new(),
+            separated: true,
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
         for i in 0..4 {
             arrangement.push_edge(corners[i], corners[(i + 1) % 4], EdgeKind::Frame);
         }
         arrangement
+    }
+
+    /// True when no vertex lies within half the tolerance of an edge it is
+    /// not an endpoint of. Insertion keeps it so in all but near-degenerate
+    /// cases and notes when it cannot; [`Arrangement::validate`] checks the
+    /// claim. While it holds, rounding coordinates to a grid finer than a
+    /// sixth of the tolerance keeps every ring of the arrangement simple.
+    pub fn is_well_separated(&self) -> bool {
+        self.separated
     }
 
     /// The pane this arrangement covers.
@@ -307,7 +319,13 @@ impl Arrangement {
             Some((_, e)) => {
                 let [a, b] = self.segment(e);
                 let (t, _) = crate::geometry::closest_on_segment(a, b, p);
-                self.split_edge(e, a + (b - a) * t)
+                let x = a + (b - a) * t;
+                let limit = 0.5 * self.tolerance;
+                let crowded = self.near.iter().any(|n| {
+                    n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, x).1 < limit
+                });
+                self.separated &= !crowded;
+                self.split_edge(e, x)
             }
             None => self.push_vertex(p),
         }

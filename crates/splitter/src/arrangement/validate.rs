@@ -1,7 +1,7 @@
 //! The arrangement's invariants, checked from scratch (no grid involved).
 
 use super::{Arrangement, EdgeKind};
-use crate::geometry::{on_segment, segments_cross, Point};
+use crate::geometry::{closest_on_segment, on_segment, segments_cross, Point};
 use crate::invalid::{ensure, Invalid};
 
 impl Arrangement {
@@ -64,7 +64,13 @@ impl Arrangement {
                 );
             }
         }
-        // Vertices inside edges: sweep vertices against edges by x.
+        // Vertices inside edges, and (when claimed) vertices closer than
+        // half the tolerance to an edge: sweep vertices against edges by x.
+        let clearance = if self.separated {
+            0.5 * self.tolerance
+        } else {
+            0.0
+        };
         let mut vertex_order: Vec<(f64, usize)> = self
             .vertices
             .iter()
@@ -75,9 +81,9 @@ impl Arrangement {
         for &(x_min, x_max, i) in &boxes {
             let e = self.edges[i];
             let [p, q] = self.segment(super::EdgeId(i as u32));
-            let start = vertex_order.partition_point(|&(x, _)| x < x_min);
+            let start = vertex_order.partition_point(|&(x, _)| x < x_min - clearance);
             for &(x, v) in &vertex_order[start..] {
-                if x > x_max {
+                if x > x_max + clearance {
                     break;
                 }
                 if v as u32 == e.a.0 || v as u32 == e.b.0 {
@@ -87,6 +93,11 @@ impl Arrangement {
                 ensure!(
                     !on_segment(p, q, r),
                     "vertex {v} at {r:?} lies inside edge {i}"
+                );
+                let d = closest_on_segment(p, q, r).1;
+                ensure!(
+                    d >= clearance,
+                    "vertex {v} at {r:?} is {d:e} m from edge {i}, though the arrangement claims to be well separated"
                 );
             }
         }

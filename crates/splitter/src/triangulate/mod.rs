@@ -8,10 +8,11 @@
 //! Most fragments are small cells of the crack web. A hole-free ring that is
 //! star-shaped from one of its corners (every triangle of the fan from it
 //! strictly counter-clockwise, tested exactly on the integer grid) is simply
-//! that fan. Other shapes that an exact sweep proves valid on the grid
-//! (rings simple, correctly oriented, touching nowhere) skip `i_triangle`'s
-//! validation pass; the rest go through it, which also repairs the rare
-//! ring that quantisation makes touch itself.
+//! that fan. Other lone rings of a well-separated arrangement (see
+//! [`crate::Arrangement::is_well_separated`]), and shapes with holes that an
+//! exact sweep proves valid on the grid, skip `i_triangle`'s validation
+//! pass; the rest go through it, which also repairs the rare ring that
+//! quantisation makes touch itself.
 
 mod integer;
 
@@ -84,8 +85,12 @@ impl Triangulator {
         }
     }
 
-    /// Fills `fragment.triangles`.
-    pub fn triangulate(&mut self, fragment: &mut Fragment) {
+    /// Fills `fragment.triangles`. `separated`: the arrangement the
+    /// fragment comes from is [well separated], so its rings stay simple on
+    /// the integer grid (which is finer than a sixth of the tolerance).
+    ///
+    /// [well separated]: crate::Arrangement::is_well_separated
+    pub fn triangulate(&mut self, fragment: &mut Fragment, separated: bool) {
         let rings = 1 + fragment.holes.len();
         self.shape.resize_with(rings, Vec::new);
         self.shape.truncate(rings);
@@ -108,7 +113,9 @@ impl Triangulator {
                 return;
             }
         }
-        if shape_is_valid(&self.shape) {
+        // A lone ring of a well-separated arrangement is simple on the grid;
+        // anything else is proven so first (or repaired by i_triangle).
+        if (rings == 1 && separated) || shape_is_valid(&self.shape) {
             self.inner
                 .uncheck_triangulate_shape_into(&self.shape, &mut self.output);
         } else {
