@@ -26,7 +26,8 @@ impl Point {
 
     /// The unit vector at `angle` radians counter-clockwise from +x.
     pub fn from_angle(angle: f64) -> Self {
-        Point::new(libm::cos(angle), libm::sin(angle))
+        let (sin, cos) = libm::sincos(angle);
+        Point::new(cos, sin)
     }
 
     /// Dot product.

@@ -143,17 +143,26 @@ impl Triangulator {
         }
         self.lookup
             .sort_unstable_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+        // i_triangle emits points in sweep order, which is usually the
+        // lookup's own order: walk both, searching only where they differ.
+        let lookup = &self.lookup;
+        let mut k = 0;
+        let quantum = self.quantum;
         let vertices = self
             .output
             .points
             .iter()
             .map(|q| {
-                match self
-                    .lookup
-                    .binary_search_by(|e| (e.0, e.1).cmp(&(q.x, q.y)))
-                {
-                    Ok(i) => self.lookup[i].2,
-                    Err(_) => Point::new(q.x as f64 * self.quantum, q.y as f64 * self.quantum),
+                if lookup.get(k).is_some_and(|e| (e.0, e.1) == (q.x, q.y)) {
+                    k += 1;
+                    return lookup[k - 1].2;
+                }
+                match lookup.binary_search_by(|e| (e.0, e.1).cmp(&(q.x, q.y))) {
+                    Ok(i) => {
+                        k = i + 1;
+                        lookup[i].2
+                    }
+                    Err(_) => Point::new(q.x as f64 * quantum, q.y as f64 * quantum),
                 }
             })
             .collect();
