@@ -68,12 +68,12 @@ pub(crate) fn grow(
 
     // Rings: chords to the clockwise neighbour at the same distance, aimed
     // a little past it (`CHORD_OVERSHOOT`) so they cross it and stop on it.
-    for i in 0..n {
+    for (i, rings) in ring_vertices.iter().enumerate() {
         if !plan.rings_join_clockwise(model, i) {
             continue;
         }
         let neighbour = Point::from_angle(plan.radials[(i + n - 1) % n].angle);
-        for &(distance, v) in &ring_vertices[i] {
+        for &(distance, v) in rings {
             let from = arrangement.position(v);
             let target = centre + neighbour * distance;
             arrangement.extend(v, from + (target - from) * CHORD_OVERSHOOT);

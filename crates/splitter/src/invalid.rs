@@ -18,7 +18,8 @@ impl std::error::Error for Invalid {}
 /// Returns `Err(Invalid(..))` with a formatted message when `cond` is false.
 macro_rules! ensure {
     ($cond:expr, $($msg:tt)+) => {
-        if !$cond {
+        let holds: bool = $cond;
+        if !holds {
             return Err($crate::invalid::Invalid(format!($($msg)+)));
         }
     };

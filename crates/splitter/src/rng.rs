@@ -41,7 +41,7 @@ impl Random {
 
     /// Uniform integer in `[0, n)`; `n` must be positive.
     pub fn below(&mut self, n: u32) -> u32 {
-        ((self.pcg.next_u64() >> 32) * n as u64 >> 32) as u32
+        (((self.pcg.next_u64() >> 32) * n as u64) >> 32) as u32
     }
 }
 

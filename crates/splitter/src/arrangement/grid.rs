@@ -65,9 +65,9 @@ impl Grid {
         let (heads, entries) = (&mut self.heads, &mut self.entries);
         let nx = self.shape.nx;
         self.shape.spans(a, b, margin, |r, c0, c1| {
-            for cell in r * nx + c0..=r * nx + c1 {
-                entries.push((id, heads[cell]));
-                heads[cell] = (entries.len() - 1) as u32;
+            for head in &mut heads[r * nx + c0..=r * nx + c1] {
+                entries.push((id, *head));
+                *head = (entries.len() - 1) as u32;
             }
         });
     }

@@ -130,7 +130,7 @@ mod tests {
     #[test]
     fn directions_sort_counter_clockwise_from_east() {
         let o = Point::new(0.0, 0.0);
-        let mut dirs = vec![
+        let mut dirs = [
             Point::new(0.0, -1.0),
             Point::new(-1.0, 0.0),
             Point::new(1.0, 0.0),

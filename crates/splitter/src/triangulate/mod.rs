@@ -141,8 +141,7 @@ impl Triangulator {
             let pairs = contour.iter().zip(ring);
             self.lookup.extend(pairs.map(|(q, &p)| (q.x, q.y, p)));
         }
-        self.lookup
-            .sort_unstable_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+        self.lookup.sort_unstable_by_key(|e| (e.0, e.1));
         // i_triangle emits points in sweep order, which is usually the
         // lookup's own order: walk both, searching only where they differ.
         let lookup = &self.lookup;

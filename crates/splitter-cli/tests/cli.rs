@@ -1,0 +1,201 @@
+//! The `splitter` binary end to end: formats, exit codes, no partial files.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn splitter(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_splitter"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// A fresh, empty directory for one test's files.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("splitter-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn break_writes_the_fracture_schema_to_stdout() {
+    let out = splitter(&["break", "--velocity", "20", "--seed", "1"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["schema"], "splitter.fracture/1");
+    assert_eq!(doc["pane"]["width"], 1.4);
+    assert_eq!(doc["pane"]["thickness"], 0.006);
+    let strike = &doc["strikes"][0];
+    assert_eq!(strike["at"], serde_json::json!([0.7, 0.7]));
+    assert_eq!(strike["velocity"], 20.0);
+    assert_eq!(strike["seed"], 1);
+    assert_eq!(strike["broke"], true);
+    let cracks = doc["cracks"].as_array().unwrap();
+    assert!(cracks.len() > 50);
+    for c in cracks {
+        let c = c.as_array().unwrap();
+        assert_eq!(c.len(), 2);
+        assert_eq!(c[0].as_array().unwrap().len(), 2);
+    }
+    let fragments = doc["fragments"].as_array().unwrap();
+    let area: f64 = fragments.iter().map(|f| f["area"].as_f64().unwrap()).sum();
+    assert!((area - 1.96).abs() < 1e-9, "areas sum to {area}");
+    assert!(fragments.iter().any(|f| f["loose"] == true));
+    for f in fragments {
+        assert!(f["outer"].as_array().unwrap().len() >= 3);
+        assert!(f["holes"].is_array() && f["cracks"].is_array() && f["id"].is_u64());
+    }
+}
+
+#[test]
+fn json_keeps_full_float_precision() {
+    let out = splitter(&["break", "--at", "0.123456789012345,0.7", "--velocity", "15"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["strikes"][0]["at"][0].as_f64(), Some(0.123456789012345));
+}
+
+#[test]
+fn an_unbroken_pane_is_one_held_fragment() {
+    let out = splitter(&["break", "--velocity", "1"]);
+    assert!(out.status.success());
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["strikes"][0]["broke"], false);
+    assert_eq!(doc["cracks"].as_array().unwrap().len(), 0);
+    let fragments = doc["fragments"].as_array().unwrap();
+    assert_eq!(fragments.len(), 1);
+    assert_eq!(fragments[0]["loose"], false);
+}
+
+#[test]
+fn the_extension_picks_the_format() {
+    let dir = scratch("formats");
+    for (name, magic) in [
+        ("a.json", b"{".as_slice()),
+        ("a.svg", b"<svg".as_slice()),
+        ("a.png", b"\x89PNG".as_slice()),
+    ] {
+        let path = dir.join(name);
+        let out = splitter(&["break", "--seed", "3", "-o", path.to_str().unwrap()]);
+        assert!(out.status.success(), "{name}: {}", stderr(&out));
+        let bytes = std::fs::read(&path).unwrap();
+        assert!(bytes.starts_with(magic), "{name}");
+    }
+    // No temporary file is left behind.
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 3, "{names:?}");
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_and_writes_nothing() {
+    let dir = scratch("bad");
+    let target = dir.join("out.json");
+    let t = target.to_str().unwrap();
+    let txt = dir.join("out.txt");
+    let svg = dir.join("g.svg");
+    let (txt, svg) = (txt.to_str().unwrap(), svg.to_str().unwrap());
+    let cases: &[&[&str]] = &[
+        &["break", "--velocity", "NaN", "-o", t],
+        &["break", "--velocity", "inf", "-o", t],
+        &["break", "--velocity", "-3", "-o", t],
+        &["break", "--velocity", "2500", "-o", t],
+        &["break", "--width", "0", "-o", t],
+        &["break", "--height", "-1", "-o", t],
+        &["break", "--thickness", "0", "-o", t],
+        &["break", "--at", "2,0.5", "-o", t],
+        &["break", "--at", "0.5", "-o", t],
+        &["break", "--at", "a,b", "-o", t],
+        &["break", "--velocity", "fast", "-o", t],
+        &["break", "-o", txt],
+        &["gallery", "-o", svg],
+        &["bench", "--strikes", "0"],
+        &["bench", "--step-scale", "0"],
+        &["bench", "--velocity", "NaN"],
+    ];
+    for args in cases {
+        let out = splitter(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(!err.trim().is_empty(), "{args:?}: silent");
+        assert!(out.stdout.is_empty(), "{args:?}: wrote to stdout");
+    }
+    // Our own validation errors are exactly one line and name the value.
+    let out = splitter(&["break", "--velocity", "2500", "-o", t]);
+    let err = stderr(&out);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("2500") && err.contains("2000"), "{err}");
+    let out = splitter(&["break", "--at", "2,0.5"]);
+    assert!(stderr(&out).contains("off the pane"));
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "a file was written"
+    );
+}
+
+#[test]
+fn a_failed_run_leaves_an_existing_file_untouched() {
+    let dir = scratch("keep");
+    let path = dir.join("keep.json");
+    std::fs::write(&path, b"precious").unwrap();
+    let out = splitter(&["break", "--velocity", "-1", "-o", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(std::fs::read(&path).unwrap(), b"precious");
+}
+
+#[test]
+fn bench_prints_one_json_line() {
+    let out = splitter(&["bench", "--strikes", "5", "--velocity", "20"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.trim_end().lines().count(), 1);
+    let line: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
+    for key in ["median_us", "p95_us", "segments", "fragments"] {
+        assert!(line[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+    assert_eq!(line["strikes"], 5);
+    let all_pairs = splitter(&[
+        "bench",
+        "--strikes",
+        "3",
+        "--all-pairs",
+        "--step-scale",
+        "0.5",
+    ]);
+    assert!(all_pairs.status.success());
+}
+
+#[test]
+fn gallery_draws_one_png() {
+    let dir = scratch("gallery");
+    let path = dir.join("gallery.png");
+    let out = splitter(&["gallery", "-o", path.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&path).unwrap();
+    assert!(bytes.starts_with(b"\x89PNG"));
+    // Width and height from the IHDR chunk: a 4 × 2 grid of panels.
+    let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
+    assert!(w > 1500 && h > 800 && w > h, "{w}×{h}");
+}
+
+#[test]
+fn help_is_there_with_units() {
+    for cmd in ["break", "gallery", "bench"] {
+        let out = splitter(&[cmd, "--help"]);
+        assert!(out.status.success());
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.contains("metres") || text.contains("m/s"),
+            "{cmd}: {text}"
+        );
+    }
+}
