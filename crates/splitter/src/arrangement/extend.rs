@@ -254,15 +254,15 @@ impl Arrangement {
         })
     }
 
-    /// Fills `self.close` with the entries of `self.near` whose boxes come
-    /// within two tolerances of `q`.
+    /// Fills `self.close` with the entries of `self.near` that come within
+    /// two tolerances of `q`.
     fn gather_close(&mut self, q: Point) {
-        let around = Bounds::of(q, q).grown(2.0 * self.tolerance);
+        let reach = 2.0 * self.tolerance;
+        let around = Bounds::of(q, q).grown(reach);
         self.close.clear();
-        let near = self
-            .near
-            .iter()
-            .filter(|n| around.overlaps(&Bounds::of(n.u, n.v)));
+        let near = self.near.iter().filter(|n| {
+            around.overlaps(&Bounds::of(n.u, n.v)) && closest_on_segment(n.u, n.v, q).1 <= reach
+        });
         self.close.extend(near);
     }
 

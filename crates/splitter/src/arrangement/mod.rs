@@ -66,7 +66,8 @@ pub struct Arrangement {
     /// The edges near the last segment looked at, with their endpoints
     /// (scratch, reused between insertions).
     near: Vec<Near>,
-    /// The part of `near` around the point where the last segment ends.
+    /// The part of `near` within two tolerances of where the last segment
+    /// ends.
     close: Vec<Near>,
     /// No vertex lies within half the tolerance of an edge it is not on.
     separated: bool,
