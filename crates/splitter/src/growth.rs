@@ -18,7 +18,7 @@ use crate::rng::Random;
 /// How far past its neighbour a ring chord is aimed, as a multiple of the
 /// chord. The chord stops where it meets the neighbour; aiming past makes it
 /// a clean crossing, and a neighbour cut short leaves a short dead end.
-const CHORD_OVERSHOOT: f64 = 1.1;
+const CHORD_OVERSHOOT: f64 = 1.005;
 
 /// Grows the cracks of `plan` from the impact vertex `origin`.
 /// `unit` is metres per model unit.
