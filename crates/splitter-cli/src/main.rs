@@ -9,6 +9,11 @@ mod gallery;
 mod output;
 
 use clap::Parser;
+
+/// mimalloc: fragments are many small allocations, and the system
+/// allocator is measurably slower at them (see `splitter bench`).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
