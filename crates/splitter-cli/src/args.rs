@@ -60,10 +60,9 @@ impl PaneArgs {
     }
 }
 
-#[derive(Args, Debug)]
-pub struct BreakArgs {
-    #[command(flatten)]
-    pub pane: PaneArgs,
+/// Where and how hard the pane is hit.
+#[derive(Args, Debug, Clone)]
+pub struct HitArgs {
     /// Impact point "X,Y", metres from the lower-left corner (default: the pane's centre).
     #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_negative_numbers = true)]
     pub at: Option<Point>,
@@ -75,6 +74,14 @@ pub struct BreakArgs {
         allow_negative_numbers = true
     )]
     pub velocity: f64,
+}
+
+#[derive(Args, Debug)]
+pub struct BreakArgs {
+    #[command(flatten)]
+    pub pane: PaneArgs,
+    #[command(flatten)]
+    pub hit: HitArgs,
     /// Seed of the strike's randomness (same seed, same fracture).
     #[arg(long, default_value_t = 0, value_name = "N")]
     pub seed: u64,
@@ -97,14 +104,8 @@ pub struct GalleryArgs {
 pub struct BenchArgs {
     #[command(flatten)]
     pub pane: PaneArgs,
-    /// Impact velocity, m/s (0 to 2000).
-    #[arg(
-        long,
-        default_value_t = 20.0,
-        value_name = "V",
-        allow_negative_numbers = true
-    )]
-    pub velocity: f64,
+    #[command(flatten)]
+    pub hit: HitArgs,
     /// Number of strikes, seeds 0 to N-1 (1 to 1000000).
     #[arg(long, default_value_t = 200, value_name = "N")]
     pub strikes: u32,
@@ -120,9 +121,6 @@ pub struct BenchArgs {
     /// Test every new segment against all edges instead of using the grid (baseline).
     #[arg(long)]
     pub all_pairs: bool,
-    /// Impact point "X,Y", metres (default: the pane's centre).
-    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_negative_numbers = true)]
-    pub at: Option<Point>,
 }
 
 /// Parses "X,Y" into a point; the numbers are checked later against the pane.

@@ -24,7 +24,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     }
     let pane = args.pane.pane();
     pane.validate()?;
-    let at = args.at.unwrap_or(pane.center());
+    let at = args.hit.at.unwrap_or(pane.center());
     let model = Model::splitter_2004().with_step_scale(args.step_scale);
     let broad_phase = if args.all_pairs {
         BroadPhase::AllPairs
@@ -33,7 +33,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     };
     let one = |seed: u64| -> Result<Fracture, splitter::Error> {
         let mut fracture = Fracture::with_broad_phase(&pane, &model, broad_phase)?;
-        fracture.strike(&Strike::new(at, args.velocity, seed))?;
+        fracture.strike(&Strike::new(at, args.hit.velocity, seed))?;
         Ok(fracture)
     };
     // Validate the inputs once, untimed, so errors surface before timing.

@@ -12,7 +12,11 @@ pub fn run(args: &BreakArgs) -> Result<(), CliError> {
     };
     let pane = args.pane.pane();
     pane.validate()?;
-    let strike = Strike::new(args.at.unwrap_or(pane.center()), args.velocity, args.seed);
+    let strike = Strike::new(
+        args.hit.at.unwrap_or(pane.center()),
+        args.hit.velocity,
+        args.seed,
+    );
     let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004())?;
     match (&args.output, format) {
         (Some(path), Some(format)) => output::write_file(path, &output::render(&fracture, format)?),
