@@ -28,7 +28,7 @@ pub enum Command {
 /// The pane's size.
 #[derive(Args, Debug, Clone)]
 pub struct PaneArgs {
-    /// Pane width, metres (0.01 to 100).
+    /// Pane width, metres (0.01 to 100; the longer side at most 100 times the shorter).
     #[arg(
         long,
         default_value_t = 1.4,

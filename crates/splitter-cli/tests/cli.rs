@@ -110,6 +110,7 @@ fn bad_input_exits_2_with_one_line_and_writes_nothing() {
         &["break", "--width", "0", "-o", t],
         &["break", "--height", "-1", "-o", t],
         &["break", "--thickness", "0", "-o", t],
+        &["break", "--width", "100", "--height", "0.5", "-o", t],
         &["break", "--at", "2,0.5", "-o", t],
         &["break", "--at", "0.5", "-o", t],
         &["break", "--at", "a,b", "-o", t],

@@ -40,6 +40,8 @@ pub use fragments::Fragment;
 pub use geometry::{orient, ring_area, segments_cross, Point, Segment};
 pub use invalid::Invalid;
 pub use model::{break_limit, BreakDecision, CrackPlan, Model, RadialPlan};
-pub use pane::{Pane, Strike, MAX_PANE_SIDE, MAX_THICKNESS, MAX_VELOCITY, MIN_PANE_SIDE};
+pub use pane::{
+    Pane, Strike, MAX_ASPECT_RATIO, MAX_PANE_SIDE, MAX_THICKNESS, MAX_VELOCITY, MIN_PANE_SIDE,
+};
 pub use rng::Random;
 pub use triangulate::Triangles;

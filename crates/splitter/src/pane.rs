@@ -29,6 +29,10 @@ impl Default for Pane {
 pub const MAX_PANE_SIDE: f64 = 100.0;
 /// Smallest accepted pane side, metres.
 pub const MIN_PANE_SIDE: f64 = 0.01;
+/// Largest accepted ratio of the pane's longer side to its shorter one.
+/// Beyond it the one length tolerance (a fraction of the diagonal) grows
+/// coarse against the short side.
+pub const MAX_ASPECT_RATIO: f64 = 100.0;
 /// Largest accepted pane thickness, metres.
 pub const MAX_THICKNESS: f64 = 0.1;
 /// Largest accepted impact velocity, m/s.
@@ -54,6 +58,13 @@ impl Pane {
             MIN_PANE_SIDE,
             MAX_PANE_SIDE,
             SIDE,
+        )?;
+        check_range(
+            "pane aspect ratio",
+            self.width.max(self.height) / self.width.min(self.height),
+            1.0,
+            MAX_ASPECT_RATIO,
+            "the longer side may be at most 100 times the shorter",
         )?;
         check_positive(
             "pane thickness",
@@ -150,6 +161,7 @@ mod tests {
             (1.0, 1.0, 0.0),
             (1.0, 1.0, -0.006),
             (1e9, 1.0, 0.006),
+            (100.0, 0.5, 0.006),
         ] {
             assert!(Pane::new(w, h, t).validate().is_err(), "{w} {h} {t}");
         }

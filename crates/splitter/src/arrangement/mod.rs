@@ -209,11 +209,25 @@ impl Arrangement {
     /// endpoint; returns them. The points must lie on the edge (up to
     /// rounding), in order, and more than the tolerance from each other and
     /// from the edge's ends. Used for the points along a crack just grown by
-    /// [`Arrangement::extend`], which has already checked that nothing comes
-    /// within the tolerance of it. The first piece keeps the id `e`; each
+    /// [`Arrangement::extend`], which has already checked that nothing
+    /// crosses it or has a vertex within the tolerance of it. The first piece keeps the id `e`; each
     /// piece is listed in the grid once, along its own extent.
     pub(crate) fn subdivide(&mut self, e: EdgeId, points: &[Point]) -> Vec<VertexId> {
-        let Edge { b, kind, .. } = self.edges[e.0 as usize];
+        let Edge { a, b, kind } = self.edges[e.0 as usize];
+        // Nothing crosses `e` or has a vertex near it, but an edge sharing
+        // one of its ends at a small angle can pass close to a point near
+        // that end: such a point spoils the separation.
+        let [pa, pb] = self.segment(e);
+        self.gather_near(pa, pb);
+        let limit = 0.5 * self.tolerance;
+        let crowded = points.iter().any(|&at| {
+            self.near.iter().any(|n| {
+                n.id != e.0
+                    && [n.edge.a, n.edge.b].iter().any(|w| *w == a || *w == b)
+                    && crate::geometry::closest_on_segment(n.u, n.v, at).1 < limit
+            })
+        });
+        self.separated &= !crowded;
         let mut made = Vec::with_capacity(points.len());
         let mut piece = e;
         for &at in points {
