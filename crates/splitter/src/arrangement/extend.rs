@@ -256,7 +256,7 @@ impl Arrangement {
 
     /// Fills `self.close` with the entries of `self.near` that come within
     /// two tolerances of `q`.
-    fn gather_close(&mut self, q: Point) {
+    pub(super) fn gather_close(&mut self, q: Point) {
         let reach = 2.0 * self.tolerance;
         let around = Bounds::of(q, q).grown(reach);
         self.close.clear();

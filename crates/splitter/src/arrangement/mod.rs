@@ -213,21 +213,21 @@ impl Arrangement {
     /// crosses it or has a vertex within the tolerance of it. The first piece keeps the id `e`; each
     /// piece is listed in the grid once, along its own extent.
     pub(crate) fn subdivide(&mut self, e: EdgeId, points: &[Point]) -> Vec<VertexId> {
-        let Edge { a, b, kind } = self.edges[e.0 as usize];
+        let Edge { b, kind, .. } = self.edges[e.0 as usize];
         // Nothing crosses `e` or has a vertex near it, but an edge sharing
         // one of its ends at a small angle can pass close to a point near
-        // that end: such a point spoils the separation.
-        let [pa, pb] = self.segment(e);
-        self.gather_near(pa, pb);
+        // that end. Its distance grows with the point's distance from that
+        // end, so the first and the last point are the ones to check.
         let limit = 0.5 * self.tolerance;
-        let crowded = points.iter().any(|&at| {
-            self.near.iter().any(|n| {
-                n.id != e.0
-                    && [n.edge.a, n.edge.b].iter().any(|w| *w == a || *w == b)
-                    && crate::geometry::closest_on_segment(n.u, n.v, at).1 < limit
-            })
-        });
-        self.separated &= !crowded;
+        for &q in [points.first(), points.last()].into_iter().flatten() {
+            self.gather_near(q, q);
+            self.gather_close(q);
+            let crowded = self
+                .close
+                .iter()
+                .any(|n| n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, q).1 < limit);
+            self.separated &= !crowded;
+        }
         let mut made = Vec::with_capacity(points.len());
         let mut piece = e;
         for &at in points {
