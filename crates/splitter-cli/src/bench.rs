@@ -60,6 +60,5 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         "fragments": fragments as f64 / n as f64,
         "strikes": n,
     });
-    println!("{line}");
-    Ok(())
+    crate::output::print_line(&line.to_string())
 }

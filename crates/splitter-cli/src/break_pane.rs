@@ -20,9 +20,6 @@ pub fn run(args: &BreakArgs) -> Result<(), CliError> {
     let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004())?;
     match (&args.output, format) {
         (Some(path), Some(format)) => output::write_file(path, &output::render(&fracture, format)?),
-        _ => {
-            println!("{}", output::json::to_string(&fracture));
-            Ok(())
-        }
+        _ => output::print_line(&output::json::to_string(&fracture)),
     }
 }

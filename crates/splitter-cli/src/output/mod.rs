@@ -46,6 +46,18 @@ pub fn render(fracture: &Fracture, format: Format) -> Result<Vec<u8>, CliError> 
     })
 }
 
+/// Writes `text` and a newline to stdout. A reader that went away (a
+/// closed pipe, as with `| head`) is not an error.
+pub fn print_line(text: &str) -> Result<(), CliError> {
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|_| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(CliError::Io(format!("cannot write to stdout: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Writes `bytes` to `path` all at once: into a temporary file beside it,
 /// then renamed over it, so a failure never leaves a half-written file.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
