@@ -61,7 +61,7 @@ impl Fracture {
         pane.validate()?;
         model.validate()?;
         let cell = 2.0 * model.step_length * model.unit_length(pane);
-        let arrangement = Arrangement::new(pane, cell, broad_phase);
+        let arrangement = Arrangement::new(pane, cell, broad_phase)?;
         let mut fracture = Fracture {
             model: model.clone(),
             arrangement,
@@ -94,7 +94,13 @@ impl Fracture {
         if decision.broke() {
             let plan = CrackPlan::new(model, decision.energy, &mut rng);
             radials = plan.radials.len();
-            let origin = self.arrangement.insert_point(strike.at);
+            let off_pane = Error::StrikeOffPane {
+                x: strike.at.x,
+                y: strike.at.y,
+                width: pane.width,
+                height: pane.height,
+            };
+            let origin = self.arrangement.insert_point(strike.at).ok_or(off_pane)?;
             let unit = model.unit_length(&pane);
             self.arrangement.refine_grid(plan.grid_cell(model) * unit);
             let before = self.arrangement.crack_count();

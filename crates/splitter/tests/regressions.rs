@@ -86,9 +86,9 @@ fn assert_on_pane(f: &Fracture, what: &str) {
 #[test]
 fn axis_aligned_radials_and_rings_join_instead_of_slipping_through() {
     let pane = Pane::default();
-    let mut arr = Arrangement::new(&pane, 0.08, BroadPhase::Grid);
+    let mut arr = Arrangement::new(&pane, 0.08, BroadPhase::Grid).unwrap();
     let centre = pane.center();
-    let origin = arr.insert_point(centre);
+    let origin = arr.insert_point(centre).unwrap();
     // Radials at exactly 0°, 90°, 180°, 270°, each with ring vertices at
     // 0.1, 0.2 and 0.3 m, grown the way the engine grows them.
     let dirs = [
@@ -125,12 +125,12 @@ fn axis_aligned_radials_and_rings_join_instead_of_slipping_through() {
     // innermost ring (|dx| + |dy| < 0.1 m): a horizontal crack crosses the
     // downward radial and must stop on it, splitting it exactly there;
     // likewise a vertical one across the rightward radial.
-    let a = arr.insert_point(Point::new(0.68, 0.65));
+    let a = arr.insert_point(Point::new(0.68, 0.65)).unwrap();
     let Step::Joined(m) = arr.extend(a, Point::new(0.74, 0.65)) else {
         panic!("the horizontal crack slipped through the vertical radial")
     };
     assert_eq!(arr.position(m), Point::new(0.7, 0.65));
-    let b = arr.insert_point(Point::new(0.75, 0.68));
+    let b = arr.insert_point(Point::new(0.75, 0.68)).unwrap();
     let Step::Joined(m) = arr.extend(b, Point::new(0.75, 0.74)) else {
         panic!("the vertical crack slipped through the horizontal radial")
     };
@@ -141,7 +141,7 @@ fn axis_aligned_radials_and_rings_join_instead_of_slipping_through() {
     // Running exactly along an axis-aligned radial is blocked, not doubled.
     assert_eq!(arr.extend(origin, centre + dirs[0] * 0.05), Step::Blocked);
     // A diagonal through the centre joins the centre vertex.
-    let c = arr.insert_point(Point::new(0.66, 0.66));
+    let c = arr.insert_point(Point::new(0.66, 0.66)).unwrap();
     assert_eq!(arr.extend(c, Point::new(0.74, 0.74)), Step::Joined(origin));
     arr.validate().unwrap();
 }
@@ -149,14 +149,14 @@ fn axis_aligned_radials_and_rings_join_instead_of_slipping_through() {
 #[test]
 fn axis_aligned_cracks_meeting_end_on_and_at_the_frame_join() {
     let pane = Pane::new(1.0, 1.0, 0.006);
-    let mut arr = Arrangement::new(&pane, 0.1, BroadPhase::Grid);
+    let mut arr = Arrangement::new(&pane, 0.1, BroadPhase::Grid).unwrap();
     // A vertical crack from the bottom frame up to the middle.
-    let bottom = arr.insert_point(Point::new(0.5, 0.0));
+    let bottom = arr.insert_point(Point::new(0.5, 0.0)).unwrap();
     let Step::Open(top) = arr.extend(bottom, Point::new(0.5, 0.5)) else {
         panic!()
     };
     // A horizontal crack ending exactly on it (a T) joins, splitting it.
-    let left = arr.insert_point(Point::new(0.2, 0.25));
+    let left = arr.insert_point(Point::new(0.2, 0.25)).unwrap();
     let Step::Joined(t) = arr.extend(left, Point::new(0.5, 0.25)) else {
         panic!("the T-junction did not join")
     };
@@ -167,10 +167,10 @@ fn axis_aligned_cracks_meeting_end_on_and_at_the_frame_join() {
     };
     assert_eq!(arr.position(f), Point::new(1.0, 0.5));
     // ...and the same with the grid broad phase replaced by all pairs.
-    let mut all = Arrangement::new(&pane, 0.1, BroadPhase::AllPairs);
-    let a = all.insert_point(Point::new(0.5, 0.2));
+    let mut all = Arrangement::new(&pane, 0.1, BroadPhase::AllPairs).unwrap();
+    let a = all.insert_point(Point::new(0.5, 0.2)).unwrap();
     assert!(matches!(all.extend(a, Point::new(0.5, 0.8)), Step::Open(_)));
-    let b = all.insert_point(Point::new(0.2, 0.5));
+    let b = all.insert_point(Point::new(0.2, 0.5)).unwrap();
     let Step::Joined(m) = all.extend(b, Point::new(0.8, 0.5)) else {
         panic!()
     };
@@ -304,9 +304,9 @@ fn two_holes_joined_corner_to_corner_build_a_valid_arrangement() {
     // arrangement alone; `two_webs_bridged_by_a_crack_...` below covers the
     // fragments through real strikes.
     let pane = Pane::default();
-    let mut arr = Arrangement::new(&pane, 0.08, BroadPhase::Grid);
+    let mut arr = Arrangement::new(&pane, 0.08, BroadPhase::Grid).unwrap();
     let square = |arr: &mut Arrangement, x: f64, y: f64, s: f64| -> Vec<VertexId> {
-        let start = arr.insert_point(Point::new(x, y));
+        let start = arr.insert_point(Point::new(x, y)).unwrap();
         let mut corners = vec![start];
         let mut at = start;
         for p in [

@@ -37,8 +37,11 @@ impl Arrangement {
     /// Before anything is changed, the new edge is checked to cross nothing:
     /// if it would (only conceivable for near-degenerate input), nothing is
     /// added and the result is [`Step::Blocked`].
+    ///
+    /// A `from` that is not a vertex of this arrangement, or a `to` that is
+    /// not finite, adds nothing ([`Step::Blocked`]).
     pub fn extend(&mut self, from: VertexId, to: Point) -> Step {
-        if !to.is_finite() {
+        if !to.is_finite() || from.0 as usize >= self.vertices.len() {
             return Step::Blocked;
         }
         let a = self.position(from);
@@ -349,13 +352,13 @@ mod tests {
     use crate::pane::Pane;
 
     fn unit_pane() -> Arrangement {
-        Arrangement::new(&Pane::new(1.0, 1.0, 0.006), 0.1, BroadPhase::Grid)
+        Arrangement::new(&Pane::new(1.0, 1.0, 0.006), 0.1, BroadPhase::Grid).unwrap()
     }
 
     #[test]
     fn a_crack_stops_on_the_frame() {
         let mut arr = unit_pane();
-        let c = arr.insert_point(Point::new(0.5, 0.5));
+        let c = arr.insert_point(Point::new(0.5, 0.5)).unwrap();
         let step = arr.extend(c, Point::new(2.0, 0.5));
         let Step::Joined(v) = step else {
             panic!("{step:?}")
@@ -368,9 +371,9 @@ mod tests {
     fn axis_aligned_cracks_cross_detected_and_split() {
         // The report's multiples-of-90-degrees bug: must join, not pass.
         let mut arr = unit_pane();
-        let a = arr.insert_point(Point::new(0.5, 0.2));
+        let a = arr.insert_point(Point::new(0.5, 0.2)).unwrap();
         assert!(matches!(arr.extend(a, Point::new(0.5, 0.8)), Step::Open(_)));
-        let b = arr.insert_point(Point::new(0.2, 0.5));
+        let b = arr.insert_point(Point::new(0.2, 0.5)).unwrap();
         let Step::Joined(m) = arr.extend(b, Point::new(0.8, 0.5)) else {
             panic!()
         };
@@ -380,12 +383,33 @@ mod tests {
     }
 
     #[test]
+    fn bad_input_adds_nothing() {
+        let mut arr = unit_pane();
+        assert_eq!(arr.insert_point(Point::new(f64::NAN, 0.5)), None);
+        assert_eq!(arr.insert_point(Point::new(1.5, 0.5)), None);
+        assert_eq!(
+            arr.extend(VertexId(999), Point::new(0.5, 0.5)),
+            Step::Blocked
+        );
+        assert_eq!(
+            arr.extend(VertexId(0), Point::new(f64::INFINITY, 0.5)),
+            Step::Blocked
+        );
+        let bad = Pane::new(f64::NAN, 1.0, 0.006);
+        assert!(Arrangement::new(&bad, 0.1, BroadPhase::Grid).is_err());
+        let pane = Pane::new(1.0, 1.0, 0.006);
+        assert!(Arrangement::new(&pane, 0.0, BroadPhase::Grid).is_err());
+        assert!(Arrangement::new(&pane, f64::NAN, BroadPhase::Grid).is_err());
+        assert!(arr.validate().is_ok());
+    }
+
+    #[test]
     fn running_along_an_edge_is_blocked() {
         let mut arr = unit_pane();
         let corner = VertexId(0);
         assert_eq!(arr.extend(corner, Point::new(0.5, 0.0)), Step::Blocked);
         // Leaving the pane from its border is blocked too.
-        let edge_point = arr.insert_point(Point::new(0.5, 0.0));
+        let edge_point = arr.insert_point(Point::new(0.5, 0.0)).unwrap();
         assert_eq!(arr.extend(edge_point, Point::new(0.5, -0.3)), Step::Blocked);
         assert!(arr.validate().is_ok());
     }
@@ -393,11 +417,11 @@ mod tests {
     #[test]
     fn ending_near_a_vertex_snaps_to_it() {
         let mut arr = unit_pane();
-        let a = arr.insert_point(Point::new(0.2, 0.2));
+        let a = arr.insert_point(Point::new(0.2, 0.2)).unwrap();
         let Step::Open(v) = arr.extend(a, Point::new(0.4, 0.4)) else {
             panic!()
         };
-        let b = arr.insert_point(Point::new(0.6, 0.2));
+        let b = arr.insert_point(Point::new(0.6, 0.2)).unwrap();
         let near = Point::new(0.4 + 1e-9, 0.4 - 1e-9);
         assert_eq!(arr.extend(b, near), Step::Joined(v));
         assert!(arr.validate().is_ok());
@@ -406,12 +430,12 @@ mod tests {
     #[test]
     fn grazing_a_vertex_joins_it() {
         let mut arr = unit_pane();
-        let a = arr.insert_point(Point::new(0.2, 0.5));
+        let a = arr.insert_point(Point::new(0.2, 0.5)).unwrap();
         let Step::Open(v) = arr.extend(a, Point::new(0.5, 0.5)) else {
             panic!()
         };
         // Passes 1e-9 m from v: joins v rather than slipping past it.
-        let b = arr.insert_point(Point::new(0.5 + 1e-9, 0.1));
+        let b = arr.insert_point(Point::new(0.5 + 1e-9, 0.1)).unwrap();
         assert_eq!(arr.extend(b, Point::new(0.5 + 1e-9, 0.9)), Step::Joined(v));
         assert!(arr.validate().is_ok());
     }

@@ -17,6 +17,7 @@ use extend::Near;
 pub use extend::Step;
 pub use grid::BroadPhase;
 
+use crate::error::{check_range, Error};
 use crate::geometry::Point;
 use crate::pane::Pane;
 use grid::Grid;
@@ -85,8 +86,18 @@ pub(crate) const CANDIDATE_REACH: f64 = 3.0;
 
 impl Arrangement {
     /// An uncracked pane: four corners, four frame edges. `cell` is the grid's
-    /// cell size in metres (about two crack steps works well).
-    pub fn new(pane: &Pane, cell: f64, broad_phase: BroadPhase) -> Self {
+    /// cell size in metres (about two crack steps works well; any positive
+    /// size works). Fails on an invalid pane or a cell that is not a
+    /// positive finite number.
+    pub fn new(pane: &Pane, cell: f64, broad_phase: BroadPhase) -> Result<Self, Error> {
+        pane.validate()?;
+        check_range(
+            "grid cell",
+            cell,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            "the grid cell must be a positive number of metres",
+        )?;
         let diagonal = pane.width.hypot(pane.height);
         let mut arrangement = Arrangement {
             pane: *pane,
@@ -106,7 +117,7 @@ impl Arrangement {
         for i in 0..4 {
             arrangement.push_edge(corners[i], corners[(i + 1) % 4], EdgeKind::Frame);
         }
-        arrangement
+        Ok(arrangement)
     }
 
     /// True when no vertex lies within half the tolerance of an edge it is
@@ -308,21 +319,21 @@ impl Arrangement {
         self.near = near;
     }
 
-    /// Adds the point `p` (on the pane) as a vertex and returns it: an
-    /// existing vertex within the tolerance, or a new vertex splitting the
-    /// edge it lies on, or a new free vertex.
-    pub fn insert_point(&mut self, p: Point) -> VertexId {
-        let p = Point::new(
-            p.x.clamp(0.0, self.pane.width),
-            p.y.clamp(0.0, self.pane.height),
-        );
+    /// Adds the point `p` (on the pane, its edge included) as a vertex and
+    /// returns it: an existing vertex within the tolerance, or a new vertex
+    /// splitting the edge it lies on, or a new free vertex. `None` when `p`
+    /// is not finite or not on the pane.
+    pub fn insert_point(&mut self, p: Point) -> Option<VertexId> {
+        if !p.is_finite() || !self.pane.contains(p) {
+            return None;
+        }
         self.gather_near(p, p);
         let tol = self.tolerance;
         let mut nearest_edge: Option<(f64, EdgeId)> = None;
         for &Near { id, edge, u, v } in &self.near {
             for (w, wp) in [(edge.a, u), (edge.b, v)] {
                 if wp.distance(p) <= tol {
-                    return w;
+                    return Some(w);
                 }
             }
             let (_, d) = crate::geometry::closest_on_segment(u, v, p);
@@ -340,9 +351,9 @@ impl Arrangement {
                     n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, x).1 < limit
                 });
                 self.separated &= !crowded;
-                self.split_edge(e, x)
+                Some(self.split_edge(e, x))
             }
-            None => self.push_vertex(p),
+            None => Some(self.push_vertex(p)),
         }
     }
 }
