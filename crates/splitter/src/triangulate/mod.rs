@@ -15,6 +15,7 @@
 //! quantisation makes touch itself.
 
 mod integer;
+mod lookup;
 
 use crate::fragments::Fragment;
 use crate::geometry::Point;
@@ -22,6 +23,7 @@ use i_triangle::i_overlay::i_float::int::point::IntPoint;
 use i_triangle::int::triangulation::IntTriangulation;
 use i_triangle::int::triangulator::IntTriangulator;
 use integer::{quantise, shape_is_valid, star_fan};
+use lookup::PointTable;
 
 /// A triangle mesh in the pane's plane.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -67,7 +69,7 @@ pub(crate) struct Triangulator {
     quantum: f64,
     inner: IntTriangulator<i32, u32>,
     output: IntTriangulation<i32, u32>,
-    lookup: Vec<(i32, i32, Point)>,
+    lookup: PointTable,
     shape: Vec<Vec<IntPoint<i32>>>,
 }
 
@@ -80,7 +82,7 @@ impl Triangulator {
             quantum,
             inner,
             output: IntTriangulation::default(),
-            lookup: Vec::new(),
+            lookup: PointTable::default(),
             shape: Vec::new(),
         }
     }
@@ -132,37 +134,25 @@ impl Triangulator {
         }
         // Otherwise map each output point back to the exact vertex it came
         // from (points the triangulator made itself are dequantised).
-        self.lookup.clear();
+        let total = self.shape.iter().map(Vec::len).sum();
+        self.lookup.reset(total);
         for (contour, ring) in self
             .shape
             .iter()
             .zip(std::iter::once(&fragment.outer).chain(&fragment.holes))
         {
-            let pairs = contour.iter().zip(ring);
-            self.lookup.extend(pairs.map(|(q, &p)| (q.x, q.y, p)));
+            for (&q, &p) in contour.iter().zip(ring) {
+                self.lookup.insert(q, p);
+            }
         }
-        self.lookup.sort_unstable_by_key(|e| (e.0, e.1));
-        // i_triangle emits points in sweep order, which is usually the
-        // lookup's own order: walk both, searching only where they differ.
-        let lookup = &self.lookup;
-        let mut k = 0;
         let quantum = self.quantum;
         let vertices = self
             .output
             .points
             .iter()
-            .map(|q| {
-                if lookup.get(k).is_some_and(|e| (e.0, e.1) == (q.x, q.y)) {
-                    k += 1;
-                    return lookup[k - 1].2;
-                }
-                match lookup.binary_search_by(|e| (e.0, e.1).cmp(&(q.x, q.y))) {
-                    Ok(i) => {
-                        k = i + 1;
-                        lookup[i].2
-                    }
-                    Err(_) => Point::new(q.x as f64 * quantum, q.y as f64 * quantum),
-                }
+            .map(|&q| {
+                let dequantised = || Point::new(q.x as f64 * quantum, q.y as f64 * quantum);
+                self.lookup.get(q).unwrap_or_else(dequantised)
             })
             .collect();
         fragment.triangles = Triangles {
