@@ -7,8 +7,8 @@
 //! Case counts are chosen so that the whole file runs in well under a
 //! minute in a debug build on two cores. Runs are reproducible: the
 //! generator starts from a fixed seed, so `cargo test` checks the same cases
-//! every time (a rare engine bug, see `regressions.rs`, must not make
-//! CI flaky). To explore further, set either variable:
+//! every time and CI is never flaky. To explore further, set either
+//! variable:
 //!
 //! ```text
 //! PROPTEST_RNG_SEED=12345 cargo test -p splitter --test properties

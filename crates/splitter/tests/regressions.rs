@@ -1,9 +1,8 @@
 //! Named regression tests for the report's known issues, and for engine
 //! bugs found while writing this suite.
 //!
-//! Tests marked `#[ignore = "engine bug: ..."]` reproduce open engine bugs
-//! with exact inputs; run them with `cargo test --test regressions --
-//! --ignored` and un-ignore them once fixed.
+//! The bugs found here were fixed; their tests keep the exact inputs that
+//! showed them.
 
 use splitter::{
     Arrangement, BroadPhase, EdgeKind, Fracture, Fragment, Model, Pane, Point, Step, Strike,
@@ -489,7 +488,7 @@ fn a_strike_exactly_on_a_corner_gives_a_valid_fracture() {
 }
 
 // --------------------------------------------------------------------------
-// Open engine bugs found by this suite.
+// Engine bugs found by this suite (fixed).
 
 /// A breaking strike exactly on a corner may make no crack at all: with a
 /// lone pair of radials (crack energy below 2), both point off the pane
