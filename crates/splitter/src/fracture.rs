@@ -94,13 +94,16 @@ impl Fracture {
         if decision.broke() {
             let plan = CrackPlan::new(model, decision.energy, &mut rng);
             radials = plan.radials.len();
-            let off_pane = Error::StrikeOffPane {
+            let off_pane = || Error::StrikeOffPane {
                 x: strike.at.x,
                 y: strike.at.y,
                 width: pane.width,
                 height: pane.height,
             };
-            let origin = self.arrangement.insert_point(strike.at).ok_or(off_pane)?;
+            let origin = self
+                .arrangement
+                .insert_point(strike.at)
+                .ok_or_else(off_pane)?;
             let unit = model.unit_length(&pane);
             self.arrangement.refine_grid(plan.grid_cell(model) * unit);
             let before = self.arrangement.crack_count();

@@ -490,11 +490,9 @@ fn a_strike_exactly_on_a_corner_gives_a_valid_fracture() {
 // --------------------------------------------------------------------------
 // Engine bugs found by this suite (fixed).
 
-/// A breaking strike exactly on a corner may make no crack at all: with a
-/// lone pair of radials (crack energy below 2), both point off the pane
-/// about half the time, and `StrikeOutcome { broke: true, radials: 2 }`
-/// comes with an intact, held pane. `radial_count` documents "a pane that
-/// breaks always cracks".
+/// A strike exactly on a corner with a lone pair of radials (crack energy
+/// below 2) aims both off the pane about half the time. It used to report
+/// `broke: true` with an intact pane; now `broke` means a crack was made.
 #[test]
 fn a_strike_on_a_corner_whose_cracks_all_miss_the_glass_does_not_break_it() {
     let pane = Pane::default();
