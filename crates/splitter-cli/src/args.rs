@@ -85,7 +85,8 @@ pub struct BreakArgs {
     /// Seed of the strike's randomness (same seed, same fracture).
     #[arg(long, default_value_t = 0, value_name = "N")]
     pub seed: u64,
-    /// Output file; its extension picks the format: .json, .svg or .png.
+    /// Output file; its extension picks the format: .json, .svg, .png or
+    /// .glb (glTF 2.0 binary of the shards).
     /// Without it, JSON goes to stdout.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Option<PathBuf>,

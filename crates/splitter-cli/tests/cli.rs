@@ -79,6 +79,7 @@ fn the_extension_picks_the_format() {
         ("a.json", b"{".as_slice()),
         ("a.svg", b"<svg".as_slice()),
         ("a.png", b"\x89PNG".as_slice()),
+        ("a.glb", b"glTF".as_slice()),
     ] {
         let path = dir.join(name);
         let out = splitter(&["break", "--seed", "3", "-o", path.to_str().unwrap()]);
@@ -91,7 +92,7 @@ fn the_extension_picks_the_format() {
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
-    assert_eq!(names.len(), 3, "{names:?}");
+    assert_eq!(names.len(), 4, "{names:?}");
 }
 
 #[test]

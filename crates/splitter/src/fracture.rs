@@ -9,6 +9,7 @@ use crate::invalid::Invalid;
 use crate::model::{strength, BreakDecision, CrackPlan, Model};
 use crate::pane::{Pane, Strike};
 use crate::rng::Random;
+use crate::solid::Shard;
 use crate::triangulate::Triangulator;
 
 /// What one strike did.
@@ -160,6 +161,12 @@ impl Fracture {
     /// The arrangement holding all crack geometry.
     pub fn arrangement(&self) -> &Arrangement {
         &self.arrangement
+    }
+
+    /// Every fragment as a solid shard (mesh and mass properties).
+    pub fn shards(&self) -> impl Iterator<Item = Shard> + '_ {
+        let pane = self.pane();
+        self.fragments.iter().map(move |f| Shard::of(f, pane))
     }
 
     /// Every crack segment once, split at every junction, metres.

@@ -21,6 +21,7 @@
 
 mod arrangement;
 mod error;
+pub mod export;
 mod fracture;
 mod fragments;
 mod geometry;
@@ -29,6 +30,7 @@ mod invalid;
 mod model;
 mod pane;
 mod rng;
+pub mod solid;
 mod triangulate;
 
 pub use arrangement::{
@@ -44,4 +46,5 @@ pub use pane::{
     Pane, Strike, MAX_ASPECT_RATIO, MAX_PANE_SIDE, MAX_THICKNESS, MAX_VELOCITY, MIN_PANE_SIDE,
 };
 pub use rng::Random;
+pub use solid::{MassProperties, Shard, ShardMesh, GLASS_DENSITY};
 pub use triangulate::Triangles;

@@ -16,6 +16,7 @@ pub enum Format {
     Json,
     Svg,
     Png,
+    Glb,
 }
 
 impl Format {
@@ -29,8 +30,9 @@ impl Format {
             Some("json") => Ok(Format::Json),
             Some("svg") => Ok(Format::Svg),
             Some("png") => Ok(Format::Png),
+            Some("glb") => Ok(Format::Glb),
             _ => Err(CliError::Input(format!(
-                "output file '{}' must end in .json, .svg or .png",
+                "output file '{}' must end in .json, .svg, .png or .glb",
                 path.display()
             ))),
         }
@@ -43,6 +45,7 @@ pub fn render(fracture: &Fracture, format: Format) -> Result<Vec<u8>, CliError> 
         Format::Json => json::to_string(fracture).into_bytes(),
         Format::Svg => svg::to_string(fracture).into_bytes(),
         Format::Png => png::single(fracture)?,
+        Format::Glb => splitter::export::glb(fracture),
     })
 }
 

@@ -1,0 +1,165 @@
+//! glTF 2.0 binary (`.glb`) of a fracture's shards.
+//!
+//! One node and one mesh per fragment, in the pane frame (metres; glTF's
+//! +y up matches the pane's). Node names read `fragment-<id>-held` or
+//! `fragment-<id>-loose`; the node's `extras` carry `id`, `loose`,
+//! `area_m2` and `mass_kg`. Every mesh has positions, normals, UVs and
+//! 32-bit indices, and shares one glass material.
+
+use crate::fracture::Fracture;
+use crate::solid::{Shard, ShardMesh};
+use serde_json::{json, Value};
+
+const ARRAY_BUFFER: u32 = 34962;
+const ELEMENT_ARRAY_BUFFER: u32 = 34963;
+const FLOAT: u32 = 5126;
+const UNSIGNED_INT: u32 = 5125;
+const GLB_MAGIC: u32 = 0x4654_6C67;
+const CHUNK_JSON: u32 = 0x4E4F_534A;
+const CHUNK_BIN: u32 = 0x004E_4942;
+
+/// The glTF 2.0 binary of every fragment of `fracture` as a solid shard.
+pub fn glb(fracture: &Fracture) -> Vec<u8> {
+    let mut doc = Document::default();
+    for fragment in fracture.fragments() {
+        doc.add_shard(&Shard::of(fragment, fracture.pane()));
+    }
+    doc.into_glb()
+}
+
+/// The glTF JSON being built and its binary buffer.
+#[derive(Default)]
+struct Document {
+    buffer: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+    meshes: Vec<Value>,
+    nodes: Vec<Value>,
+}
+
+impl Document {
+    fn add_shard(&mut self, shard: &Shard) {
+        let mesh = &shard.mesh;
+        let (min, max) = bounds(mesh);
+        let count = mesh.vertex_count();
+        let position = self.accessor(floats(&mesh.positions), ARRAY_BUFFER, FLOAT, count, "VEC3");
+        self.accessors[position]["min"] = json!(min);
+        self.accessors[position]["max"] = json!(max);
+        let normal = self.accessor(floats(&mesh.normals), ARRAY_BUFFER, FLOAT, count, "VEC3");
+        let uv = self.accessor(floats(&mesh.uvs), ARRAY_BUFFER, FLOAT, count, "VEC2");
+        let indices = self.accessor(
+            mesh.indices.iter().flat_map(|i| i.to_le_bytes()).collect(),
+            ELEMENT_ARRAY_BUFFER,
+            UNSIGNED_INT,
+            mesh.indices.len(),
+            "SCALAR",
+        );
+        let state = if shard.loose { "loose" } else { "held" };
+        let name = format!("fragment-{}-{state}", shard.id);
+        self.meshes.push(json!({
+            "name": name,
+            "primitives": [{
+                "attributes": { "POSITION": position, "NORMAL": normal, "TEXCOORD_0": uv },
+                "indices": indices,
+                "material": 0,
+            }],
+        }));
+        self.nodes.push(json!({
+            "name": name,
+            "mesh": self.meshes.len() - 1,
+            "extras": {
+                "id": shard.id,
+                "loose": shard.loose,
+                "area_m2": shard.area,
+                "mass_kg": shard.mass.mass,
+            },
+        }));
+    }
+
+    /// Appends `bytes` as a buffer view with one accessor; returns its index.
+    fn accessor(
+        &mut self,
+        bytes: Vec<u8>,
+        target: u32,
+        component: u32,
+        count: usize,
+        kind: &str,
+    ) -> usize {
+        self.views.push(json!({
+            "buffer": 0,
+            "byteOffset": self.buffer.len(),
+            "byteLength": bytes.len(),
+            "target": target,
+        }));
+        self.buffer.extend_from_slice(&bytes);
+        self.accessors.push(json!({
+            "bufferView": self.views.len() - 1,
+            "componentType": component,
+            "count": count,
+            "type": kind,
+        }));
+        self.accessors.len() - 1
+    }
+
+    fn into_glb(self) -> Vec<u8> {
+        let root = json!({
+            "asset": { "version": "2.0", "generator": concat!("splitter ", env!("CARGO_PKG_VERSION")) },
+            "scene": 0,
+            "scenes": [{ "name": "pane", "nodes": (0..self.nodes.len()).collect::<Vec<_>>() }],
+            "nodes": self.nodes,
+            "meshes": self.meshes,
+            "materials": [{
+                "name": "glass",
+                "pbrMetallicRoughness": {
+                    "baseColorFactor": [0.85, 0.95, 0.92, 0.35],
+                    "metallicFactor": 0.0,
+                    "roughnessFactor": 0.05,
+                },
+                "alphaMode": "BLEND",
+                "doubleSided": false,
+            }],
+            "accessors": self.accessors,
+            "bufferViews": self.views,
+            "buffers": [{ "byteLength": self.buffer.len() }],
+        });
+        let mut json = serde_json::to_vec(&root).unwrap_or_default();
+        pad(&mut json, b' ');
+        let mut bin = self.buffer;
+        pad(&mut bin, 0);
+        let total = 12 + 8 + json.len() + 8 + bin.len();
+        let mut out = Vec::with_capacity(total);
+        for word in [GLB_MAGIC, 2, total as u32] {
+            out.extend_from_slice(&word.to_le_bytes());
+        }
+        for (kind, chunk) in [(CHUNK_JSON, &json), (CHUNK_BIN, &bin)] {
+            out.extend_from_slice(&(chunk.len() as u32).to_le_bytes());
+            out.extend_from_slice(&kind.to_le_bytes());
+            out.extend_from_slice(chunk);
+        }
+        out
+    }
+}
+
+fn floats(values: &[f32]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+/// Per-axis minimum and maximum of the positions.
+fn bounds(mesh: &ShardMesh) -> ([f32; 3], [f32; 3]) {
+    let mut min = [f32::INFINITY; 3];
+    let mut max = [f32::NEG_INFINITY; 3];
+    for p in mesh.positions.chunks_exact(3) {
+        for axis in 0..3 {
+            min[axis] = min[axis].min(p[axis]);
+            max[axis] = max[axis].max(p[axis]);
+        }
+    }
+    (min, max)
+}
+
+/// Pads `bytes` with `fill` to a multiple of four.
+fn pad(bytes: &mut Vec<u8>, fill: u8) {
+    while bytes.len() % 4 != 0 {
+        bytes.push(fill);
+    }
+}

@@ -1,0 +1,6 @@
+//! Interchange formats that live with the engine (so that the CLI and the
+//! WebAssembly module write the same bytes).
+
+mod glb;
+
+pub use glb::glb;
