@@ -1,2 +1,32 @@
 //! Splitter's shards as rigid bodies in a rapier3d room.
+//!
+//! A [`Room`] sized for the pane (floor, ceiling, walls, and a wall across
+//! it holding the framed window), and a [`World`] that simulates it: the
+//! glass still held by the frame is one fixed body, rebuilt after each
+//! strike ([`World::sync`]); loose fragments become falling shards
+//! ([`World::knock_out`]) stepped at a fixed 1/60 s ([`World::step`]).
+//!
+//! Frames: the pane frame (metres, x right and y up from the pane's
+//! lower-left corner, z through the thickness, +z towards the player) maps
+//! into the world frame (metres, y up, floor top at y = 0) by the pure
+//! translation [`Room::pane_origin`]. A shard's local frame is the pane
+//! frame, so an unmoved shard has the identity rotation and translation
+//! `pane_origin`.
+//!
+//! Deterministic per platform: the same calls give bit-identical transforms
+//! (rapier's `enhanced-determinism`; no clock, threads or randomness).
 #![warn(missing_docs)]
+
+mod material;
+mod room;
+mod shape;
+mod world;
+
+pub use material::{
+    GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
+    TIME_STEP,
+};
+pub use room::{
+    BoxKind, Room, RoomBox, FRAME_WIDTH, SILL_HEIGHT, WALL_THICKNESS, WINDOW_WALL_THICKNESS,
+};
+pub use world::{Body, Motion, World};

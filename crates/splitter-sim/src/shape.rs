@@ -1,0 +1,117 @@
+//! Collision shapes of glass: fragments extruded through the pane's
+//! thickness, in pane-frame coordinates (z from −t/2 to +t/2).
+
+use rapier3d::prelude::{Pose, SharedShape, Vector};
+use splitter::{orient, Fragment, Point};
+
+/// A solid for a loose fragment: one convex prism when its outline is
+/// convex and it has no holes, else a compound of one prism per triangle.
+/// `None` when nothing solid is left (every triangle degenerate).
+pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
+    if fragment.holes.is_empty() && is_convex(&fragment.outer) {
+        if let Some(shape) = convex_prism(&fragment.outer, thickness) {
+            return Some(shape);
+        }
+    }
+    compound(std::iter::once(fragment), thickness)
+}
+
+/// One compound of triangle prisms for every fragment given (the held
+/// glass); `None` when there is no triangle.
+pub(crate) fn compound<'a>(
+    fragments: impl IntoIterator<Item = &'a Fragment>,
+    thickness: f64,
+) -> Option<SharedShape> {
+    let mut parts = Vec::new();
+    for f in fragments {
+        for tri in f.triangles.iter() {
+            if let Some(prism) = triangle_prism(tri, thickness) {
+                parts.push((Pose::IDENTITY, prism));
+            }
+        }
+    }
+    (!parts.is_empty()).then(|| SharedShape::compound(parts))
+}
+
+/// True when the counter-clockwise ring never turns clockwise (collinear
+/// points allowed), by the exact orientation predicate.
+pub(crate) fn is_convex(ring: &[Point]) -> bool {
+    let n = ring.len();
+    n >= 3 && (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]) >= 0.0)
+}
+
+fn lift(p: Point, z: f64) -> Vector {
+    Vector::new(p.x as f32, p.y as f32, z as f32)
+}
+
+/// The convex hull of a convex ring extruded through the thickness.
+fn convex_prism(ring: &[Point], thickness: f64) -> Option<SharedShape> {
+    let h = 0.5 * thickness;
+    let points: Vec<Vector> = ring
+        .iter()
+        .flat_map(|&p| [lift(p, -h), lift(p, h)])
+        .collect();
+    SharedShape::convex_hull(&points)
+}
+
+/// A counter-clockwise triangle extruded through the thickness, its eight
+/// faces given (no hull computed); `None` when it is degenerate.
+fn triangle_prism([a, b, c]: [Point; 3], thickness: f64) -> Option<SharedShape> {
+    let h = 0.5 * thickness;
+    if orient(a, b, c) <= 0.0 {
+        return None;
+    }
+    // 0, 1, 2 at the back (−t/2); 3, 4, 5 at the front.
+    let points = vec![
+        lift(a, -h),
+        lift(b, -h),
+        lift(c, -h),
+        lift(a, h),
+        lift(b, h),
+        lift(c, h),
+    ];
+    const FACES: [[u32; 3]; 8] = [
+        [3, 4, 5],
+        [0, 2, 1],
+        [0, 1, 4],
+        [0, 4, 3],
+        [1, 2, 5],
+        [1, 5, 4],
+        [2, 0, 3],
+        [2, 3, 5],
+    ];
+    SharedShape::convex_mesh(points.clone(), &FACES).or_else(|| SharedShape::convex_hull(&points))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    #[test]
+    fn convexity_by_exact_orientation() {
+        assert!(is_convex(&[p(0., 0.), p(1., 0.), p(1., 1.), p(0., 1.)]));
+        // A collinear point on an edge keeps it convex.
+        assert!(is_convex(&[p(0., 0.), p(0.5, 0.), p(1., 0.), p(0., 1.)]));
+        // A reflex corner does not.
+        assert!(!is_convex(&[p(0., 0.), p(1., 0.), p(0.3, 0.3), p(0., 1.)]));
+        assert!(!is_convex(&[p(0., 0.), p(1., 0.)]));
+    }
+
+    #[test]
+    fn triangle_prism_has_the_triangles_volume() {
+        let t = 0.006;
+        let shape = triangle_prism([p(0., 0.), p(0.2, 0.), p(0., 0.1)], t).unwrap();
+        let volume = shape.mass_properties(1.0).mass();
+        let expected = 0.5 * 0.2 * 0.1 * t;
+        assert!(
+            (volume as f64 - expected).abs() < 1e-4 * expected,
+            "{volume}"
+        );
+        assert!(triangle_prism([p(0., 0.), p(0.0, 0.1), p(0.2, 0.)], t).is_none());
+        assert!(triangle_prism([p(0., 0.), p(0.1, 0.1), p(0.2, 0.2)], t).is_none());
+    }
+}

@@ -1,0 +1,341 @@
+//! The simulation: the room, the held glass as one fixed body, and the
+//! loose shards as dynamic bodies, stepped at a fixed 1/60 s.
+
+use std::collections::BTreeSet;
+
+use rapier3d::prelude::{
+    ColliderBuilder, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
+};
+use splitter::{Error, Fracture, Fragment, Pane};
+
+use crate::material::{
+    GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
+    TIME_STEP,
+};
+use crate::room::Room;
+use crate::shape;
+
+/// Rapier's length unit, metres: its slop, prediction distance and sleep
+/// threshold scale with it. A tenth of a metre keeps the allowed overlap
+/// (0.5 mm) well under the glass's thickness.
+const LENGTH_UNIT: f32 = 0.1;
+/// Continuous collision detection for falling shards.
+const CCD: bool = false;
+
+/// One falling shard.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// The id of the fragment it was made from, as numbered by the fracture
+    /// at the time it was knocked out.
+    pub fragment_id: u32,
+    /// Mass, kg (glass density × volume).
+    pub mass: f64,
+    handle: RigidBodyHandle,
+}
+
+/// Where a body is and how it moves, world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion {
+    /// Translation, metres: the world position of the pane frame's origin
+    /// as carried by the body.
+    pub translation: [f32; 3],
+    /// Rotation, unit quaternion `[x, y, z, w]`.
+    pub rotation: [f32; 4],
+    /// Linear velocity of the centre of mass, m/s.
+    pub linvel: [f32; 3],
+    /// Angular velocity, rad/s.
+    pub angvel: [f32; 3],
+    /// True when rapier has put it to sleep.
+    pub sleeping: bool,
+}
+
+impl Motion {
+    /// Maps a point from the pane frame (the shard's local frame) to the
+    /// world, metres.
+    pub fn apply(&self, local: [f64; 3]) -> [f64; 3] {
+        let [qx, qy, qz, qw] = self.rotation.map(f64::from);
+        let [x, y, z] = local;
+        // v + 2 q × (q × v + w v)
+        let (cx, cy, cz) = (
+            qy * z - qz * y + qw * x,
+            qz * x - qx * z + qw * y,
+            qx * y - qy * x + qw * z,
+        );
+        let r = [
+            x + 2.0 * (qy * cz - qz * cy),
+            y + 2.0 * (qz * cx - qx * cz),
+            z + 2.0 * (qx * cy - qy * cx),
+        ];
+        let t = self.translation.map(f64::from);
+        [r[0] + t[0], r[1] + t[1], r[2] + t[2]]
+    }
+}
+
+/// The physics of one window: a [`Room`], the held glass fixed in the
+/// frame, and the shards knocked out of it falling under gravity.
+///
+/// ```
+/// use splitter::{Fracture, Model, Pane, Strike};
+/// use splitter_sim::World;
+/// let pane = Pane::default();
+/// let fracture = Fracture::of(&pane, &Strike::new(pane.center(), 30.0, 1), &Model::splitter_2004()).unwrap();
+/// let mut world = World::new(&pane).unwrap();
+/// world.sync(&fracture);
+/// let falling = world.knock_out(&fracture, [0.0, 0.0, -1.5]);
+/// assert_eq!(falling, world.body_count());
+/// assert!(falling > 0);
+/// world.step();
+/// let mut transforms = Vec::new();
+/// world.transforms_into(&mut transforms);
+/// assert_eq!(transforms.len(), 7 * falling);
+/// ```
+pub struct World {
+    physics: PhysicsWorld,
+    room: Room,
+    pane: Pane,
+    held: Option<SharedShape>,
+    held_body: Option<RigidBodyHandle>,
+    bodies: Vec<Body>,
+    fallen: BTreeSet<FragmentKey>,
+}
+
+impl World {
+    /// A world with the room for `pane` and nothing in the window yet (call
+    /// [`World::sync`]). Fails when the pane is invalid.
+    pub fn new(pane: &Pane) -> Result<World, Error> {
+        pane.validate()?;
+        let mut world = World {
+            physics: PhysicsWorld::new(),
+            room: Room::for_pane(pane),
+            pane: *pane,
+            held: None,
+            held_body: None,
+            bodies: Vec::new(),
+            fallen: BTreeSet::new(),
+        };
+        world.rebuild();
+        Ok(world)
+    }
+
+    /// The room.
+    pub fn room(&self) -> &Room {
+        &self.room
+    }
+
+    /// The pane this world was made for.
+    pub fn pane(&self) -> &Pane {
+        &self.pane
+    }
+
+    /// Rebuilds the fixed glass held in the frame from `fracture`'s held
+    /// (not loose) fragments; call it after each strike. `fracture` should
+    /// be of this world's pane. Falling shards are left as they are.
+    pub fn sync(&mut self, fracture: &Fracture) {
+        let held = fracture.fragments().iter().filter(|f| !f.loose);
+        self.held = shape::compound(held, fracture.pane().thickness);
+        if let Some(old) = self.held_body.take() {
+            self.physics.remove_body(old);
+        }
+        self.held_body = self.insert_held();
+    }
+
+    /// Makes every loose fragment of `fracture` that is not already falling
+    /// a dynamic body, starting at rest in the pane with linear velocity
+    /// `push` (m/s, world frame) and a small spin derived from its id.
+    /// Returns how many started to fall. A non-finite push counts as zero.
+    pub fn knock_out(&mut self, fracture: &Fracture, push: [f64; 3]) -> usize {
+        let push = push.map(|v| {
+            if v.is_finite() {
+                v.clamp(-100.0, 100.0)
+            } else {
+                0.0
+            }
+        });
+        let thickness = fracture.pane().thickness;
+        let mut count = 0;
+        for fragment in fracture.fragments().iter().filter(|f| f.loose) {
+            let key = FragmentKey::of(fragment);
+            if self.fallen.contains(&key) {
+                continue;
+            }
+            let Some(shape) = shape::loose_shape(fragment, thickness) else {
+                continue;
+            };
+            self.fallen.insert(key);
+            self.add_shard(fragment.id, shape, push);
+            count += 1;
+        }
+        count
+    }
+
+    /// Advances the simulation by one fixed step of 1/60 s.
+    pub fn step(&mut self) {
+        self.physics.step();
+    }
+
+    /// The falling shards, in the order they were knocked out.
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+
+    /// How many shards are falling (or lying).
+    pub fn body_count(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// Where body `index` is and how it moves; `None` out of range.
+    pub fn motion(&self, index: usize) -> Option<Motion> {
+        let rb = &self.physics.bodies[self.bodies.get(index)?.handle];
+        let pose = rb.position();
+        Some(Motion {
+            translation: pose.translation.to_array(),
+            rotation: pose.rotation.to_array(),
+            linvel: rb.linvel().to_array(),
+            angvel: rb.angvel().to_array(),
+            sleeping: rb.is_sleeping(),
+        })
+    }
+
+    /// Writes 7 floats per body, in body order, into `out` (cleared first):
+    /// `tx, ty, tz, qx, qy, qz, qw`, mapping the body's local coordinates
+    /// (= pane frame, metres) to the world: `world = q · local + t`.
+    pub fn transforms_into(&self, out: &mut Vec<f32>) {
+        out.clear();
+        out.reserve(7 * self.bodies.len());
+        for body in &self.bodies {
+            let pose = self.physics.bodies[body.handle].position();
+            out.extend_from_slice(&pose.translation.to_array());
+            out.extend_from_slice(&pose.rotation.to_array());
+        }
+    }
+
+    /// How many bodies are asleep.
+    pub fn sleeping_count(&self) -> usize {
+        let bodies = &self.physics.bodies;
+        self.bodies
+            .iter()
+            .filter(|b| bodies[b.handle].is_sleeping())
+            .count()
+    }
+
+    /// Removes every falling body; the held glass stays. Fragments knocked
+    /// out before can be knocked out again.
+    pub fn reset(&mut self) {
+        self.bodies.clear();
+        self.fallen.clear();
+        self.rebuild();
+    }
+
+    /// A fresh rapier world with the room and the held glass.
+    fn rebuild(&mut self) {
+        self.bodies.clear();
+        let mut physics = PhysicsWorld::new();
+        let p = &mut physics.integration_parameters;
+        p.dt = TIME_STEP as f32;
+        p.length_unit = LENGTH_UNIT;
+        let fixed = physics.insert_body(RigidBodyBuilder::fixed());
+        for b in &self.room.boxes {
+            let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
+            let collider = ColliderBuilder::cuboid(hx, hy, hz)
+                .translation(vec3(b.center))
+                .friction(ROOM_FRICTION as f32)
+                .restitution(ROOM_RESTITUTION as f32);
+            physics.insert_collider(collider, Some(fixed));
+        }
+        self.physics = physics;
+        self.held_body = self.insert_held();
+    }
+
+    /// The held glass as a fixed body at the pane's origin.
+    fn insert_held(&mut self) -> Option<RigidBodyHandle> {
+        let held = self.held.clone()?;
+        let body = RigidBodyBuilder::fixed().translation(vec3(self.room.pane_origin));
+        Some(self.physics.insert(body, glass(held)).0)
+    }
+
+    fn add_shard(&mut self, fragment_id: u32, shape: SharedShape, push: [f64; 3]) {
+        let body = RigidBodyBuilder::dynamic()
+            .translation(vec3(self.room.pane_origin))
+            .linvel(vec3(push))
+            .angvel(vec3(spin(fragment_id)))
+            .ccd_enabled(CCD);
+        let (handle, _) = self.physics.insert(body, glass(shape));
+        let mass = self.physics.bodies[handle].mass() as f64;
+        self.bodies.push(Body {
+            fragment_id,
+            mass,
+            handle,
+        });
+    }
+}
+
+fn glass(shape: SharedShape) -> ColliderBuilder {
+    ColliderBuilder::new(shape)
+        .density(GLASS_DENSITY as f32)
+        .friction(GLASS_FRICTION as f32)
+        .restitution(GLASS_RESTITUTION as f32)
+}
+
+fn vec3(v: [f64; 3]) -> Vector {
+    Vector::new(v[0] as f32, v[1] as f32, v[2] as f32)
+}
+
+/// A small spin, rad/s, from the fragment id alone (SplitMix64 bits).
+fn spin(id: u32) -> [f64; 3] {
+    let mut z = u64::from(id).wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    [0, 21, 42].map(|s| {
+        let unit = ((z >> s) & 0x1F_FFFF) as f64 / 0x1F_FFFF as f64;
+        (2.0 * unit - 1.0) * MAX_SPIN
+    })
+}
+
+/// What identifies a fragment across strikes (ids are renumbered when the
+/// fragments are rebuilt): its area and its lowest-leftmost vertex, bit for
+/// bit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct FragmentKey([u64; 3]);
+
+impl FragmentKey {
+    fn of(f: &Fragment) -> FragmentKey {
+        let lowest = f.outer.iter().min_by(|a, b| {
+            (a.y, a.x)
+                .partial_cmp(&(b.y, b.x))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        let (x, y) = lowest.map_or((0.0, 0.0), |p| (p.x, p.y));
+        FragmentKey([f.area.to_bits(), x.to_bits(), y.to_bits()])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spin_is_small_and_varies_with_the_id() {
+        let a = spin(1);
+        assert!(a.iter().all(|w| w.abs() <= MAX_SPIN));
+        assert_ne!(a, spin(2));
+        assert_eq!(a, spin(1));
+    }
+
+    #[test]
+    fn motion_applies_the_rotation() {
+        let h = std::f32::consts::FRAC_1_SQRT_2;
+        // 90° about z: x → y.
+        let m = Motion {
+            translation: [1.0, 2.0, 3.0],
+            rotation: [0.0, 0.0, h, h],
+            linvel: [0.0; 3],
+            angvel: [0.0; 3],
+            sleeping: false,
+        };
+        let p = m.apply([1.0, 0.0, 0.0]);
+        assert!(
+            (p[0] - 1.0).abs() < 1e-6 && (p[1] - 3.0).abs() < 1e-6 && (p[2] - 3.0).abs() < 1e-6
+        );
+    }
+}
