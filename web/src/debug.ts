@@ -1,0 +1,142 @@
+// `window.splitterDebug`: a read-only view of the simulator for tests and
+// curious users. State getters, screen geometry of the pane, and a few
+// hooks (aim the camera, a physics benchmark, parse an exported .glb).
+
+import type { App, StrikeTiming } from './app';
+import { benchPhysics, type BenchOptions, type BenchResult } from './bench';
+
+export interface GlbSummary {
+  nodeCount: number;
+  nodeNames: string[];
+  meshCount: number;
+}
+
+export interface SplitterDebug {
+  readonly ready: boolean;
+  readonly error: string | null;
+  readonly fragments: number;
+  readonly loose: number;
+  readonly bodies: number;
+  readonly sleeping: number;
+  readonly strikes: number;
+  readonly velocity: number;
+  readonly fps: number;
+  readonly frames: number;
+  readonly locked: boolean;
+  /** Median of the recent physics steps, ms (NaN before any). */
+  readonly stepMs: number;
+  /** Click to cracks on screen for the last strike that broke, ms. */
+  readonly lastStrikeMs: number;
+  readonly lastStrike: StrikeTiming | null;
+  readonly pane: { width: number; height: number; thickness: number };
+  readonly paneOrigin: [number, number, number];
+  readonly camera: { position: [number, number, number]; yaw: number; pitch: number };
+  bodyHeights(): number[];
+  bodyBottoms(): number[];
+  paneRegion(): { x: number; y: number; width: number; height: number };
+  screenOf(x: number, y: number): { x: number; y: number };
+  aim(x: number, y: number): void;
+  fingerprint(): string;
+  benchPhysics(opts?: BenchOptions): BenchResult;
+  parseGlb(bytes: ArrayLike<number>): Promise<GlbSummary>;
+}
+
+declare global {
+  interface Window {
+    splitterDebug: SplitterDebug;
+  }
+}
+
+async function parseGlb(bytes: ArrayLike<number>): Promise<GlbSummary> {
+  const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
+  const data = Uint8Array.from(bytes);
+  const gltf = await new GLTFLoader().parseAsync(data.buffer, '');
+  const json = gltf.parser.json as { nodes?: { name?: string }[] };
+  let meshCount = 0;
+  gltf.scene.traverse((o) => {
+    if ((o as { isMesh?: boolean }).isMesh) meshCount++;
+  });
+  return {
+    nodeCount: json.nodes?.length ?? 0,
+    nodeNames: (json.nodes ?? []).map((n) => n.name ?? ''),
+    meshCount,
+  };
+}
+
+export function installDebug(getApp: () => App | null, getError: () => string | null): void {
+  const need = (): App => {
+    const app = getApp();
+    if (!app) throw new Error('splitter is not ready');
+    return app;
+  };
+  const num = (f: (a: App) => number): number => {
+    const app = getApp();
+    return app ? f(app) : 0;
+  };
+  const api: SplitterDebug = {
+    get ready() {
+      return getApp() !== null && (getApp()?.frameCount ?? 0) > 0;
+    },
+    get error() {
+      return getError();
+    },
+    get fragments() {
+      return num((a) => a.fragmentCount);
+    },
+    get loose() {
+      return num((a) => a.looseCount);
+    },
+    get bodies() {
+      return num((a) => a.bodyCount);
+    },
+    get sleeping() {
+      return num((a) => a.sleepingCount);
+    },
+    get strikes() {
+      return num((a) => a.strikeCount);
+    },
+    get velocity() {
+      return num((a) => a.params.velocity);
+    },
+    get fps() {
+      return num((a) => a.fps);
+    },
+    get frames() {
+      return num((a) => a.frameCount);
+    },
+    get locked() {
+      return getApp()?.controls.locked ?? false;
+    },
+    get stepMs() {
+      return getApp()?.stepTimes.median() ?? NaN;
+    },
+    get lastStrikeMs() {
+      return getApp()?.lastStrike?.totalMs ?? NaN;
+    },
+    get lastStrike() {
+      const s = getApp()?.lastStrike;
+      return s ? { ...s } : null;
+    },
+    get pane() {
+      return { ...need().paneSize };
+    },
+    get paneOrigin() {
+      const o = need().room.paneOrigin;
+      return [o[0], o[1], o[2]] as [number, number, number];
+    },
+    get camera() {
+      const app = need();
+      const p = app.stage.camera.position;
+      return { position: [p.x, p.y, p.z] as [number, number, number], yaw: app.controls.yaw, pitch: app.controls.pitch };
+    },
+    bodyHeights: () => need().bodyHeights(),
+    bodyBottoms: () => need().bodyBottoms(),
+    paneRegion: () => need().paneRegion(),
+    screenOf: (x, y) => need().screenOf(x, y),
+    aim: (x, y) => need().aim(x, y),
+    fingerprint: () => need().fingerprint(),
+    benchPhysics: (opts) => benchPhysics(need(), opts),
+    parseGlb,
+  };
+  Object.defineProperty(window, 'splitterDebug', { value: Object.freeze(api), writable: false, configurable: false });
+}

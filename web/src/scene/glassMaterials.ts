@@ -1,0 +1,64 @@
+// Materials shared by the pane and the falling shards.
+
+import * as THREE from 'three';
+
+export interface GlassMaterials {
+  /** Front and back faces: clear, with a sheen from the environment. */
+  face: THREE.MeshPhysicalMaterial;
+  /** Broken side walls: brighter and greenish, like real glass edges. */
+  edge: THREE.MeshPhysicalMaterial;
+  /** Cracks: thin bright lines just in front of the glass. */
+  crack: THREE.LineBasicMaterial;
+  /** [face, edge], indexed by the geometry groups of shardGeometry.ts. */
+  pair: THREE.Material[];
+  dispose(): void;
+}
+
+export function glassMaterials(): GlassMaterials {
+  const face = new THREE.MeshPhysicalMaterial({
+    name: 'glass-face',
+    color: 0xcdebe0,
+    metalness: 0,
+    roughness: 0.03,
+    transparent: true,
+    opacity: 0.12,
+    specularIntensity: 1,
+    envMapIntensity: 0.9,
+    clearcoat: 0.3,
+    clearcoatRoughness: 0.03,
+    side: THREE.DoubleSide,
+    depthWrite: false,
+  });
+  const edge = new THREE.MeshPhysicalMaterial({
+    name: 'glass-edge',
+    color: 0x7fd8a8,
+    emissive: 0x1d5a3c,
+    metalness: 0,
+    roughness: 0.12,
+    transparent: true,
+    opacity: 0.9,
+    envMapIntensity: 1.5,
+    side: THREE.DoubleSide,
+  });
+  const crack = new THREE.LineBasicMaterial({
+    name: 'crack',
+    color: 0xf6fffb,
+    transparent: true,
+    opacity: 0.9,
+    depthWrite: false,
+  });
+  return {
+    face,
+    edge,
+    crack,
+    pair: [face, edge],
+    dispose() {
+      face.dispose();
+      edge.dispose();
+      crack.dispose();
+    },
+  };
+}
+
+/** Cracks are drawn this far in front of the pane's front face (m). */
+export const CRACK_OFFSET = 0.0005;

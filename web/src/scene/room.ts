@@ -1,0 +1,104 @@
+// The room: exactly the static boxes of `World.room()` (floor, ceiling,
+// walls, the wall around the window, frame bars), so what is drawn is what
+// the shards collide with.
+
+import * as THREE from 'three';
+import { BoxKind, type Room, type RoomBox } from '../engine';
+import { ceilingTiles, paintedWood, plaster, woodFloor } from './textures';
+
+export interface RoomView {
+  group: THREE.Group;
+  dispose(): void;
+}
+
+type RoomMaterial = THREE.MeshLambertMaterial | THREE.MeshPhongMaterial;
+type Look = BoxKind | 'farWall';
+
+/** Cheap shading for the big surfaces (software GL is fill-rate bound). */
+function materials(): Record<Look, RoomMaterial> {
+  return {
+    // The room behind the window is painted a cooler colour, so the glass
+    // reads against it.
+    farWall: new THREE.MeshLambertMaterial({ map: plaster(), color: 0x8aa0b8 }),
+    [BoxKind.Floor]: new THREE.MeshPhongMaterial({ map: woodFloor(), shininess: 18, specular: 0x222018 }),
+    [BoxKind.Ceiling]: new THREE.MeshLambertMaterial({ map: ceilingTiles() }),
+    [BoxKind.Wall]: new THREE.MeshLambertMaterial({ map: plaster() }),
+    [BoxKind.Frame]: new THREE.MeshPhongMaterial({ map: paintedWood(), shininess: 40, specular: 0x333333 }),
+  };
+}
+
+/**
+ * A box whose UVs are world coordinates (1 texture repeat per metre), so
+ * one material per kind tiles evenly over boxes of every size.
+ */
+function boxGeometry(box: RoomBox): THREE.BoxGeometry {
+  const [hx, hy, hz] = box.half;
+  const [cx, cy, cz] = box.center;
+  const geo = new THREE.BoxGeometry(2 * hx, 2 * hy, 2 * hz);
+  const pos = geo.getAttribute('position');
+  const nrm = geo.getAttribute('normal');
+  const uv = geo.getAttribute('uv');
+  for (let i = 0; i < pos.count; i++) {
+    const x = pos.getX(i) + cx;
+    const y = pos.getY(i) + cy;
+    const z = pos.getZ(i) + cz;
+    const ax = Math.abs(nrm.getX(i));
+    const ay = Math.abs(nrm.getY(i));
+    if (ay > 0.5) uv.setXY(i, x, z);
+    else if (ax > 0.5) uv.setXY(i, z, y);
+    else uv.setXY(i, x, y);
+  }
+  uv.needsUpdate = true;
+  return geo;
+}
+
+export function buildRoom(room: Room): RoomView {
+  const group = new THREE.Group();
+  group.name = 'room';
+  const mats = materials();
+  const geos: THREE.BufferGeometry[] = [];
+  for (const box of room.boxes) {
+    const geo = boxGeometry(box);
+    geos.push(geo);
+    const far = box.kind === BoxKind.Wall && box.center[2] + box.half[2] < room.paneOrigin[2] - 0.01;
+    const mesh = new THREE.Mesh(geo, mats[far ? 'farWall' : box.kind]);
+    mesh.position.set(...box.center);
+    // Shadows land on the floor (where the shards rest) only: receiving
+    // shadows costs every pixel of a surface, and software GL is slow.
+    mesh.receiveShadow = box.kind === BoxKind.Floor;
+    mesh.castShadow = box.kind === BoxKind.Frame;
+    mesh.name = `room-${box.kind}`;
+    mesh.matrixAutoUpdate = false;
+    mesh.updateMatrix();
+    group.add(mesh);
+  }
+  return {
+    group,
+    dispose() {
+      for (const g of geos) g.dispose();
+      for (const m of Object.values(mats)) {
+        m.map?.dispose();
+        m.dispose();
+      }
+    },
+  };
+}
+
+/** The room's inside bounds (between the walls), from its boxes. */
+export interface RoomBounds {
+  min: Vec3Like;
+  max: Vec3Like;
+}
+type Vec3Like = [number, number, number];
+
+export function roomBounds(room: Room): RoomBounds {
+  const min: Vec3Like = [Infinity, Infinity, Infinity];
+  const max: Vec3Like = [-Infinity, -Infinity, -Infinity];
+  for (const b of room.boxes) {
+    for (let a = 0; a < 3; a++) {
+      min[a] = Math.min(min[a], b.center[a] - b.half[a]);
+      max[a] = Math.max(max[a], b.center[a] + b.half[a]);
+    }
+  }
+  return { min, max };
+}

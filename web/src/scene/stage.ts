@@ -1,0 +1,125 @@
+// Renderer, scene, camera and lights. Light is a soft hemisphere (sky and
+// floor bounce), a warm directional "sun" through the window side with a
+// modest shadow map (redrawn only when something moves), and an environment
+// map (three's RoomEnvironment, prefiltered once) for the glass's sheen.
+
+import * as THREE from 'three';
+import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
+import type { Room } from '../engine';
+import type { Quality } from '../quality';
+import { roomBounds } from './room';
+
+export class Stage {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(62, 1, 0.02, 60);
+  private readonly sun = new THREE.DirectionalLight(0xfff1dc, 2.2);
+  private readonly envTarget: THREE.WebGLRenderTarget;
+  private scale: number;
+
+  constructor(
+    canvas: HTMLCanvasElement,
+    readonly quality: Quality,
+  ) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: quality.antialias, powerPreference: 'high-performance' });
+    this.scale = quality.renderScale;
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 1.5) * this.scale);
+    this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
+    this.renderer.toneMappingExposure = 1.0;
+    this.renderer.shadowMap.enabled = true;
+    this.renderer.shadowMap.type = THREE.PCFShadowMap;
+    this.renderer.shadowMap.autoUpdate = false;
+    this.scene.background = new THREE.Color(0x9fb4c8);
+
+    const pmrem = new THREE.PMREMGenerator(this.renderer);
+    const env = new RoomEnvironment();
+    this.envTarget = pmrem.fromScene(env, 0.04);
+    env.dispose();
+    pmrem.dispose();
+    this.scene.environment = this.envTarget.texture;
+    this.scene.environmentIntensity = 0.35;
+
+    this.scene.add(new THREE.HemisphereLight(0xe4ecff, 0x5a4a3a, 1.1));
+    this.sun.castShadow = quality.shadows;
+    this.sun.shadow.mapSize.set(1024, 1024);
+    this.sun.shadow.bias = -0.0005;
+    this.sun.shadow.normalBias = 0.02;
+    this.scene.add(this.sun, this.sun.target);
+    this.resize();
+  }
+
+  /** Aims the sun and its shadow camera over the room. */
+  fitLights(room: Room): void {
+    const { min, max } = roomBounds(room);
+    const c = new THREE.Vector3((min[0] + max[0]) / 2, 0, (min[2] + max[2]) / 2);
+    const span = Math.max(max[0] - min[0], max[2] - min[2]);
+    this.sun.position.set(c.x + span * 0.35, max[1] + span * 0.6, c.z + span * 0.5);
+    this.sun.target.position.copy(c);
+    this.sun.target.updateMatrixWorld();
+    const cam = this.sun.shadow.camera;
+    const r = span * 0.75;
+    cam.left = -r;
+    cam.right = r;
+    cam.top = r;
+    cam.bottom = -r;
+    cam.near = 0.1;
+    cam.far = span * 3 + max[1] * 2;
+    cam.updateProjectionMatrix();
+    this.shadowsDirty();
+  }
+
+  set shadows(on: boolean) {
+    this.sun.castShadow = on;
+    this.shadowsDirty();
+  }
+
+  get shadows(): boolean {
+    return this.sun.castShadow;
+  }
+
+  shadowsDirty(): void {
+    this.renderer.shadowMap.needsUpdate = true;
+  }
+
+  /** Current internal resolution relative to the CSS size. */
+  get renderScale(): number {
+    return this.scale;
+  }
+
+  /**
+   * Dynamic resolution: with an adaptive quality, a slow second (< 15 fps)
+   * lowers the render scale, a fast one (> 40 fps) raises it back.
+   */
+  adapt(fps: number): void {
+    if (!this.quality.adaptive) return;
+    let s = this.scale;
+    if (fps < 15) s = Math.max(0.35, s * 0.85);
+    else if (fps > 40) s = Math.min(this.quality.renderScale, s * 1.1);
+    if (Math.abs(s - this.scale) < 1e-3) return;
+    this.scale = s;
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 1.5) * s);
+    this.resize();
+  }
+
+  resize(): void {
+    const w = window.innerWidth;
+    const h = window.innerHeight;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / Math.max(1, h);
+    this.camera.updateProjectionMatrix();
+  }
+
+  render(): void {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Blocks until the GPU has drawn what was submitted (for timing only). */
+  finish(): void {
+    this.renderer.getContext().finish();
+  }
+
+  dispose(): void {
+    this.envTarget.dispose();
+    this.renderer.dispose();
+  }
+}
