@@ -17,7 +17,7 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Strike a pane once and write the fracture (JSON, SVG or PNG).
+    /// Strike a pane (once, or with each --strike in order) and write the fracture (JSON, SVG, PNG or glTF).
     Break(BreakArgs),
     /// Draw the report's gallery: patterns at 10, 13, 16, 19, 22, 25, 30 and 40 m/s.
     Gallery(GalleryArgs),
@@ -82,7 +82,12 @@ pub struct BreakArgs {
     pub pane: PaneArgs,
     #[command(flatten)]
     pub hit: HitArgs,
-    /// Seed of the strike's randomness (same seed, same fracture).
+    /// A strike "X,Y,V" (metres, metres, m/s); repeat it for several strikes, applied in
+    /// order (they replace --at and --velocity). Each lands on one piece: held glass may
+    /// break, a loose piece is knocked out, a hole is a miss.
+    #[arg(long = "strike", value_name = "X,Y,V", value_parser = parse_strike, allow_negative_numbers = true)]
+    pub strikes: Vec<(Point, f64)>,
+    /// Seed of the strikes' randomness (same seed, same fracture); strike i uses N + i.
     #[arg(long, default_value_t = 0, value_name = "N")]
     pub seed: u64,
     /// Output file; its extension picks the format: .json, .svg, .png or
@@ -135,4 +140,16 @@ fn parse_point(s: &str) -> Result<Point, String> {
             .map_err(|_| format!("'{}' is not a number (expected X,Y in metres)", t.trim()))
     };
     Ok(Point::new(num(x)?, num(y)?))
+}
+
+/// Parses "X,Y,V" into a point and a velocity; checked later like --at.
+fn parse_strike(s: &str) -> Result<(Point, f64), String> {
+    let usage = || format!("expected X,Y,V (metres, metres, m/s; e.g. 0.7,0.7,25), got '{s}'");
+    let mut parts = s.split(',');
+    let (Some(x), Some(y), Some(v), None) = (parts.next(), parts.next(), parts.next(), parts.next())
+    else {
+        return Err(usage());
+    };
+    let num = |t: &str| t.trim().parse::<f64>().map_err(|_| usage());
+    Ok((Point::new(num(x)?, num(y)?), num(v)?))
 }

@@ -1,4 +1,4 @@
-//! `splitter break`: one strike, written as JSON, SVG or PNG.
+//! `splitter break`: one or more strikes, written as JSON, SVG, PNG or glTF.
 
 use crate::args::BreakArgs;
 use crate::output::{self, Format};
@@ -12,12 +12,16 @@ pub fn run(args: &BreakArgs) -> Result<(), CliError> {
     };
     let pane = args.pane.pane();
     pane.validate()?;
-    let strike = Strike::new(
-        args.hit.at.unwrap_or(pane.center()),
-        args.hit.velocity,
-        args.seed,
-    );
-    let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004())?;
+    let hits = if args.strikes.is_empty() {
+        vec![(args.hit.at.unwrap_or(pane.center()), args.hit.velocity)]
+    } else {
+        args.strikes.clone()
+    };
+    let mut fracture = Fracture::new(&pane, &Model::splitter_2004())?;
+    for (i, &(at, velocity)) in hits.iter().enumerate() {
+        let strike = Strike::new(at, velocity, args.seed.wrapping_add(i as u64));
+        fracture.strike(&strike)?;
+    }
     match (&args.output, format) {
         (Some(path), Some(format)) => output::write_file(path, &output::render(&fracture, format)?),
         _ => output::print_line(&output::json::to_string(&fracture)),

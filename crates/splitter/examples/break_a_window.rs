@@ -14,11 +14,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let fracture = Fracture::of(&pane, &strike, &model)?;
         fracture.validate()?;
         let outcome = &fracture.strikes()[0];
+        let limit = outcome.decision.map_or(f64::NAN, |d| d.limit);
         let loose: Vec<_> = fracture.fragments().iter().filter(|f| f.loose).collect();
         let hole = loose.iter().map(|f| f.area).sum::<f64>() + 0.0; // + 0.0: an empty sum is -0
         println!(
             "{velocity:>4} m/s: limit {:.1} m/s, {}; {} radial cracks, {} crack segments, {} pieces ({} loose, {:.0} cm² knocked out)",
-            outcome.decision.limit,
+            limit,
             if outcome.broke { "breaks" } else { "holds" },
             outcome.radials,
             fracture.cracks().count(),

@@ -37,11 +37,14 @@ pub use arrangement::{
     Arrangement, BroadPhase, Edge, EdgeId, EdgeKind, Step, VertexId, RELATIVE_TOLERANCE,
 };
 pub use error::Error;
-pub use fracture::{Fracture, StrikeOutcome};
+pub use fracture::{Fracture, Hit, StrikeOutcome};
 pub use fragments::Fragment;
 pub use geometry::{orient, ring_area, segments_cross, Point, Segment};
 pub use invalid::Invalid;
-pub use model::{break_limit, BreakDecision, CrackPlan, Model, RadialPlan};
+pub use model::{
+    break_limit, is_held, required_contact, strength_left, BreakDecision, CrackPlan, Model,
+    RadialPlan,
+};
 pub use pane::{
     Pane, Strike, MAX_ASPECT_RATIO, MAX_PANE_SIDE, MAX_THICKNESS, MAX_VELOCITY, MIN_PANE_SIDE,
 };

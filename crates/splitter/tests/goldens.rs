@@ -14,7 +14,7 @@
 //! and paste the printed table over `GOLDENS` below, saying in the commit
 //! why the output changed.
 
-use splitter::{BroadPhase, Fracture, Model, Pane, Point, Strike};
+use splitter::{BroadPhase, Fracture, Hit, Model, Pane, Point, Strike};
 
 /// One pinned input: a name, the pane, the strike, and the expected
 /// fingerprint. The crack and fragment counts are pinned too: when only the
@@ -23,9 +23,10 @@ use splitter::{BroadPhase, Fracture, Model, Pane, Point, Strike};
 struct Golden {
     name: &'static str,
     pane: Pane,
-    at: Point,
-    velocity: f64,
-    seed: u64,
+    /// Strikes in order: where, how fast (m/s), seed.
+    hits: &'static [(Point, f64, u64)],
+    /// Knock the loose pieces out after this many strikes.
+    knock_out_after: Option<usize>,
     fingerprint: u64,
     cracks: usize,
     fragments: usize,
@@ -43,72 +44,99 @@ const WIDE: Pane = Pane {
 };
 const CENTRE: Point = Point::new(0.7, 0.7);
 
-const GOLDENS: [Golden; 6] = [
+const GOLDENS: [Golden; 8] = [
     Golden {
         name: "centre_20",
         pane: DEFAULT,
-        at: CENTRE,
-        velocity: 20.0,
-        seed: 0,
-        fingerprint: 0xefda_58f0_85db_cadc,
+        hits: &[(CENTRE, 20.0, 0)],
+        knock_out_after: None,
+        fingerprint: 0xf677_f8b3_760a_7da7,
         cracks: 225,
         fragments: 27,
     },
     Golden {
         name: "centre_40",
         pane: DEFAULT,
-        at: CENTRE,
-        velocity: 40.0,
-        seed: 1,
-        fingerprint: 0xbcd3_2d84_852b_9221,
+        hits: &[(CENTRE, 40.0, 1)],
+        knock_out_after: None,
+        fingerprint: 0x2292_f9af_457b_d540,
         cracks: 930,
         fragments: 301,
     },
     Golden {
         name: "left_edge_3mm_16",
         pane: DEFAULT,
-        at: Point::new(0.003, 0.7),
-        velocity: 16.0,
-        seed: 2,
-        fingerprint: 0xa8cd_803e_2813_d05c,
+        hits: &[(Point::new(0.003, 0.7), 16.0, 2)],
+        knock_out_after: None,
+        fingerprint: 0x8d92_d1f1_9807_448c,
         cracks: 143,
         fragments: 22,
     },
     Golden {
         name: "corner_25",
         pane: DEFAULT,
-        at: Point::new(0.0, 0.0),
-        velocity: 25.0,
-        seed: 3,
-        fingerprint: 0x54f5_8fe4_58ea_2b3a,
+        hits: &[(Point::new(0.0, 0.0), 25.0, 3)],
+        knock_out_after: None,
+        fingerprint: 0x28c6_3ea7_89d5_7f86,
         cracks: 215,
         fragments: 54,
     },
     Golden {
         name: "off_centre_10_5",
         pane: DEFAULT,
-        at: Point::new(1.0, 0.3),
-        velocity: 10.5,
-        seed: 4,
-        fingerprint: 0x8e6c_599e_e4a4_77d1,
+        hits: &[(Point::new(1.0, 0.3), 10.5, 4)],
+        knock_out_after: None,
+        fingerprint: 0xbf01_54a0_10df_ab2f,
         cracks: 95,
         fragments: 4,
     },
     Golden {
         name: "wide_pane_30",
         pane: WIDE,
-        at: Point::new(1.5, 0.5),
-        velocity: 30.0,
-        seed: 5,
-        fingerprint: 0x5ca1_ec66_79fe_7364,
+        hits: &[(Point::new(1.5, 0.5), 30.0, 5)],
+        knock_out_after: None,
+        fingerprint: 0x4939_4046_0586_ab1b,
         cracks: 930,
         fragments: 301,
+    },
+    Golden {
+        name: "three_strikes",
+        pane: DEFAULT,
+        hits: &[
+            (CENTRE, 30.0, 10),
+            (Point::new(0.3, 1.1), 8.0, 11),
+            (Point::new(1.2, 0.25), 12.0, 12),
+        ],
+        knock_out_after: None,
+        fingerprint: 0xba4c_ca1c_c7e2_1f9d,
+        cracks: 1196,
+        fragments: 337,
+    },
+    Golden {
+        name: "knock_out_then_strike",
+        pane: WIDE,
+        hits: &[
+            (Point::new(0.6, 0.5), 35.0, 20),
+            (Point::new(0.6, 0.5), 35.0, 21),
+            (Point::new(1.6, 0.4), 9.0, 22),
+        ],
+        knock_out_after: Some(1),
+        fingerprint: 0x7a8f_b91a_608e_24cb,
+        cracks: 1067,
+        fragments: 8,
     },
 ];
 
 fn fracture(g: &Golden, broad_phase: BroadPhase) -> Fracture {
     let mut f = Fracture::with_broad_phase(&g.pane, &Model::splitter_2004(), broad_phase).unwrap();
-    f.strike(&Strike::new(g.at, g.velocity, g.seed)).unwrap();
+    for (i, &(at, velocity, seed)) in g.hits.iter().enumerate() {
+        if g.knock_out_after == Some(i) {
+            f.knock_out_loose();
+        }
+        f.strike(&Strike::new(at, velocity, seed)).unwrap();
+        f.validate()
+            .unwrap_or_else(|e| panic!("{} after strike {i}: {e}", g.name));
+    }
     f
 }
 
@@ -154,6 +182,23 @@ fn the_goldens_break_the_pane_as_intended() {
     for g in &GOLDENS {
         let f = fracture(g, BroadPhase::Grid);
         assert!(f.strikes()[0].broke, "{} no longer breaks", g.name);
+        let strikes = f.strikes();
+        match g.name {
+            "three_strikes" => assert!(
+                strikes[1..]
+                    .iter()
+                    .all(|s| matches!(s.hit, Hit::Glass { .. }) && s.broke),
+                "the later strikes no longer break cracked glass: {strikes:?}"
+            ),
+            "knock_out_then_strike" => {
+                assert!(
+                    strikes[1].missed(),
+                    "the second strike no longer finds the hole"
+                );
+                assert!(strikes[2].broke, "the third strike no longer breaks");
+            }
+            _ => {}
+        }
         assert!(f.cracks().count() > 0, "{} has no cracks", g.name);
     }
 }
@@ -165,13 +210,15 @@ fn the_same_input_gives_the_same_fingerprint() {
         let b = fracture(g, BroadPhase::Grid);
         assert_eq!(a.fingerprint(), b.fingerprint(), "{}", g.name);
         // `Fracture::of` is the same pipeline.
-        let c = Fracture::of(
-            &g.pane,
-            &Strike::new(g.at, g.velocity, g.seed),
-            &Model::splitter_2004(),
-        )
-        .unwrap();
-        assert_eq!(a.fingerprint(), c.fingerprint(), "{}", g.name);
+        if let [(at, velocity, seed)] = *g.hits {
+            let c = Fracture::of(
+                &g.pane,
+                &Strike::new(at, velocity, seed),
+                &Model::splitter_2004(),
+            )
+            .unwrap();
+            assert_eq!(a.fingerprint(), c.fingerprint(), "{}", g.name);
+        }
         // A clone is the same fracture.
         assert_eq!(a.clone().fingerprint(), a.fingerprint(), "{}", g.name);
     }
@@ -181,9 +228,11 @@ fn the_same_input_gives_the_same_fingerprint() {
 fn a_different_seed_gives_a_different_fingerprint() {
     for g in &GOLDENS {
         let a = fracture(g, BroadPhase::Grid).fingerprint();
+        let reseeded: Vec<_> = g.hits.iter().map(|&(p, v, s)| (p, v, s + 1000)).collect();
+        let reseeded: &'static [(Point, f64, u64)] = Box::leak(reseeded.into_boxed_slice());
         let b = fracture(
             &Golden {
-                seed: g.seed + 1000,
+                hits: reseeded,
                 ..*g
             },
             BroadPhase::Grid,

@@ -85,7 +85,7 @@ fn break_rate_at_the_centre_follows_the_weibull_strength() {
         for seed in 0..SEEDS {
             let f = Fracture::of(&pane, &Strike::new(pane.center(), v, seed), &model).unwrap();
             let outcome = &f.strikes()[0];
-            let d = outcome.decision;
+            let d = outcome.decision.unwrap();
             assert_eq!(d.energy, v - d.limit, "energy is velocity minus limit");
             assert_eq!(outcome.broke, d.energy > 0.0);
             let i = seed as usize;
@@ -121,7 +121,7 @@ fn centre_limits_follow_the_weibull_distribution() {
         .map(|seed| {
             let f = Fracture::of(&pane, &Strike::new(pane.center(), 0.0, seed), &model).unwrap();
             assert!(!f.strikes()[0].broke);
-            f.strikes()[0].decision.limit
+            f.strikes()[0].decision.unwrap().limit
         })
         .collect();
     limits.sort_by(f64::total_cmp);
@@ -166,12 +166,12 @@ fn the_frame_is_weaker_than_the_centre() {
         let (c, e) = (&c.strikes()[0], &e.strikes()[0]);
         // Same seed, same strength: the frame's limit is the centre's minus
         // 3.25 m/s (never below 0).
-        let expected = (c.decision.limit - 3.25).max(0.0);
+        let expected = (c.decision.unwrap().limit - 3.25).max(0.0);
         assert!(
-            (e.decision.limit - expected).abs() < 1e-12,
+            (e.decision.unwrap().limit - expected).abs() < 1e-12,
             "seed {seed}: frame limit {} vs centre {}",
-            e.decision.limit,
-            c.decision.limit
+            e.decision.unwrap().limit,
+            c.decision.unwrap().limit
         );
         at_centre += c.broke as usize;
         at_frame += e.broke as usize;
@@ -209,9 +209,9 @@ fn radial_counts_follow_the_crack_energy() {
             assert_eq!(o.radials % 2, 0);
             assert_eq!(
                 o.radials,
-                expected_radials(o.decision.energy),
+                expected_radials(o.decision.unwrap().energy),
                 "{v} m/s seed {seed}: E = {}",
-                o.decision.energy
+                o.decision.unwrap().energy
             );
             seen.insert(o.radials);
         }
@@ -388,7 +388,7 @@ fn hard_hits_stay_in_a_small_web_soft_hits_reach_far() {
     for seed in 0..30 {
         let f = Fracture::of(&pane, &Strike::new(centre, 40.0, seed), &model).unwrap();
         let o = &f.strikes()[0];
-        let energy = o.decision.energy;
+        let energy = o.decision.unwrap().energy;
         if energy < 25.0 {
             // Only a multiplier above 1.5 does this: P ≈ 7e-4 per seed.
             continue;
@@ -453,7 +453,7 @@ fn harder_hits_make_a_smaller_central_web() {
         for seed in 0..seeds {
             let f = Fracture::of(&pane, &Strike::new(centre, v, seed), &model).unwrap();
             let o = &f.strikes()[0];
-            let energy = o.decision.energy;
+            let energy = o.decision.unwrap().energy;
             let plan = plan_of(&model, seed, energy);
             assert_eq!(
                 plan.radials.len(),
@@ -501,7 +501,7 @@ fn harder_hits_make_a_smaller_central_web() {
     // the plan's longest radial.
     for seed in 0..10 {
         let f = Fracture::of(&pane, &Strike::new(centre, 40.0, seed), &model).unwrap();
-        let energy = f.strikes()[0].decision.energy;
+        let energy = f.strikes()[0].decision.unwrap().energy;
         if energy < 25.0 {
             continue;
         }

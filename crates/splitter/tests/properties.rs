@@ -19,7 +19,7 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
-use splitter::{EdgeKind, Fracture, Model, Pane, Point, Strike};
+use splitter::{EdgeKind, Fracture, Hit, Model, Pane, Point, Strike};
 use std::collections::HashMap;
 
 /// `cases` cases from a fixed seed, unless `PROPTEST_CASES` or
@@ -119,8 +119,9 @@ fn check(fracture: &Fracture) -> Result<(), TestCaseError> {
         return Err(TestCaseError::fail(format!("validate: {e}")));
     }
 
-    // The pieces add up to the pane.
-    let total: f64 = fracture.fragments().iter().map(|f| f.area).sum();
+    // The pieces, in place and fallen, add up to the pane.
+    let pieces = fracture.fragments().iter().chain(fracture.fallen());
+    let total: f64 = pieces.map(|f| f.area).sum();
     prop_assert!(
         (total - pane.area()).abs() <= 1e-9 * pane.area(),
         "fragments sum to {total}, pane is {}",
@@ -139,8 +140,8 @@ fn check(fracture: &Fracture) -> Result<(), TestCaseError> {
         prop_assert!(pane.contains(p), "vertex {i} at {p:?} is off the pane");
     }
 
-    // Each fragment's triangles cover exactly its area.
-    for f in fracture.fragments() {
+    // Each piece's triangles cover exactly its area.
+    for f in fracture.fragments().iter().chain(fracture.fallen()) {
         let covered = f.triangles.area();
         prop_assert!(
             (covered - f.area).abs() <= 1e-6 * f.area,
@@ -156,12 +157,13 @@ fn check(fracture: &Fracture) -> Result<(), TestCaseError> {
     }
 
     // Each arrangement edge is drawn exactly once: a frame edge as one side
-    // of one outline; a crack either as a side of two different fragments'
-    // rings (it parts them) or in exactly one fragment's `cracks` list (a
-    // dead end or bridge inside it), never both.
+    // of one outline; a crack either as a side of two different pieces'
+    // rings (it parts them) or in exactly one piece's `cracks` list (a
+    // dead end or bridge inside it), never both. Pieces that fell out count:
+    // their outlines follow the arrangement too.
     let mut sides: HashMap<[u64; 4], Vec<u32>> = HashMap::new();
     let mut listed: HashMap<[u64; 4], Vec<u32>> = HashMap::new();
-    for f in fracture.fragments() {
+    for f in fracture.fragments().iter().chain(fracture.fallen()) {
         for ring in std::iter::once(&f.outer).chain(&f.holes) {
             for i in 0..ring.len() {
                 let k = key(ring[i], ring[(i + 1) % ring.len()]);
@@ -216,7 +218,9 @@ fn check_single(fracture: &Fracture) -> Result<(), TestCaseError> {
         // No crack energy (no plan), or, exactly on a corner, a plan whose
         // every radial pointed off the pane.
         let on_corner = pane.corners().contains(&outcome.strike.at);
-        prop_assert!(outcome.radials == 0 || (on_corner && outcome.decision.energy > 0.0));
+        prop_assert!(
+            outcome.radials == 0 || (on_corner && outcome.decision.is_some_and(|d| d.energy > 0.0))
+        );
         prop_assert_eq!(fracture.cracks().count(), 0, "unbroken but cracked");
     }
     if fracture.cracks().count() == 0 {
@@ -332,5 +336,110 @@ proptest! {
         let model = Model::splitter_2004().with_step_scale(0.25);
         let strike = Strike::new(place(&pane, spot), v, seed);
         check_single(&Fracture::of(&pane, &strike, &model).unwrap())?;
+    }
+}
+
+/// One step of a sequence: a strike, or knocking the loose pieces out.
+#[derive(Clone, Copy, Debug)]
+enum Action {
+    Strike(Spot, f64, u64),
+    KnockOut,
+}
+
+fn action() -> impl Strategy<Value = Action> {
+    prop_oneof![
+        6 => (spot(), velocity(), any::<u64>()).prop_map(|(s, v, seed)| Action::Strike(s, v, seed)),
+        1 => Just(Action::KnockOut),
+    ]
+}
+
+/// Distance from `p` to the nearest edge of `f`'s outline, metres.
+fn distance_to_outline(f: &splitter::Fragment, p: Point) -> f64 {
+    std::iter::once(&f.outer)
+        .chain(&f.holes)
+        .flat_map(|r| (0..r.len()).map(move |i| (r[i], r[(i + 1) % r.len()])))
+        .map(|(a, b)| {
+            let ab = b - a;
+            let t = ((p - a).dot(ab) / ab.dot(ab)).clamp(0.0, 1.0);
+            (a + ab * t).distance(p)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// What one strike on a cracked pane must do to the pieces it did not hit.
+fn check_strike(
+    before: &[splitter::Fragment],
+    fallen_before: usize,
+    fracture: &Fracture,
+) -> Result<(), TestCaseError> {
+    let outcome = fracture.strikes().last().unwrap();
+    let pane_area = fracture.pane().area();
+    match outcome.hit {
+        Hit::Hole => {
+            prop_assert_eq!(fracture.fragments(), before, "a miss changed the pane");
+            prop_assert!(!outcome.broke);
+        }
+        Hit::Loose { fragment } => {
+            prop_assert!(before.iter().any(|f| f.id == fragment && f.loose));
+            prop_assert!(fracture.fragments().iter().all(|f| f.id != fragment));
+            prop_assert_eq!(fracture.fallen().len(), fallen_before + 1);
+            prop_assert_eq!(fracture.fallen().last().unwrap().id, fragment);
+        }
+        Hit::Glass { fragment } => {
+            prop_assert!(before.iter().any(|f| f.id == fragment && !f.loose));
+            // Every other piece keeps its id and area, unless the strike
+            // point was within snapping reach of its outline.
+            for old in before.iter().filter(|f| f.id != fragment) {
+                if distance_to_outline(old, outcome.strike.at) < 1e-6 {
+                    continue;
+                }
+                let now = fracture.fragments().iter().find(|f| f.id == old.id);
+                prop_assert!(now.is_some(), "fragment {} lost its id", old.id);
+                let now = now.unwrap();
+                prop_assert!(
+                    (now.area - old.area).abs() <= 1e-9 * pane_area,
+                    "fragment {} changed area from {} to {}",
+                    old.id,
+                    old.area,
+                    now.area
+                );
+            }
+            if !outcome.broke {
+                prop_assert_eq!(fracture.fragments(), before);
+            }
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(128))]
+
+    /// Sequences of 1-10 strikes (and knock-outs) on one pane: every
+    /// invariant holds after each step, misses change nothing, a loose
+    /// piece struck falls out, and pieces a strike did not land on keep
+    /// their ids.
+    #[test]
+    fn strike_sequences_keep_every_invariant(
+        pane in pane(),
+        actions in prop::collection::vec(action(), 1..=10),
+    ) {
+        let mut fracture = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
+        for action in actions {
+            match action {
+                Action::KnockOut => {
+                    let fell = fracture.knock_out_loose();
+                    prop_assert!(fell.iter().all(|f| f.loose));
+                    prop_assert!(fracture.fragments().iter().all(|f| !f.loose));
+                }
+                Action::Strike(spot, v, seed) => {
+                    let before = fracture.fragments().to_vec();
+                    let fallen_before = fracture.fallen().len();
+                    fracture.strike(&Strike::new(place(&pane, spot), v, seed)).unwrap();
+                    check_strike(&before, fallen_before, &fracture)?;
+                }
+            }
+            check(&fracture)?;
+        }
     }
 }

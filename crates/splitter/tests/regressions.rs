@@ -371,7 +371,8 @@ fn holes_bridged(f: &Fragment) -> usize {
 #[test]
 fn two_webs_bridged_by_a_crack_stay_two_holes_of_one_fragment() {
     // Two compact 40 m/s webs (no bending cracks, about 6 cm across) punch
-    // two holes in the held pane; a soft strike between them sends bending
+    // two holes in the held pane; a soft strike between them (on the
+    // cracked pane, so weaker than intact glass) sends bending
     // cracks into both, so the held fragment has two holes joined by a
     // chain of internal cracks. The bridge must be listed in the fragment's
     // `cracks`, the holes must stay two simple rings (not one ring running
@@ -385,7 +386,9 @@ fn two_webs_bridged_by_a_crack_stay_two_holes_of_one_fragment() {
             .unwrap();
         f.strike(&Strike::new(Point::new(0.85, 0.7), 40.0, 2))
             .unwrap();
-        f.strike(&Strike::new(Point::new(0.7, 0.7), 9.0, seed))
+        // Cracked glass breaks at about half its intact limit: 6 m/s
+        // gives a crack energy of a few m/s, so a few bending cracks.
+        f.strike(&Strike::new(Point::new(0.7, 0.7), 6.0, seed))
             .unwrap();
         f.validate().unwrap_or_else(|e| panic!("seed {seed}: {e}"));
         let sides = ring_sides(f.fragments());
@@ -506,7 +509,7 @@ fn a_strike_on_a_corner_whose_cracks_all_miss_the_glass_does_not_break_it() {
         let f = Fracture::of(&pane, &Strike::new(Point::new(0.0, 0.0), 5.5, seed), &model).unwrap();
         let outcome = &f.strikes()[0];
         assert_eq!(outcome.broke, f.cracks().count() > 0, "seed {seed}");
-        if outcome.decision.energy > 0.0 && !outcome.broke {
+        if outcome.decision.unwrap().energy > 0.0 && !outcome.broke {
             missed += 1;
             assert_eq!(f.fragments().len(), 1);
         }

@@ -1,7 +1,7 @@
 //! The `splitter.fracture/1` JSON document.
 
 use serde_json::{json, Value};
-use splitter::{Fracture, Point};
+use splitter::{Fracture, Fragment, Hit, Point};
 
 fn point(p: Point) -> Value {
     json!([p.x, p.y])
@@ -22,35 +22,45 @@ pub fn to_value(fracture: &Fracture) -> Value {
         .strikes()
         .iter()
         .map(|s| {
+            let (hit, fragment) = match s.hit {
+                Hit::Glass { fragment } => ("glass", Some(fragment)),
+                Hit::Loose { fragment } => ("loose", Some(fragment)),
+                Hit::Hole => ("hole", None),
+            };
             json!({
                 "at": point(s.strike.at),
                 "velocity": s.strike.velocity,
                 "seed": s.strike.seed,
+                "hit": hit,
+                "fragment": fragment,
+                "missed": s.missed(),
                 "broke": s.broke,
+                "limit": s.decision.map(|d| d.limit),
             })
         })
         .collect();
     let cracks: Vec<Value> = fracture.cracks().map(|s| segment(&s)).collect();
-    let fragments: Vec<Value> = fracture
-        .fragments()
-        .iter()
-        .map(|f| {
-            json!({
-                "id": f.id,
-                "outer": ring(&f.outer),
-                "holes": Value::Array(f.holes.iter().map(|h| ring(h)).collect()),
-                "cracks": Value::Array(f.cracks.iter().map(segment).collect()),
-                "area": f.area,
-                "loose": f.loose,
-            })
-        })
-        .collect();
+    let fragments: Vec<Value> = fracture.fragments().iter().map(fragment).collect();
+    let fallen: Vec<Value> = fracture.fallen().iter().map(fragment).collect();
     json!({
         "schema": "splitter.fracture/1",
         "pane": {"width": pane.width, "height": pane.height, "thickness": pane.thickness},
         "strikes": strikes,
         "cracks": cracks,
         "fragments": fragments,
+        "fallen": fallen,
+    })
+}
+
+fn fragment(f: &Fragment) -> Value {
+    json!({
+        "id": f.id,
+        "outer": ring(&f.outer),
+        "holes": Value::Array(f.holes.iter().map(|h| ring(h)).collect()),
+        "cracks": Value::Array(f.cracks.iter().map(segment).collect()),
+        "area": f.area,
+        "frame_contact": f.frame_contact,
+        "loose": f.loose,
     })
 }
 

@@ -34,18 +34,31 @@ pub struct Fragment {
     pub cracks: Vec<Segment>,
     /// Area, square metres (outer minus holes).
     pub area: f64,
-    /// True when no edge of its outline is held by the frame.
+    /// Length of its outline that lies on the frame, metres.
+    pub frame_contact: f64,
+    /// True when the frame does not hold it: it falls out of the pane (see
+    /// [`crate::is_held`]; a fragment off the frame is always loose).
     pub loose: bool,
     /// Triangles covering the fragment.
     pub triangles: Triangles,
 }
 
-/// Builds every fragment of `arrangement` (triangles not yet filled).
-pub(crate) fn build(arrangement: &Arrangement) -> Vec<Fragment> {
+/// A face's identity across rebuilds: the lowest half-edge of its outer
+/// cycle. Splitting an edge keeps its index on the first half and gives
+/// the second a new, higher one, so a face that no new crack entered keeps
+/// its key.
+pub(crate) type FaceKey = u32;
+
+/// Builds every fragment of `arrangement` (triangles not yet filled; `id`
+/// is the face's index, `loose` means "off the frame") and its key.
+pub(crate) fn build(arrangement: &Arrangement) -> Vec<(FaceKey, Fragment)> {
     let halves = halfedges::HalfEdges::new(arrangement);
     let faces = faces::Faces::new(arrangement, &halves);
     let mut scratch = rings::Scratch::default();
     (0..faces.count() as u32)
-        .map(|face| rings::fragment(arrangement, &halves, &faces, face, &mut scratch))
+        .map(|face| {
+            let fragment = rings::fragment(arrangement, &halves, &faces, face, &mut scratch);
+            (faces.outer[face as usize], fragment)
+        })
         .collect()
 }

@@ -51,7 +51,7 @@ pub(crate) fn fragment(
         }
     }
     let mut cracks = Vec::new();
-    let mut loose = true;
+    let mut frame_contact = 0.0;
     s.boundary.clear();
     for &h in &s.halves {
         if faces.face_of[twin(h) as usize] == face {
@@ -63,7 +63,9 @@ pub(crate) fn fragment(
         } else {
             s.boundary.push(h);
             if edges[(h >> 1) as usize].kind == EdgeKind::Frame {
-                loose = false;
+                let a = points[halves.origin[h as usize] as usize];
+                let b = points[halves.origin[twin(h) as usize] as usize];
+                frame_contact += a.distance(b);
             }
         }
     }
@@ -91,7 +93,8 @@ pub(crate) fn fragment(
                 holes: Vec::new(),
                 cracks,
                 area,
-                loose,
+                frame_contact,
+                loose: frame_contact == 0.0,
                 triangles: Triangles::default(),
             };
         }
@@ -169,7 +172,8 @@ pub(crate) fn fragment(
         holes,
         cracks,
         area,
-        loose,
+        frame_contact,
+        loose: frame_contact == 0.0,
         triangles: Triangles::default(),
     }
 }

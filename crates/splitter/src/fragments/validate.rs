@@ -5,17 +5,17 @@ use crate::geometry::{point_in_ring, ring_area};
 use crate::invalid::{ensure, Invalid};
 use crate::pane::Pane;
 
-/// Checks the fragments of `pane`: rings simple and oriented, areas
+/// Checks every piece of `pane` (in place or knocked out): rings simple and oriented, areas
 /// consistent and summing to the pane's, triangles covering each fragment.
 ///
 /// `quantum` (metres) is the triangulator's integer grid step: triangles are
 /// exact on the quantised rings, and mapping their corners back to the exact
 /// vertices moves each by at most `quantum`, which can tip a sliver's signed
 /// area by up to `quantum` times its perimeter. That, and no more, is allowed.
-pub(crate) fn validate(pane: &Pane, fragments: &[Fragment], quantum: f64) -> Result<(), Invalid> {
+pub(crate) fn validate(pane: &Pane, fragments: &[&Fragment], quantum: f64) -> Result<(), Invalid> {
     let pane_area = pane.area();
     let mut total = 0.0;
-    for f in fragments {
+    for &f in fragments {
         let id = f.id;
         ensure!(f.outer.len() >= 3, "fragment {id} has no outer ring");
         ensure!(

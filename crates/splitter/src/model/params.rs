@@ -79,6 +79,22 @@ pub struct Model {
     /// Least bending energy for a bubble to split the crack in two.
     /// Default 0.2.
     pub bubble_split_energy: f64,
+
+    /// Break limit of glass that is already cracked, as a share of the
+    /// intact limit at the same point, for a fragment as large as the pane.
+    /// Default 0.5.
+    pub cracked_strength: f64,
+    /// A cracked fragment's limit also scales with its share of the pane's
+    /// area to this power (smaller pieces, less support). Default 0.25.
+    pub cracked_size_exponent: f64,
+    /// Frame contact that carries the whole pane's weight, as a share of
+    /// its perimeter; a fragment needs this share times its own share of
+    /// the pane's weight (area). Default 0.25 (the frame is built to hold
+    /// the intact pane four times over).
+    pub weight_contact_share: f64,
+    /// Least frame contact of a held fragment, as a share of the square
+    /// root of its area. Default 0.2.
+    pub min_frame_contact: f64,
 }
 
 impl Default for Model {
@@ -114,6 +130,10 @@ impl Model {
             bubble_chance: 0.05,
             bubble_min_energy: 0.1,
             bubble_split_energy: 0.2,
+            cracked_strength: 0.5,
+            cracked_size_exponent: 0.25,
+            weight_contact_share: 0.25,
+            min_frame_contact: 0.2,
         }
     }
 
@@ -229,7 +249,29 @@ impl Model {
             "must be a probability",
         )?;
         nonneg("model.bubble_min_energy", m.bubble_min_energy)?;
-        nonneg("model.bubble_split_energy", m.bubble_split_energy)
+        nonneg("model.bubble_split_energy", m.bubble_split_energy)?;
+        check_range(
+            "model.cracked_strength",
+            m.cracked_strength,
+            0.0,
+            1.0,
+            "must be between 0 and 1",
+        )?;
+        check_range(
+            "model.cracked_size_exponent",
+            m.cracked_size_exponent,
+            0.0,
+            4.0,
+            "must be between 0 and 4",
+        )?;
+        check_range(
+            "model.weight_contact_share",
+            m.weight_contact_share,
+            0.0,
+            1.0,
+            "must be between 0 and 1 (1: the intact pane needs all its edge)",
+        )?;
+        nonneg("model.min_frame_contact", m.min_frame_contact)
     }
 }
 

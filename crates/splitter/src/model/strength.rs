@@ -38,16 +38,33 @@ pub(crate) fn weibull_multiplier(m: f64, rng: &mut Random) -> f64 {
     scale * libm::pow(-libm::log1p(-u), 1.0 / m)
 }
 
-/// Decides whether `velocity` (m/s) at `at` breaks the pane.
+/// The share of the intact break limit that glass keeps: 1 while the pane
+/// is intact; once cracked, [`Model::cracked_strength`] times the struck
+/// fragment's share of the pane's area to the power
+/// [`Model::cracked_size_exponent`].
+pub fn strength_left(model: &Model, cracked: Option<f64>) -> f64 {
+    match cracked {
+        None => 1.0,
+        Some(share) => {
+            let share = share.clamp(0.0, 1.0);
+            model.cracked_strength * libm::pow(share, model.cracked_size_exponent)
+        }
+    }
+}
+
+/// Decides whether `velocity` (m/s) at `at` breaks the glass. `cracked`:
+/// `None` for an intact pane, else the struck fragment's share of the
+/// pane's area.
 pub(crate) fn decide(
     model: &Model,
     pane: &Pane,
     at: Point,
     velocity: f64,
+    cracked: Option<f64>,
     rng: &mut Random,
 ) -> BreakDecision {
     let strength = weibull_multiplier(model.weibull_modulus, rng);
-    let limit = break_limit(model, pane, at, strength);
+    let limit = break_limit(model, pane, at, strength) * strength_left(model, cracked);
     BreakDecision {
         limit,
         energy: velocity - limit,
