@@ -450,6 +450,8 @@ export class App {
         if (!e.repeat) this.knockOut();
       } else if (e.code === 'KeyL') {
         this.controls.lock();
+      } else if (e.code === 'Escape') {
+        this.controls.unlock(); // browsers do it themselves; this is for the rest
       } else if (e.key === '+' || e.key === '=' || e.code === 'NumpadAdd') {
         this.setVelocity(this.params.velocity + 1);
       } else if (e.key === '-' || e.code === 'NumpadSubtract') {

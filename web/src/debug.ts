@@ -23,6 +23,10 @@ export interface SplitterDebug {
   readonly fps: number;
   readonly frames: number;
   readonly locked: boolean;
+  /** Internal resolution relative to the CSS size (dynamic in software GL). */
+  readonly renderScale: number;
+  /** The WebGL renderer's name (e.g. SwiftShader). */
+  readonly renderer: string;
   /** Median of the recent physics steps, ms (NaN before any). */
   readonly stepMs: number;
   /** Click to cracks on screen for the last strike that broke, ms. */
@@ -106,6 +110,12 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     },
     get locked() {
       return getApp()?.controls.locked ?? false;
+    },
+    get renderScale() {
+      return num((a) => a.stage.renderScale);
+    },
+    get renderer() {
+      return getApp()?.stage.quality.renderer ?? '';
     },
     get stepMs() {
       return getApp()?.stepTimes.median() ?? NaN;

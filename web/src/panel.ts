@@ -44,6 +44,11 @@ export class Panel {
     this.gui.add({ knock: () => actions.knockOut() }, 'knock').name('knock out (R)');
     this.gui.add({ reset: () => actions.reset() }, 'reset').name('new pane (Space)');
     this.gui.add({ exportGlb: () => actions.exportGlb() }, 'exportGlb').name('Export glTF');
+    // A clicked button keeps the focus, and Space would press it again:
+    // hand the keyboard back to the simulator.
+    this.gui.domElement.addEventListener('click', (e) => {
+      if (e.target instanceof HTMLButtonElement) e.target.blur();
+    });
   }
 
   /** Shows a velocity changed from the keyboard or the wheel. */
