@@ -517,3 +517,69 @@ fn harder_hits_make_a_smaller_central_web() {
         );
     }
 }
+
+#[test]
+fn cracked_glass_breaks_at_the_lighter_limit_the_model_gives() {
+    // A first strike cracks the pane into a few large held pieces; second
+    // strikes on one of them break it when
+    //   v > (break_velocity·s − frame_weakening·d) · cracked_strength · share^exponent,
+    // with `share` the struck fragment's part of the pane's area.
+    let model = Model::splitter_2004();
+    let pane = Pane::default();
+    let mut cracked = Fracture::new(&pane, &model).unwrap();
+    let first = (0..)
+        .map(|seed| Strike::new(pane.center(), 12.0, seed))
+        .find(|s| {
+            let f = Fracture::of(&pane, s, &model).unwrap();
+            f.strikes()[0].broke && f.fragments().iter().filter(|f| !f.loose).count() >= 2
+        })
+        .unwrap();
+    cracked.strike(&first).unwrap();
+    let at = Point::new(0.3, 1.1);
+    let target = cracked
+        .fragments()
+        .iter()
+        .find(|f| f.outer.len() > 2 && !f.loose && contains(f, at))
+        .expect("the second strike lands on held glass");
+    let share = target.area / pane.area();
+    let factor = model.cracked_strength * share.powf(model.cracked_size_exponent);
+    assert!(
+        factor < 0.5,
+        "a cracked fragment keeps at most half the strength"
+    );
+    let distance = at.distance(pane.center()) / model.unit_length(&pane);
+    for v in [1.0, 1.5, 2.0, 3.0] {
+        let broke = (0..SEEDS)
+            .filter(|&seed| {
+                let mut f = cracked.clone();
+                f.strike(&Strike::new(at, v, seed)).unwrap().broke
+            })
+            .count();
+        // The limit is the intact limit times the factor, so the glass
+        // breaks iff s < (v / factor + frame_weakening·d) / break_velocity.
+        let p = p_break(&model, v / factor, distance);
+        assert_binomial(
+            &format!("{v} m/s on cracked glass"),
+            broke,
+            SEEDS as usize,
+            p,
+        );
+        // The intact pane at the same point and speed breaks far less often.
+        assert!(p > 2.0 * p_break(&model, v, distance) || p > 0.99);
+    }
+}
+
+/// True when `p` is strictly inside `f`'s outer ring and no hole.
+fn contains(f: &splitter::Fragment, p: Point) -> bool {
+    let inside = |ring: &[Point]| {
+        let mut odd = false;
+        for i in 0..ring.len() {
+            let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+            if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+                odd = !odd;
+            }
+        }
+        odd
+    };
+    inside(&f.outer) && !f.holes.iter().any(|h| inside(h))
+}

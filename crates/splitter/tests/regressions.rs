@@ -5,7 +5,7 @@
 //! showed them.
 
 use splitter::{
-    Arrangement, BroadPhase, EdgeKind, Fracture, Fragment, Model, Pane, Point, Step, Strike,
+    Arrangement, BroadPhase, EdgeKind, Fracture, Fragment, Hit, Model, Pane, Point, Step, Strike,
     VertexId,
 };
 use std::collections::{BTreeSet, HashMap};
@@ -582,4 +582,45 @@ fn no_vertex_is_left_within_the_tolerance_of_the_frame() {
         }
     }
     assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
+
+// The report's open question: a piece that hangs on by a shred.
+#[test]
+fn a_piece_hanging_by_a_shred_is_loose_and_a_moderate_strike_knocks_it_out() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    let mut shreds = 0;
+    for seed in 0..60 {
+        let at = Point::new(0.15 + 0.01 * (seed % 10) as f64, 0.5);
+        let f = Fracture::of(&pane, &Strike::new(at, 25.0, seed), &model).unwrap();
+        for fr in f.fragments() {
+            let required = splitter::required_contact(&model, &pane, fr.area);
+            // Held exactly when the frame contact is long enough.
+            assert_eq!(
+                fr.loose,
+                fr.frame_contact < required || fr.frame_contact == 0.0
+            );
+            if !(fr.loose && fr.frame_contact > 0.0) {
+                continue;
+            }
+            shreds += 1;
+            // Strike it in the middle of its largest triangle.
+            let [a, b, c] = fr
+                .triangles
+                .iter()
+                .max_by(|s, t| area(s).total_cmp(&area(t)))
+                .unwrap();
+            let inside = (a + b + c) * (1.0 / 3.0);
+            let mut g = f.clone();
+            let outcome = g.strike(&Strike::new(inside, 5.0, 99)).unwrap().clone();
+            assert_eq!(outcome.hit, Hit::Loose { fragment: fr.id });
+            assert!(g.fallen().iter().any(|x| x.id == fr.id));
+            g.validate().unwrap();
+        }
+    }
+    assert!(shreds >= 3, "only {shreds} shreds in the sample");
+}
+
+fn area([a, b, c]: &[Point; 3]) -> f64 {
+    0.5 * (*b - *a).cross(*c - *a)
 }
