@@ -42,6 +42,8 @@ export interface SplitterDebug {
   aim(x: number, y: number): void;
   fingerprint(): string;
   benchPhysics(opts?: BenchOptions): BenchResult;
+  /** Runs n physics steps at once (ms per step returned), e.g. for screenshots. */
+  advance(steps: number): number[];
   parseGlb(bytes: ArrayLike<number>): Promise<GlbSummary>;
 }
 
@@ -146,6 +148,7 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     aim: (x, y) => need().aim(x, y),
     fingerprint: () => need().fingerprint(),
     benchPhysics: (opts) => benchPhysics(need(), opts),
+    advance: (steps) => need().stepTimed(Math.max(0, Math.min(6000, Math.floor(steps)))),
     parseGlb,
   };
   Object.defineProperty(window, 'splitterDebug', { value: Object.freeze(api), writable: false, configurable: false });
