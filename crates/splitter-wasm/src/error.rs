@@ -19,7 +19,7 @@ pub(crate) fn js_error(message: impl Display) -> JsValue {
 
 /// A seed from a JS number: a non-negative integer no larger than 2^53.
 pub(crate) fn seed(value: f64) -> Result<u64, String> {
-    if !value.is_finite() || value < 0.0 || value > MAX_SEED || value.fract() != 0.0 {
+    if !(0.0..=MAX_SEED).contains(&value) || value.fract() != 0.0 {
         return Err(format!(
             "seed must be a non-negative integer at most 2^53 (9007199254740992), got {value}"
         ));

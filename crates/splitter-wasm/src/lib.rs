@@ -6,11 +6,17 @@
 //! the engine's message, and every argument is checked (NaN, infinities,
 //! seeds, indices) so that nothing panics into the page.
 //!
-//! - [`Pane`]: a pane and its fracture (strikes, cracks, fragments).
+//! - [`Pane`]: a pane and its fracture (strikes, cracks, fragments, glTF).
+//! - [`ShardMesh`]: one fragment as a solid (mesh, mass properties).
+//! - [`World`], [`RoomLayout`]: the physics of the window (rapier3d).
 #![warn(missing_docs)]
 
 mod error;
+mod mesh;
 mod pane;
+mod world;
 
 pub use error::MAX_SEED;
+pub use mesh::ShardMesh;
 pub use pane::{Pane, StrikeReport};
+pub use world::{RoomLayout, World};

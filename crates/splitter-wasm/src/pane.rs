@@ -1,7 +1,8 @@
 //! `Pane`: a glass pane and its fracture (the engine, no physics).
 
 use crate::error::{self, js_error};
-use splitter::{Fracture, Model, Point, Strike};
+use crate::mesh::ShardMesh;
+use splitter::{Fracture, Hit, Model, Point, Shard, Strike, StrikeOutcome};
 use wasm_bindgen::prelude::*;
 
 /// A glass pane and every strike it took: wraps the engine's `Fracture`
@@ -17,20 +18,58 @@ pub struct Pane {
 
 /// What one strike did.
 #[wasm_bindgen]
-#[derive(Clone, Copy, Debug)]
-pub struct StrikeReport {
-    /// True when the pane cracked.
-    #[wasm_bindgen(readonly)]
-    pub broke: bool,
+#[derive(Clone, Debug)]
+pub struct StrikeReport(StrikeOutcome);
+
+#[wasm_bindgen]
+impl StrikeReport {
+    /// What the strike landed on: `"glass"` (held glass: it may have
+    /// broken), `"loose"` (a loose piece still in place: knocked out, now
+    /// among the fallen) or `"hole"` (no glass there: a miss).
+    #[wasm_bindgen(getter)]
+    pub fn hit(&self) -> String {
+        match self.0.hit {
+            Hit::Glass { .. } => "glass",
+            Hit::Loose { .. } => "loose",
+            Hit::Hole => "hole",
+        }
+        .to_string()
+    }
+
+    /// The id of the fragment struck; undefined for a hole.
+    #[wasm_bindgen(getter)]
+    pub fn fragment(&self) -> Option<u32> {
+        match self.0.hit {
+            Hit::Glass { fragment } | Hit::Loose { fragment } => Some(fragment),
+            Hit::Hole => None,
+        }
+    }
+
+    /// True when the glass cracked.
+    #[wasm_bindgen(getter)]
+    pub fn broke(&self) -> bool {
+        self.0.broke
+    }
+
     /// Number of radial cracks planned (0 when it did not break).
-    #[wasm_bindgen(readonly)]
-    pub radials: u32,
-    /// The velocity the strike had to exceed here, m/s.
-    #[wasm_bindgen(readonly)]
-    pub limit: f64,
-    /// Crack energy: velocity − limit, m/s (the pane breaks when > 0).
-    #[wasm_bindgen(readonly)]
-    pub energy: f64,
+    #[wasm_bindgen(getter)]
+    pub fn radials(&self) -> u32 {
+        self.0.radials as u32
+    }
+
+    /// The velocity the strike had to exceed there, m/s; NaN unless it hit
+    /// held glass.
+    #[wasm_bindgen(getter)]
+    pub fn limit(&self) -> f64 {
+        self.0.decision.map_or(f64::NAN, |d| d.limit)
+    }
+
+    /// Crack energy: velocity − limit, m/s (the glass breaks when > 0); NaN
+    /// unless it hit held glass.
+    #[wasm_bindgen(getter)]
+    pub fn energy(&self) -> f64 {
+        self.0.decision.map_or(f64::NAN, |d| d.energy)
+    }
 }
 
 #[wasm_bindgen]
@@ -48,9 +87,12 @@ impl Pane {
     }
 
     /// Strikes the pane at (`x`, `y`) (pane frame, metres) with `velocity`
-    /// m/s (0–2000) and `seed` (a non-negative integer ≤ 2^53). New cracks
-    /// stop at old ones. Throws on NaN, off the pane, or a bad seed; the
-    /// pane is unchanged then.
+    /// m/s (0–2000) and `seed` (a non-negative integer ≤ 2^53). It lands on
+    /// one piece: held glass may break (new cracks stop at old ones; an
+    /// already cracked pane breaks more easily), a loose piece still in
+    /// place is knocked out (it moves to the fallen), a hole is a miss.
+    /// Throws on NaN, off the pane, or a bad seed; the pane is unchanged
+    /// then.
     pub fn strike(
         &mut self,
         x: f64,
@@ -61,12 +103,7 @@ impl Pane {
         let seed = error::seed(seed).map_err(js_error)?;
         let strike = Strike::new(Point::new(x, y), velocity, seed);
         let outcome = self.fracture.strike(&strike).map_err(js_error)?;
-        Ok(StrikeReport {
-            broke: outcome.broke,
-            radials: outcome.radials as u32,
-            limit: outcome.decision.limit,
-            energy: outcome.decision.energy,
-        })
+        Ok(StrikeReport(outcome.clone()))
     }
 
     /// The intact pane again (same size).
@@ -107,7 +144,7 @@ impl Pane {
             .collect()
     }
 
-    /// Number of fragments (1 while intact).
+    /// Number of fragments still in place, held or loose (1 while intact).
     #[wasm_bindgen(js_name = fragmentCount)]
     pub fn fragment_count(&self) -> u32 {
         self.fracture.fragments().len() as u32
@@ -141,6 +178,56 @@ impl Pane {
         self.fracture.fragments().iter().map(|f| f.area).collect()
     }
 
+    /// The solid of fragment `index` (0-based, in fragment order: the
+    /// pieces still in place). Throws
+    /// when `index` is not an integer in range.
+    #[wasm_bindgen(js_name = shardMesh)]
+    pub fn shard_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
+        let fragments = self.fracture.fragments();
+        let i = error::index("shard index", index, fragments.len()).map_err(js_error)?;
+        Ok(ShardMesh::new(Shard::of(
+            &fragments[i],
+            self.fracture.pane(),
+        )))
+    }
+
+    /// Knocks every loose piece still in place out of the pane (they move
+    /// to the fallen); returns their ids, in the order they fell.
+    #[wasm_bindgen(js_name = knockOutLoose)]
+    pub fn knock_out_loose(&mut self) -> Vec<u32> {
+        let fell = self.fracture.knock_out_loose();
+        fell.iter().map(|f| f.id).collect()
+    }
+
+    /// Number of pieces knocked out of the pane so far.
+    #[wasm_bindgen(js_name = fallenCount)]
+    pub fn fallen_count(&self) -> u32 {
+        self.fracture.fallen().len() as u32
+    }
+
+    /// The id of each fallen piece, in the order they fell.
+    #[wasm_bindgen(js_name = fallenIds)]
+    pub fn fallen_ids(&self) -> Vec<u32> {
+        self.fracture.fallen().iter().map(|f| f.id).collect()
+    }
+
+    /// The solid of fallen piece `index` (0-based, in the order they fell).
+    /// Throws when `index` is not an integer in range.
+    #[wasm_bindgen(js_name = fallenMesh)]
+    pub fn fallen_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
+        let fallen = self.fracture.fallen();
+        let i = error::index("fallen index", index, fallen.len()).map_err(js_error)?;
+        Ok(ShardMesh::new(Shard::of(&fallen[i], self.fracture.pane())))
+    }
+
+    /// Every fragment as a solid shard in one glTF 2.0 binary (`.glb`),
+    /// pane frame, metres; one node per fragment named
+    /// `fragment-<id>-held` / `fragment-<id>-loose`.
+    #[wasm_bindgen(js_name = exportGlb)]
+    pub fn export_glb(&self) -> Vec<u8> {
+        splitter::export::glb(&self.fracture)
+    }
+
     /// The engine's bit-exact fingerprint of the fracture (strikes, cracks,
     /// fragments, triangles) as 16 hex digits: equal on every platform for
     /// the same strikes.
@@ -165,11 +252,22 @@ mod tests {
         let mut pane = Pane::new(1.4, 1.4, 0.006).unwrap();
         assert_eq!(pane.fragment_count(), 1);
         let report = pane.strike(0.7, 0.7, 20.0, 1.0).unwrap();
-        assert!(report.broke && report.radials > 0);
+        assert!(report.broke() && report.radials() > 0);
+        assert_eq!(report.hit(), "glass");
+        assert_eq!(report.fragment(), Some(0));
         assert!(pane.fragment_count() > 1);
         assert_eq!(pane.crack_segments().len() % 4, 0);
         let area: f64 = pane.fragment_areas().iter().sum();
         assert!((area - 1.96).abs() < 1e-9);
+        for i in 0..pane.fragment_count() {
+            let mesh = pane.shard_mesh(i as f64).unwrap();
+            assert_eq!(mesh.positions().len(), mesh.normals().len());
+            assert!(mesh
+                .indices()
+                .iter()
+                .all(|&k| (k as usize) < mesh.uvs().len() / 2));
+        }
+        assert_eq!(&pane.export_glb()[..4], b"glTF");
         pane.reset();
         assert_eq!(pane.fragment_count(), 1);
         assert_eq!(pane.strike_count(), 0);
@@ -177,9 +275,14 @@ mod tests {
 
     #[test]
     fn fingerprint_matches_the_engine() {
-        // The native golden `centre_40`.
         let mut pane = Pane::new(1.4, 1.4, 0.006).unwrap();
         pane.strike(0.7, 0.7, 40.0, 1.0).unwrap();
-        assert_eq!(pane.fingerprint(), "bcd32d84852b9221");
+        let native = Fracture::of(
+            &splitter::Pane::default(),
+            &Strike::new(Point::new(0.7, 0.7), 40.0, 1),
+            &Model::splitter_2004(),
+        )
+        .unwrap();
+        assert_eq!(pane.fingerprint(), format!("{:016x}", native.fingerprint()));
     }
 }

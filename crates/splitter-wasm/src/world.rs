@@ -1,0 +1,201 @@
+//! `World` and `RoomLayout`: the physics of one window (rapier3d via
+//! `splitter_sim`).
+
+use crate::error::{self, js_error};
+use crate::pane::Pane;
+use wasm_bindgen::prelude::*;
+
+/// The physics of one window: a room sized for the pane, the glass still
+/// held by the frame as one fixed body, and the shards knocked out of it
+/// falling under gravity, stepped at a fixed 1/60 s. World frame: metres,
+/// y up, floor top at y = 0.
+#[wasm_bindgen]
+pub struct World {
+    world: splitter_sim::World,
+    pane: splitter::Pane,
+    transforms: Vec<f32>,
+}
+
+/// The static boxes of the room, world frame, metres: what the renderer
+/// draws is exactly what the shards collide with.
+#[wasm_bindgen]
+pub struct RoomLayout(splitter_sim::Room);
+
+#[wasm_bindgen]
+impl World {
+    /// A room sized for `pane` with its held glass fixed in the frame (as
+    /// [`World::sync`]).
+    #[wasm_bindgen(constructor)]
+    pub fn new(pane: &Pane) -> Result<World, JsValue> {
+        let fracture = pane.fracture();
+        let mut world = splitter_sim::World::new(fracture.pane()).map_err(js_error)?;
+        world.sync(fracture);
+        Ok(World {
+            world,
+            pane: *fracture.pane(),
+            transforms: Vec::new(),
+        })
+    }
+
+    /// The room's layout.
+    pub fn room(&self) -> RoomLayout {
+        RoomLayout(self.world.room().clone())
+    }
+
+    /// Rebuilds the fixed held glass from `pane`; call it after each
+    /// strike. Throws when `pane` is not of this world's size.
+    pub fn sync(&mut self, pane: &Pane) -> Result<(), JsValue> {
+        self.check(pane)?;
+        self.world.sync(pane.fracture());
+        Ok(())
+    }
+
+    /// Every loose fragment of `pane` not yet falling becomes a dynamic
+    /// body (appended after the existing ones), starting in the pane with
+    /// the push (m/s, world frame, each component clamped to ±100) as its
+    /// velocity. Returns how many started to fall. Throws when a push is
+    /// not finite or `pane` is not of this world's size.
+    #[wasm_bindgen(js_name = knockOut)]
+    pub fn knock_out(
+        &mut self,
+        pane: &Pane,
+        push_x: f64,
+        push_y: f64,
+        push_z: f64,
+    ) -> Result<u32, JsValue> {
+        self.check(pane)?;
+        let push = [
+            error::finite("push x", push_x).map_err(js_error)?,
+            error::finite("push y", push_y).map_err(js_error)?,
+            error::finite("push z", push_z).map_err(js_error)?,
+        ];
+        Ok(self.world.knock_out(pane.fracture(), push) as u32)
+    }
+
+    /// Advances the simulation by one fixed step of 1/60 s.
+    pub fn step(&mut self) {
+        self.world.step();
+    }
+
+    /// How many shards are falling (or lying).
+    #[wasm_bindgen(js_name = bodyCount)]
+    pub fn body_count(&self) -> u32 {
+        self.world.body_count() as u32
+    }
+
+    /// The fragment id of each body, in body order (as the pane numbered
+    /// its fragments when the body was knocked out).
+    #[wasm_bindgen(js_name = bodyFragmentIds)]
+    pub fn body_fragment_ids(&self) -> Vec<u32> {
+        self.world.bodies().iter().map(|b| b.fragment_id).collect()
+    }
+
+    /// 7 floats per body, in body order: `tx, ty, tz, qx, qy, qz, qw`,
+    /// mapping shard-local (= pane frame) coordinates to the world:
+    /// `world = rotate(q, local) + t`.
+    #[wasm_bindgen(js_name = bodyTransforms)]
+    pub fn body_transforms(&mut self) -> Vec<f32> {
+        self.world.transforms_into(&mut self.transforms);
+        self.transforms.clone()
+    }
+
+    /// How many bodies are asleep (at rest).
+    #[wasm_bindgen(js_name = sleepingCount)]
+    pub fn sleeping_count(&self) -> u32 {
+        self.world.sleeping_count() as u32
+    }
+
+    /// Removes every falling body; the held glass stays.
+    pub fn reset(&mut self) {
+        self.world.reset();
+    }
+}
+
+impl World {
+    /// The wrapped simulation.
+    pub fn sim(&self) -> &splitter_sim::World {
+        &self.world
+    }
+
+    fn check(&self, pane: &Pane) -> Result<(), JsValue> {
+        let other = pane.fracture().pane();
+        if *other != self.pane {
+            return Err(js_error(format!(
+                "this pane is {} × {} × {} m but the world was made for a {} × {} × {} m pane",
+                other.width,
+                other.height,
+                other.thickness,
+                self.pane.width,
+                self.pane.height,
+                self.pane.thickness
+            )));
+        }
+        Ok(())
+    }
+}
+
+#[wasm_bindgen]
+impl RoomLayout {
+    /// Where the pane frame's origin lies in the world, x y z, metres:
+    /// `world = pane + paneOrigin`.
+    #[wasm_bindgen(getter, js_name = paneOrigin)]
+    pub fn pane_origin(&self) -> Vec<f64> {
+        self.0.pane_origin.to_vec()
+    }
+
+    /// 7 numbers per static box: `cx, cy, cz, hx, hy, hz, kind` (centre and
+    /// half extents, metres; kind 0 floor, 1 ceiling, 2 wall, 3 frame).
+    #[wasm_bindgen(getter)]
+    pub fn boxes(&self) -> Vec<f64> {
+        self.0
+            .boxes
+            .iter()
+            .flat_map(|b| {
+                let [cx, cy, cz] = b.center;
+                let [hx, hy, hz] = b.half_extents;
+                [cx, cy, cz, hx, hy, hz, b.kind as u8 as f64]
+            })
+            .collect()
+    }
+
+    /// The lowest corner of the room's inside (the air), x y z, metres.
+    #[wasm_bindgen(getter, js_name = innerMin)]
+    pub fn inner_min(&self) -> Vec<f64> {
+        self.0.inner_min.to_vec()
+    }
+
+    /// The highest corner of the room's inside, x y z, metres.
+    #[wasm_bindgen(getter, js_name = innerMax)]
+    pub fn inner_max(&self) -> Vec<f64> {
+        self.0.inner_max.to_vec()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn knocked_out_shards_fall() {
+        let mut pane = Pane::new(1.4, 1.4, 0.006).unwrap();
+        pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
+        let mut world = World::new(&pane).unwrap();
+        world.sync(&pane).unwrap();
+        let n = world.knock_out(&pane, 0.0, 0.0, -1.5).unwrap();
+        assert!(n > 0);
+        assert_eq!(world.body_count(), n);
+        assert_eq!(world.body_fragment_ids().len(), n as usize);
+        let before = world.body_transforms();
+        for _ in 0..120 {
+            world.step();
+        }
+        let after = world.body_transforms();
+        assert_eq!(after.len(), 7 * n as usize);
+        assert!((0..n as usize).any(|i| after[7 * i + 1] < before[7 * i + 1] - 0.1));
+        let room = world.room();
+        assert_eq!(room.boxes().len() % 7, 0);
+        assert_eq!(room.pane_origin(), vec![-0.7, 0.85, 0.0]);
+        world.reset();
+        assert_eq!(world.body_count(), 0);
+    }
+}
