@@ -1,7 +1,7 @@
 //! Command-line arguments (clap).
 
 use clap::{Args, Parser, Subcommand};
-use splitter::{Pane, Point};
+use splitter::{Glass, Pane, Point};
 use std::path::PathBuf;
 
 /// Break glass panes: crack patterns, loose pieces, images and benchmarks.
@@ -52,11 +52,15 @@ pub struct PaneArgs {
         allow_negative_numbers = true
     )]
     pub thickness: f64,
+    /// Kind of glass: annealed (the 2004 report's float glass), tempered (dices into small
+    /// pieces, all loose) or laminated (pieces stay bonded; a hard hit punches a hole).
+    #[arg(long, default_value = "annealed", value_name = "KIND")]
+    pub glass: Glass,
 }
 
 impl PaneArgs {
     pub fn pane(&self) -> Pane {
-        Pane::new(self.width, self.height, self.thickness)
+        Pane::new(self.width, self.height, self.thickness).with_glass(self.glass)
     }
 }
 

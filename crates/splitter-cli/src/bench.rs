@@ -42,13 +42,14 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         std::hint::black_box(one(seed)?);
     }
     let mut times = Vec::with_capacity(args.strikes as usize);
-    let (mut segments, mut fragments) = (0usize, 0usize);
+    let (mut segments, mut fragments, mut broke) = (0usize, 0usize, 0usize);
     for seed in 0..args.strikes as u64 {
         let start = Instant::now();
         let fracture = std::hint::black_box(one(seed)?);
         times.push(start.elapsed().as_secs_f64() * 1e6);
         segments += fracture.cracks().count();
         fragments += fracture.fragments().len();
+        broke += fracture.strikes()[0].broke as usize;
     }
     times.sort_by(f64::total_cmp);
     let n = times.len();
@@ -59,6 +60,8 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         "segments": segments as f64 / n as f64,
         "fragments": fragments as f64 / n as f64,
         "strikes": n,
+        "broke": broke as f64 / n as f64,
+        "glass": pane.glass.name(),
     });
     crate::output::print_line(&line.to_string())
 }

@@ -20,15 +20,18 @@
 #![warn(missing_docs)]
 
 mod arrangement;
+mod dicing;
 mod error;
 pub mod export;
 mod fracture;
 mod fragments;
 mod geometry;
+mod glass;
 mod growth;
 mod invalid;
 mod model;
 mod pane;
+mod punch;
 mod rng;
 pub mod solid;
 mod triangulate;
@@ -40,6 +43,7 @@ pub use error::Error;
 pub use fracture::{Fracture, Hit, StrikeOutcome};
 pub use fragments::Fragment;
 pub use geometry::{orient, ring_area, segments_cross, Point, Segment};
+pub use glass::Glass;
 pub use invalid::Invalid;
 pub use model::{
     break_limit, is_held, required_contact, strength_left, BreakDecision, CrackPlan, Model,

@@ -2,6 +2,7 @@
 
 use crate::error::{check_positive, check_range, Error};
 use crate::geometry::Point;
+use crate::glass::Glass;
 
 /// A rectangular glass pane held by a frame on all four sides.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -12,16 +13,14 @@ pub struct Pane {
     pub height: f64,
     /// Thickness, metres. Default 0.006 (6 mm float glass).
     pub thickness: f64,
+    /// What it is made of. Default annealed (float) glass.
+    pub glass: Glass,
 }
 
 impl Default for Pane {
     /// The default pane: 1.4 m × 1.4 m × 6 mm.
     fn default() -> Self {
-        Pane {
-            width: 1.4,
-            height: 1.4,
-            thickness: 0.006,
-        }
+        Pane::new(1.4, 1.4, 0.006)
     }
 }
 
@@ -39,13 +38,20 @@ pub const MAX_THICKNESS: f64 = 0.1;
 pub const MAX_VELOCITY: f64 = 2000.0;
 
 impl Pane {
-    /// A pane of the given size, metres. Validated when used.
-    pub fn new(width: f64, height: f64, thickness: f64) -> Self {
+    /// An annealed pane of the given size, metres. Validated when used.
+    pub const fn new(width: f64, height: f64, thickness: f64) -> Self {
         Pane {
             width,
             height,
             thickness,
+            glass: Glass::Annealed,
         }
+    }
+
+    /// The same pane made of `glass`.
+    pub const fn with_glass(mut self, glass: Glass) -> Self {
+        self.glass = glass;
+        self
     }
 
     /// Checks that every dimension is finite and in range.

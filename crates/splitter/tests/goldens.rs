@@ -32,16 +32,8 @@ struct Golden {
     fragments: usize,
 }
 
-const DEFAULT: Pane = Pane {
-    width: 1.4,
-    height: 1.4,
-    thickness: 0.006,
-};
-const WIDE: Pane = Pane {
-    width: 2.0,
-    height: 1.0,
-    thickness: 0.006,
-};
+const DEFAULT: Pane = Pane::new(1.4, 1.4, 0.006);
+const WIDE: Pane = Pane::new(2.0, 1.0, 0.006);
 const CENTRE: Point = Point::new(0.7, 0.7);
 
 const GOLDENS: [Golden; 8] = [

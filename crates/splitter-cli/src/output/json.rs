@@ -44,7 +44,12 @@ pub fn to_value(fracture: &Fracture) -> Value {
     let fallen: Vec<Value> = fracture.fallen().iter().map(fragment).collect();
     json!({
         "schema": "splitter.fracture/1",
-        "pane": {"width": pane.width, "height": pane.height, "thickness": pane.thickness},
+        "pane": {
+            "width": pane.width,
+            "height": pane.height,
+            "thickness": pane.thickness,
+            "glass": pane.glass.name(),
+        },
         "strikes": strikes,
         "cracks": cracks,
         "fragments": fragments,

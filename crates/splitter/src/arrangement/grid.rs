@@ -54,6 +54,11 @@ impl Grid {
         }
     }
 
+    /// Makes room for `entries` more cell entries.
+    pub fn reserve(&mut self, entries: usize) {
+        self.entries.reserve(entries);
+    }
+
     /// Side of a cell, metres.
     pub fn cell_size(&self) -> f64 {
         self.shape.cell_size()

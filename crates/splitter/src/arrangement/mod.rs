@@ -72,6 +72,8 @@ pub struct Arrangement {
     close: Vec<Near>,
     /// No vertex lies within half the tolerance of an edge it is not on.
     separated: bool,
+    /// How many of `edges` are cracks.
+    cracks: usize,
 }
 
 /// The arrangement's length tolerance as a fraction of the pane's diagonal:
@@ -112,6 +114,7 @@ impl Arrangement {
             near: Vec::new(),
             close: Vec::new(),
             separated: true,
+            cracks: 0,
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
         for i in 0..4 {
@@ -162,10 +165,18 @@ impl Arrangement {
 
     /// Number of crack edges.
     pub fn crack_count(&self) -> usize {
-        self.edges
-            .iter()
-            .filter(|e| e.kind == EdgeKind::Crack)
-            .count()
+        self.cracks
+    }
+
+    /// Makes room for `vertices` more vertices and `edges` more edges
+    /// (a hint for bulk growth such as tempered dicing; changes nothing
+    /// else).
+    pub(crate) fn reserve(&mut self, vertices: usize, edges: usize) {
+        self.vertices.reserve(vertices);
+        self.edges.reserve(edges);
+        self.segs.reserve(edges);
+        self.stamps.reserve(edges);
+        self.grid.reserve(3 * edges);
     }
 
     fn push_vertex(&mut self, p: Point) -> VertexId {
@@ -176,6 +187,7 @@ impl Arrangement {
     fn push_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
         let id = self.edges.len() as u32;
         self.edges.push(Edge { a, b, kind });
+        self.cracks += (kind == EdgeKind::Crack) as usize;
         self.segs.push([self.position(a), self.position(b)]);
         self.stamps.push(0);
         self.index_edge(id);
@@ -255,6 +267,7 @@ impl Arrangement {
                 self.index_edge(piece.0);
             }
             self.edges.push(Edge { a: m, b, kind });
+            self.cracks += (kind == EdgeKind::Crack) as usize;
             self.segs.push([at, self.position(b)]);
             self.stamps.push(0);
             piece = self.last_edge();

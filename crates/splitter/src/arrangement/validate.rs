@@ -11,6 +11,16 @@ impl Arrangement {
     /// inside an edge, the cached endpoint positions up to date.
     /// O(n log n + k) by a sweep over x.
     pub fn validate(&self) -> Result<(), Invalid> {
+        let cracks = self
+            .edges
+            .iter()
+            .filter(|e| e.kind == EdgeKind::Crack)
+            .count();
+        ensure!(
+            cracks == self.cracks,
+            "{cracks} crack edges, but the count says {}",
+            self.cracks
+        );
         let n = self.vertices.len() as u32;
         let (w, h) = (self.pane.width, self.pane.height);
         for (i, p) in self.vertices.iter().enumerate() {

@@ -10,14 +10,15 @@ pub use outcome::{Hit, StrikeOutcome};
 use crate::arrangement::{Arrangement, BroadPhase, EdgeKind};
 use crate::error::Error;
 use crate::fragments::{self, FaceKey, Fragment};
-use crate::geometry::Segment;
-use crate::growth;
+use crate::geometry::{Point, Segment};
+use crate::glass::Glass;
 use crate::invalid::{ensure, Invalid};
 use crate::model::{is_held, strength, BreakDecision, CrackPlan, Model};
 use crate::pane::{Pane, Strike};
 use crate::rng::Random;
 use crate::solid::Shard;
 use crate::triangulate::Triangulator;
+use crate::{dicing, growth, punch};
 use identity::Ids;
 use std::collections::BTreeMap;
 
@@ -56,6 +57,8 @@ pub struct Fracture {
     fallen: Vec<Fragment>,
     /// Face key → index in `fallen`.
     fallen_by_key: BTreeMap<FaceKey, usize>,
+    /// Laminated glass: the polygons punched through the interlayer.
+    punched: Vec<Vec<Point>>,
     ids: Ids,
 }
 
@@ -84,6 +87,7 @@ impl Fracture {
             keys: Vec::new(),
             fallen: Vec::new(),
             fallen_by_key: BTreeMap::new(),
+            punched: Vec::new(),
             ids: Ids::default(),
         };
         fracture.rebuild_fragments();
@@ -175,23 +179,35 @@ impl Fracture {
         if !decision.broke() {
             return Ok((decision, 0, false));
         }
-        let plan = CrackPlan::new(model, decision.energy, &mut rng);
-        let origin = self
-            .arrangement
-            .insert_point(strike.at)
-            .ok_or(Error::StrikeOffPane {
-                x: strike.at.x,
-                y: strike.at.y,
-                width: pane.width,
-                height: pane.height,
-            })?;
-        let unit = model.unit_length(&pane);
-        self.arrangement.refine_grid(plan.grid_cell(model) * unit);
+        let off_pane = Error::StrikeOffPane {
+            x: strike.at.x,
+            y: strike.at.y,
+            width: pane.width,
+            height: pane.height,
+        };
         let before = self.arrangement.crack_count();
-        growth::grow(&mut self.arrangement, origin, &plan, model, unit, &mut rng);
+        let mut radials = 0;
+        match pane.glass {
+            Glass::Tempered => dicing::dice(&mut self.arrangement, strike.at, model, &mut rng),
+            Glass::Annealed | Glass::Laminated => {
+                let origin = self.arrangement.insert_point(strike.at).ok_or(off_pane)?;
+                let model = model.for_glass(pane.glass);
+                let plan = CrackPlan::new(&model, decision.energy, &mut rng);
+                radials = plan.radials.len();
+                let unit = model.unit_length(&pane);
+                self.arrangement.refine_grid(plan.grid_cell(&model) * unit);
+                growth::grow(&mut self.arrangement, origin, &plan, &model, unit, &mut rng);
+                if pane.glass == Glass::Laminated && strike.velocity >= model.punch_velocity {
+                    let ring =
+                        punch::polygon(&self.arrangement, strike.at, model.projectile_radius);
+                    punch::cut(&mut self.arrangement, &ring);
+                    self.punched.push(ring);
+                }
+            }
+        }
         // A strike exactly on a corner can aim every crack off the pane.
         let broke = self.arrangement.crack_count() > before;
-        Ok((decision, plan.radials.len(), broke))
+        Ok((decision, radials, broke))
     }
 
     /// Moves piece `index` from the pane to [`Fracture::fallen`].
@@ -212,8 +228,8 @@ impl Fracture {
         let mut triangulator = Triangulator::new(self.quantum());
         let separated = self.arrangement.is_well_separated();
         for f in &mut fragments {
-            f.loose = !is_held(&self.model, &pane, f.area, f.frame_contact);
             triangulator.triangulate(f, separated);
+            f.loose = self.falls(f);
         }
         self.fragments = fragments;
         self.keys = keys;
@@ -230,6 +246,19 @@ impl Fracture {
                 triangulator.triangulate(&mut face, separated);
                 self.fallen[i] = face;
             }
+        }
+    }
+
+    /// True when `f` (triangulated) cannot stay in the pane: annealed glass
+    /// keeps what the frame can hold ([`is_held`]); broken tempered glass
+    /// keeps nothing; laminated glass keeps everything its interlayer
+    /// holds, which is all but the punched discs.
+    fn falls(&self, f: &Fragment) -> bool {
+        let pane = self.pane();
+        match pane.glass {
+            Glass::Annealed => !is_held(&self.model, pane, f.area, f.frame_contact),
+            Glass::Tempered => self.is_cracked(),
+            Glass::Laminated => punch::is_punched(f, &self.punched),
         }
     }
 
@@ -288,8 +317,8 @@ impl Fracture {
 
     /// Checks every invariant of the arrangement and the fragments: the
     /// pieces in place and those that fell tile the pane, ids are unique,
-    /// and each piece in place is loose exactly when the frame cannot hold
-    /// it.
+    /// and each piece in place is loose exactly when its glass's rule says
+    /// it falls.
     pub fn validate(&self) -> Result<(), Invalid> {
         self.arrangement.validate()?;
         let every: Vec<&Fragment> = self.fragments.iter().chain(&self.fallen).collect();
@@ -300,13 +329,13 @@ impl Fracture {
             "fragments list more internal cracks than there are cracks"
         );
         for f in &self.fragments {
-            let held = is_held(&self.model, self.pane(), f.area, f.frame_contact);
             ensure!(
-                f.loose != held,
-                "fragment {}: loose is {} but the frame {} hold it",
+                f.loose == self.falls(f),
+                "fragment {}: loose is {} but the {} glass rule says {}",
                 f.id,
                 f.loose,
-                if held { "can" } else { "cannot" }
+                self.pane().glass,
+                !f.loose
             );
         }
         Ok(())

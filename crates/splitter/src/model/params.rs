@@ -1,6 +1,7 @@
 //! Every parameter of the fracture model, with units and defaults.
 
 use crate::error::{check_range, Error};
+use crate::glass::Glass;
 use crate::pane::Pane;
 
 /// All parameters of the fracture model.
@@ -95,6 +96,34 @@ pub struct Model {
     /// Least frame contact of a held fragment, as a share of the square
     /// root of its area. Default 0.2.
     pub min_frame_contact: f64,
+
+    /// Tempered glass: its break limit as a multiple of annealed glass's.
+    /// Default 4.5 (toughened glass is 4–5 times as strong).
+    pub tempered_strength: f64,
+    /// Tempered glass: the size of a piece far from where it broke, in pane
+    /// thicknesses (the spacing of the dicing's seed points). Default 1.2
+    /// (7.2 mm on a 6 mm pane: about 48 pieces in a 50 × 50 mm square; EN
+    /// 12150 asks for at least 40).
+    pub dice_size: f64,
+    /// Tempered glass: pieces at the origin, as a share of `dice_size`.
+    /// Default 0.4.
+    pub dice_centre_scale: f64,
+    /// Tempered glass: how far from the origin pieces are smaller, units.
+    /// Default 0.5 (10 cm on the default pane).
+    pub dice_centre_radius: f64,
+    /// Tempered glass: most pieces a pane dices into; larger panes get
+    /// larger pieces. Default 250 000.
+    pub max_dice_pieces: u32,
+
+    /// Laminated glass: ring strength as a multiple of `ring_factor`
+    /// (the interlayer keeps the web tight: denser rings). Default 2.
+    pub laminated_ring_density: f64,
+    /// Laminated glass: least impact velocity that punches through the
+    /// interlayer, m/s. Default 30.
+    pub punch_velocity: f64,
+    /// Laminated glass: the projectile's radius, metres: the size of the
+    /// hole a punch leaves. Default 0.035 (a ball of 7 cm).
+    pub projectile_radius: f64,
 }
 
 impl Default for Model {
@@ -134,6 +163,14 @@ impl Model {
             cracked_size_exponent: 0.25,
             weight_contact_share: 0.25,
             min_frame_contact: 0.2,
+            tempered_strength: 4.5,
+            dice_size: 1.2,
+            dice_centre_scale: 0.4,
+            dice_centre_radius: 0.5,
+            max_dice_pieces: 250_000,
+            laminated_ring_density: 2.0,
+            punch_velocity: 30.0,
+            projectile_radius: 0.035,
         }
     }
 
@@ -149,6 +186,17 @@ impl Model {
         self.turn_min_deg *= root;
         self.turn_max_deg *= root;
         self
+    }
+
+    /// The crack-growth model of `glass`: laminated glass grows
+    /// [`Model::laminated_ring_density`] times as many rings; the others
+    /// use this model as it is.
+    pub fn for_glass(&self, glass: Glass) -> Model {
+        let mut model = self.clone();
+        if glass == Glass::Laminated {
+            model.ring_factor *= self.laminated_ring_density;
+        }
+        model
     }
 
     /// Metres per model unit on `pane`.
@@ -271,7 +319,39 @@ impl Model {
             1.0,
             "must be between 0 and 1 (1: the intact pane needs all its edge)",
         )?;
-        nonneg("model.min_frame_contact", m.min_frame_contact)
+        nonneg("model.min_frame_contact", m.min_frame_contact)?;
+        pos("model.tempered_strength", m.tempered_strength)?;
+        check_range(
+            "model.dice_size",
+            m.dice_size,
+            0.1,
+            100.0,
+            "must be between 0.1 and 100 thicknesses",
+        )?;
+        check_range(
+            "model.dice_centre_scale",
+            m.dice_centre_scale,
+            0.05,
+            1.0,
+            "must be between 0.05 and 1",
+        )?;
+        nonneg("model.dice_centre_radius", m.dice_centre_radius)?;
+        check_range(
+            "model.max_dice_pieces",
+            m.max_dice_pieces as f64,
+            1.0,
+            2e6,
+            "must be between 1 and 2 000 000",
+        )?;
+        pos("model.laminated_ring_density", m.laminated_ring_density)?;
+        nonneg("model.punch_velocity", m.punch_velocity)?;
+        check_range(
+            "model.projectile_radius",
+            m.projectile_radius,
+            1e-4,
+            10.0,
+            "must be between 0.1 mm and 10 m",
+        )
     }
 }
 

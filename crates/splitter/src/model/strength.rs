@@ -2,6 +2,7 @@
 
 use super::Model;
 use crate::geometry::Point;
+use crate::glass::Glass;
 use crate::pane::Pane;
 use crate::rng::Random;
 
@@ -52,7 +53,8 @@ pub fn strength_left(model: &Model, cracked: Option<f64>) -> f64 {
     }
 }
 
-/// Decides whether `velocity` (m/s) at `at` breaks the glass. `cracked`:
+/// Decides whether `velocity` (m/s) at `at` breaks the glass (tempered
+/// glass is [`Model::tempered_strength`] times as strong). `cracked`:
 /// `None` for an intact pane, else the struck fragment's share of the
 /// pane's area.
 pub(crate) fn decide(
@@ -64,7 +66,11 @@ pub(crate) fn decide(
     rng: &mut Random,
 ) -> BreakDecision {
     let strength = weibull_multiplier(model.weibull_modulus, rng);
-    let limit = break_limit(model, pane, at, strength) * strength_left(model, cracked);
+    let kind = match pane.glass {
+        Glass::Tempered => model.tempered_strength,
+        Glass::Annealed | Glass::Laminated => 1.0,
+    };
+    let limit = break_limit(model, pane, at, strength) * kind * strength_left(model, cracked);
     BreakDecision {
         limit,
         energy: velocity - limit,

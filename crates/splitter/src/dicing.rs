@@ -1,0 +1,230 @@
+//! Tempered glass: the whole pane dices into small blunt pieces.
+//!
+//! Seed points sit on a jittered square grid of spacing `s` (the piece
+//! size far from the origin), pulled towards the origin by the radial warp
+//! `g(ρ) = ρ − (1 − c)·R·(1 − e^(−ρ/R))`: near the origin distances shrink
+//! by `c` (pieces `c` times the size, and squeezed along the radius in the
+//! transition, as real tempered glass dices), far away they are unchanged.
+//! The pieces are the seeds' Voronoi cells, from `spade`'s Delaunay
+//! triangulation; every Voronoi edge goes into the arrangement through
+//! [`Arrangement::extend`], like any crack, so the pieces are exact faces
+//! of a valid arrangement.
+
+use crate::arrangement::{Arrangement, Step, VertexId};
+use crate::geometry::Point;
+use crate::model::Model;
+use crate::rng::Random;
+use spade::{DelaunayTriangulation, Point2, Triangulation};
+
+/// Largest jitter of a seed point, as a share of the grid spacing either
+/// way: cells stay blunt (no seed too close to another).
+const JITTER: f64 = 0.35;
+
+/// The piece size far from the origin, metres: [`Model::dice_size`]
+/// thicknesses, or larger if the pane would exceed
+/// [`Model::max_dice_pieces`].
+pub(crate) fn spacing(model: &Model, arrangement: &Arrangement) -> f64 {
+    let pane = arrangement.pane();
+    let s = model.dice_size * pane.thickness;
+    let pieces = pane.area() / (s * s);
+    s * (pieces / model.max_dice_pieces as f64).sqrt().max(1.0)
+}
+
+/// Dices the whole pane around `origin` (metres).
+pub(crate) fn dice(arrangement: &mut Arrangement, origin: Point, model: &Model, rng: &mut Random) {
+    let s = spacing(model, arrangement);
+    let seeds = seed_points(arrangement, origin, model, s, rng);
+    let Ok(delaunay) = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds) else {
+        return;
+    };
+    arrangement.refine_grid(s);
+    // Each seed's cell has about six corners, each shared by three cells,
+    // and six sides, each shared by two.
+    let cells = delaunay.num_vertices();
+    arrangement.reserve(2 * cells, 3 * cells);
+    let (w, h) = (arrangement.pane().width, arrangement.pane().height);
+    let inside = |p: Point2<f64>| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
+    // The Voronoi corner of each Delaunay triangle, and its vertex once made.
+    let mut centres = vec![Point::default(); delaunay.num_all_faces()];
+    for face in delaunay.inner_faces() {
+        let c = face.circumcenter();
+        centres[face.fix().index()] = Point::new(c.x, c.y);
+    }
+    let mut corner: Vec<Option<VertexId>> = vec![None; delaunay.num_all_faces()];
+    for edge in delaunay.undirected_edges() {
+        let edge = edge.as_directed();
+        let [a, b] = edge.positions();
+        if !inside(a) && !inside(b) {
+            continue;
+        }
+        let (left, right) = (edge.face(), edge.rev().face());
+        if left.is_outer() || right.is_outer() {
+            continue;
+        }
+        let (left, right) = (left.fix().index(), right.fix().index());
+        add_voronoi_edge(
+            arrangement,
+            [(left, centres[left]), (right, centres[right])],
+            &mut corner,
+        );
+    }
+}
+
+/// The seed points: a jittered grid over the warp's preimage of the pane,
+/// warped, kept within `1.5·s` of the pane (the outer ones close the cells
+/// along the frame).
+fn seed_points(
+    arrangement: &Arrangement,
+    origin: Point,
+    model: &Model,
+    s: f64,
+    rng: &mut Random,
+) -> Vec<Point2<f64>> {
+    let pane = *arrangement.pane();
+    let c = model.dice_centre_scale;
+    let r = model.dice_centre_radius * model.unit_length(&pane);
+    let margin = 1.5 * s;
+    // g(ρ) ≥ ρ − (1 − c)·R: the preimage reaches at most that much farther.
+    let reach = (1.0 - c) * r + margin + s;
+    let (x0, y0) = (-reach, -reach);
+    let columns = ((pane.width + 2.0 * reach) / s).ceil() as usize;
+    let rows = ((pane.height + 2.0 * reach) / s).ceil() as usize;
+    let mut seeds = Vec::with_capacity(columns * rows);
+    for row in 0..rows {
+        for column in 0..columns {
+            let jx = rng.range(-JITTER, JITTER);
+            let jy = rng.range(-JITTER, JITTER);
+            let q = Point::new(
+                x0 + (column as f64 + 0.5 + jx) * s,
+                y0 + (row as f64 + 0.5 + jy) * s,
+            );
+            let p = warp(q, origin, c, r);
+            let near_pane = p.x >= -margin
+                && p.x <= pane.width + margin
+                && p.y >= -margin
+                && p.y <= pane.height + margin;
+            if near_pane {
+                seeds.push(Point2::new(p.x, p.y));
+            }
+        }
+    }
+    seeds
+}
+
+/// Pulls `q` towards `origin`: distance ρ becomes `ρ − (1 − c)·R·(1 − e^(−ρ/R))`.
+fn warp(q: Point, origin: Point, c: f64, r: f64) -> Point {
+    let d = q - origin;
+    let rho = d.length();
+    if rho == 0.0 || r == 0.0 {
+        return q;
+    }
+    let g = rho - (1.0 - c) * r * (1.0 - libm::exp(-rho / r));
+    origin + d * (g / rho)
+}
+
+/// Adds the Voronoi edge between two circumcentres (face, position),
+/// clipped to the pane. `corner` caches the vertex made for each
+/// circumcentre, so neighbouring cells share their corners.
+fn add_voronoi_edge(
+    arrangement: &mut Arrangement,
+    ends: [(usize, Point); 2],
+    corner: &mut [Option<VertexId>],
+) {
+    let [(fa, a), (fb, b)] = ends;
+    let Some((ta, tb)) = clip(arrangement, a, b) else {
+        return;
+    };
+    let (pa, pb) = (a + (b - a) * ta, a + (b - a) * tb);
+    let start = if ta == 0.0 {
+        cached(arrangement, corner, fa, pa)
+    } else {
+        arrangement.insert_point(pa)
+    };
+    let Some(mut from) = start else {
+        return;
+    };
+    let tolerance = arrangement.tolerance();
+    // A straight Voronoi edge meets nothing on its way; should rounding
+    // make it touch a neighbour first, it goes on from there.
+    for _ in 0..4 {
+        let end = match arrangement.extend(from, pb) {
+            Step::Open(v) | Step::Joined(v) => v,
+            Step::Blocked => from,
+        };
+        if arrangement.position(end).distance(pb) <= 2.0 * tolerance {
+            if tb == 1.0 {
+                corner[fb].get_or_insert(end);
+            }
+            return;
+        }
+        if end == from {
+            return;
+        }
+        from = end;
+    }
+}
+
+/// The vertex at circumcentre `face` (position `p`), made on first use.
+fn cached(
+    arrangement: &mut Arrangement,
+    corner: &mut [Option<VertexId>],
+    face: usize,
+    p: Point,
+) -> Option<VertexId> {
+    if let Some(v) = corner[face] {
+        return Some(v);
+    }
+    let v = arrangement.insert_point(p)?;
+    corner[face] = Some(v);
+    Some(v)
+}
+
+/// The parameter range `[t0, t1]` of segment `a b` inside the pane
+/// (Liang–Barsky), or `None` when it misses the pane or is a point there.
+fn clip(arrangement: &Arrangement, a: Point, b: Point) -> Option<(f64, f64)> {
+    let pane = arrangement.pane();
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-d.x, a.x),
+        (d.x, pane.width - a.x),
+        (-d.y, a.y),
+        (d.y, pane.height - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    (t0 < t1).then_some((t0, t1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_warp_shrinks_distances_near_the_origin_only() {
+        let o = Point::new(0.0, 0.0);
+        let (c, r) = (0.4, 0.1);
+        let near = warp(Point::new(1e-4, 0.0), o, c, r);
+        assert!((near.x / 1e-4 - c).abs() < 1e-3);
+        let far = warp(Point::new(5.0, 0.0), o, c, r);
+        assert!(((5.0 - far.x) - (1.0 - c) * r).abs() < 1e-12);
+        // Monotone along a ray.
+        let mut last = 0.0;
+        for i in 1..1000 {
+            let x = warp(Point::new(i as f64 * 1e-3, 0.0), o, c, r).x;
+            assert!(x > last);
+            last = x;
+        }
+    }
+}
