@@ -5,7 +5,9 @@
 //                 centre (a fresh pane each time, seeds 0..STRIKES-1)
 //   step_ms       median time of one World.step() with `bodies` falling
 //                 shards (strikes at 40 m/s until at least 300 are loose,
-//                 all knocked out with a push), over the first STEPS steps
+//                 all knocked out with a push), over the first STEPS steps;
+//                 also the slowest, the first, and the first 30 together
+//                 (the shards start touching each other: the costly part)
 import api from './wasm-module.mjs';
 
 const { Pane, World } = api;
@@ -60,6 +62,8 @@ console.log(JSON.stringify({
   mean_fragments: Math.round(fragments / STRIKES),
   step_ms: round(median(stepTimes)),
   step_max_ms: round(Math.max(...stepTimes)),
+  step_first_ms: round(stepTimes[0]),
+  steps_first_30_ms: round(stepTimes.slice(0, 30).reduce((a, b) => a + b, 0)),
   steps: STEPS,
   bodies,
   strikes_for_bodies: seed - 100,

@@ -153,8 +153,14 @@ function nativeGoldens() {
   const source = readFileSync(path, 'utf8');
   const num = String.raw`-?[\d.]+(?:e-?\d+)?`;
   const panes = {};
-  const paneConst = new RegExp(String.raw`const (\w+): Pane = Pane \{\s*width: (${num}),\s*height: (${num}),\s*thickness: (${num}),?\s*\}`, 'g');
-  for (const m of source.matchAll(paneConst)) panes[m[1]] = [m[2], m[3], m[4]].map(Number);
+  // `Pane { width: .., height: .., thickness: .. }` or `Pane::new(w, h, t)`.
+  const paneConst = new RegExp(
+    String.raw`const (\w+): Pane = Pane(?: \{\s*width: (${num}),\s*height: (${num}),\s*thickness: (${num}),?\s*\}|::new\((${num}), (${num}), (${num})\))`,
+    'g',
+  );
+  for (const m of source.matchAll(paneConst)) {
+    panes[m[1]] = (m[2] === undefined ? [m[5], m[6], m[7]] : [m[2], m[3], m[4]]).map(Number);
+  }
   const points = {};
   for (const m of source.matchAll(new RegExp(String.raw`const (\w+): Point = Point::new\((${num}), (${num})\)`, 'g'))) {
     points[m[1]] = [Number(m[2]), Number(m[3])];
@@ -283,14 +289,18 @@ test('knocked-out shards fall, 7 floats per body', () => {
   const world = new World(pane);
   world.sync(pane);
   const origin = world.room().paneOrigin;
+  const loose = pane.looseCount();
+  const looseIds = new Set(pane.fragmentIds().filter((_, i) => pane.fragmentLoose()[i] === 1));
   const n = world.knockOut(pane, 0, 0, -1.5);
-  assert.ok(n > 0 && n <= pane.looseCount(), `knocked out ${n} of ${pane.looseCount()}`);
+  assert.equal(n, loose, 'every loose piece falls');
   assert.equal(world.bodyCount(), n);
+  assert.equal(pane.looseCount(), 0, 'they left the pane');
+  assert.equal(pane.fallenCount(), loose);
   assert.equal(world.knockOut(pane, 0, 0, -1.5), 0, 'the same shards do not fall twice');
   const ids = world.bodyFragmentIds();
   assert.ok(ids instanceof Uint32Array && ids.length === n);
-  const paneIds = new Set(pane.fragmentIds());
-  for (const id of ids) assert.ok(paneIds.has(id));
+  assert.deepEqual(new Set(ids), looseIds);
+  assert.deepEqual(new Set(pane.fallenIds()), looseIds);
   const start = world.bodyTransforms();
   assert.ok(start instanceof Float32Array && start.length === 7 * n);
   for (let i = 0; i < n; i++) {
@@ -312,7 +322,23 @@ test('knocked-out shards fall, 7 floats per body', () => {
   assert.ok(world.sleepingCount() <= n);
   world.reset();
   assert.equal(world.bodyCount(), 0);
-  assert.ok(world.knockOut(pane, 0, 0, -1) > 0, 'after reset the shards can fall again');
+  pane.reset();
+  pane.strike(0.7, 0.7, 30, 1);
+  world.sync(pane);
+  assert.equal(world.knockOut(pane, 0, 0, -1), n, 'after reset the same shards fall again');
+});
+
+test('a piece a strike knocked out falls at the next knockOut', () => {
+  const pane = new Pane(1.4, 1.4, 0.006);
+  pane.strike(0.7, 0.7, 40, 1);
+  const world = new World(pane);
+  world.sync(pane);
+  const loose = pane.looseCount();
+  const report = pane.strike(0.702, 0.701, 40, 2);
+  assert.equal(report.hit, 'loose');
+  assert.equal(pane.looseCount(), loose - 1);
+  assert.equal(world.knockOut(pane, 0, 0, -1), loose);
+  assert.ok(world.bodyFragmentIds().includes(report.fragment));
 });
 
 test('World rejects bad inputs and stays usable', () => {

@@ -13,6 +13,10 @@ use wasm_bindgen::prelude::*;
 pub struct World {
     world: splitter_sim::World,
     pane: splitter::Pane,
+    /// The fracture as last seen by [`World::new`], [`World::sync`] or
+    /// [`World::knock_out`]: its loose pieces include those a strike has
+    /// since knocked out of the pane (see [`World::knock_out`]).
+    seen: splitter::Fracture,
     transforms: Vec<f32>,
 }
 
@@ -33,6 +37,7 @@ impl World {
         Ok(World {
             world,
             pane: *fracture.pane(),
+            seen: fracture.clone(),
             transforms: Vec::new(),
         })
     }
@@ -47,18 +52,22 @@ impl World {
     pub fn sync(&mut self, pane: &Pane) -> Result<(), JsValue> {
         self.check(pane)?;
         self.world.sync(pane.fracture());
+        self.seen = pane.fracture().clone();
         Ok(())
     }
 
-    /// Every loose fragment of `pane` not yet falling becomes a dynamic
-    /// body (appended after the existing ones), starting in the pane with
-    /// the push (m/s, world frame, each component clamped to ±100) as its
-    /// velocity. Returns how many started to fall. Throws when a push is
-    /// not finite or `pane` is not of this world's size.
+    /// Every loose piece of `pane` not yet falling becomes a dynamic body
+    /// (appended after the existing ones), starting in the pane with the
+    /// push (m/s, world frame, each component clamped to ±100) as its
+    /// velocity, and leaves the pane (as [`Pane::knock_out_loose`]), so that
+    /// the pane's fragments are the glass still in place. Pieces a strike
+    /// knocked out since the last `sync` fall now too. Returns how many
+    /// started to fall. Throws when a push is not finite or `pane` is not of
+    /// this world's size.
     #[wasm_bindgen(js_name = knockOut)]
     pub fn knock_out(
         &mut self,
-        pane: &Pane,
+        pane: &mut Pane,
         push_x: f64,
         push_y: f64,
         push_z: f64,
@@ -69,7 +78,16 @@ impl World {
             error::finite("push y", push_y).map_err(js_error)?,
             error::finite("push z", push_z).map_err(js_error)?,
         ];
-        Ok(self.world.knock_out(pane.fracture(), push) as u32)
+        // `splitter_sim::World::knock_out` takes the loose pieces still in
+        // place; a piece a strike knocked out of the pane (`hit: "loose"`)
+        // is only among `seen`'s. Loose pieces never crack further, so the
+        // union of both is exactly what must fall; the sim skips pieces
+        // already falling.
+        let mut count = self.world.knock_out(&self.seen, push);
+        count += self.world.knock_out(pane.fracture(), push);
+        pane.knock_out_loose();
+        self.seen = pane.fracture().clone();
+        Ok(count as u32)
     }
 
     /// Advances the simulation by one fixed step of 1/60 s.
@@ -181,8 +199,24 @@ mod tests {
         pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
         let mut world = World::new(&pane).unwrap();
         world.sync(&pane).unwrap();
-        let n = world.knock_out(&pane, 0.0, 0.0, -1.5).unwrap();
-        assert!(n > 0);
+        let loose = pane.loose_count();
+        // A strike on a loose piece knocks it out of the pane; it falls
+        // with the others.
+        let piece = &pane
+            .fracture()
+            .fragments()
+            .iter()
+            .find(|f| f.loose)
+            .unwrap();
+        let inside = piece.triangles.iter().next().unwrap();
+        let at = (inside[0] + inside[1] + inside[2]) * (1.0 / 3.0);
+        let report = pane.strike(at.x, at.y, 20.0, 2.0).unwrap();
+        assert_eq!(report.hit(), "loose");
+        let n = world.knock_out(&mut pane, 0.0, 0.0, -1.5).unwrap();
+        assert_eq!(n, loose);
+        assert_eq!(pane.loose_count(), 0);
+        assert_eq!(pane.fallen_count(), loose);
+        assert_eq!(world.knock_out(&mut pane, 0.0, 0.0, -1.5).unwrap(), 0);
         assert_eq!(world.body_count(), n);
         assert_eq!(world.body_fragment_ids().len(), n as usize);
         let before = world.body_transforms();
