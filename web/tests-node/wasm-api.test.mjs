@@ -128,6 +128,27 @@ test('bad pane sizes throw', () => {
   assert.equal(new Pane(1, 1, 0.004).fragmentCount(), 1);
 });
 
+test('glass kinds: tempered dices into loose pieces, laminated holds them', () => {
+  assert.equal(new Pane(1.4, 1.4, 0.006).glass, 'annealed');
+  const tempered = new Pane(1.4, 1.4, 0.006, 'Tempered');
+  assert.equal(tempered.glass, 'tempered');
+  const t = tempered.strike(0.7, 0.7, 100, 1);
+  assert.ok(t.broke && tempered.fragmentCount() > 100, `${tempered.fragmentCount()} pieces`);
+  assert.equal(tempered.looseCount(), tempered.fragmentCount(), 'every piece is loose');
+  const laminated = new Pane(1.4, 1.4, 0.006, 'laminated');
+  laminated.strike(0.7, 0.7, 20, 1);
+  assert.ok(laminated.fragmentCount() > 1);
+  assert.equal(laminated.looseCount(), 0, 'the interlayer holds every piece');
+  throwsError(() => new Pane(1.4, 1.4, 0.006, 'plexiglass'), /unknown glass 'plexiglass'/);
+  // A world is for one pane: same size and glass.
+  const world = new World(tempered);
+  throwsError(() => world.sync(laminated), /of laminated glass but the world was made for .* of tempered glass/);
+  const pieces = tempered.fragmentCount();
+  assert.equal(world.knockOut(tempered, 0, 0, -1), pieces);
+  assert.equal(tempered.fragmentCount(), 0);
+  assert.equal(tempered.fallenCount(), pieces);
+});
+
 test('a slow strike does not break; reset gives the intact pane', () => {
   const pane = new Pane(1.4, 1.4, 0.006);
   const intact = pane.fingerprint();

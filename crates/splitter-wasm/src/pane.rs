@@ -2,7 +2,7 @@
 
 use crate::error::{self, js_error};
 use crate::mesh::ShardMesh;
-use splitter::{Fracture, Hit, Model, Point, Shard, Strike, StrikeOutcome};
+use splitter::{Fracture, Glass, Hit, Model, Point, Shard, Strike, StrikeOutcome};
 use wasm_bindgen::prelude::*;
 
 /// A glass pane and every strike it took: wraps the engine's `Fracture`
@@ -74,11 +74,22 @@ impl StrikeReport {
 
 #[wasm_bindgen]
 impl Pane {
-    /// An intact pane, metres. Throws when a size is not finite or out of
-    /// range (sides 0.01–100 m, aspect at most 100:1, thickness up to 0.1 m).
+    /// An intact pane, metres, of `glass` (`"annealed"`, the default,
+    /// `"tempered"` or `"laminated"`, any case). Throws when a size is not
+    /// finite or out of range (sides 0.01–100 m, aspect at most 100:1,
+    /// thickness up to 0.1 m) or the glass is unknown.
     #[wasm_bindgen(constructor)]
-    pub fn new(width: f64, height: f64, thickness: f64) -> Result<Pane, JsValue> {
-        let pane = splitter::Pane::new(width, height, thickness);
+    pub fn new(
+        width: f64,
+        height: f64,
+        thickness: f64,
+        glass: Option<String>,
+    ) -> Result<Pane, JsValue> {
+        let glass = match glass {
+            Some(name) => name.parse::<Glass>().map_err(js_error)?,
+            None => Glass::default(),
+        };
+        let pane = splitter::Pane::new(width, height, thickness).with_glass(glass);
         let intact = Fracture::new(&pane, &Model::splitter_2004()).map_err(js_error)?;
         Ok(Pane {
             fracture: intact.clone(),
@@ -127,6 +138,12 @@ impl Pane {
     #[wasm_bindgen(getter)]
     pub fn thickness(&self) -> f64 {
         self.fracture.pane().thickness
+    }
+
+    /// The kind of glass: `"annealed"`, `"tempered"` or `"laminated"`.
+    #[wasm_bindgen(getter)]
+    pub fn glass(&self) -> String {
+        self.fracture.pane().glass.name().to_string()
     }
 
     /// Number of strikes so far (those that did not break included).
@@ -249,7 +266,7 @@ mod tests {
 
     #[test]
     fn strikes_break_and_reset_restores() {
-        let mut pane = Pane::new(1.4, 1.4, 0.006).unwrap();
+        let mut pane = Pane::new(1.4, 1.4, 0.006, None).unwrap();
         assert_eq!(pane.fragment_count(), 1);
         let report = pane.strike(0.7, 0.7, 20.0, 1.0).unwrap();
         assert!(report.broke() && report.radials() > 0);
@@ -275,7 +292,7 @@ mod tests {
 
     #[test]
     fn fingerprint_matches_the_engine() {
-        let mut pane = Pane::new(1.4, 1.4, 0.006).unwrap();
+        let mut pane = Pane::new(1.4, 1.4, 0.006, None).unwrap();
         pane.strike(0.7, 0.7, 40.0, 1.0).unwrap();
         let native = Fracture::of(
             &splitter::Pane::default(),

@@ -48,7 +48,7 @@ impl World {
     }
 
     /// Rebuilds the fixed held glass from `pane`; call it after each
-    /// strike. Throws when `pane` is not of this world's size.
+    /// strike. Throws when `pane` is not of this world's size and glass.
     pub fn sync(&mut self, pane: &Pane) -> Result<(), JsValue> {
         self.check(pane)?;
         self.world.sync(pane.fracture());
@@ -139,13 +139,15 @@ impl World {
         let other = pane.fracture().pane();
         if *other != self.pane {
             return Err(js_error(format!(
-                "this pane is {} × {} × {} m but the world was made for a {} × {} × {} m pane",
+                "this pane is {} × {} × {} m of {} glass but the world was made for a {} × {} × {} m pane of {} glass",
                 other.width,
                 other.height,
                 other.thickness,
+                other.glass,
                 self.pane.width,
                 self.pane.height,
-                self.pane.thickness
+                self.pane.thickness,
+                self.pane.glass
             )));
         }
         Ok(())
@@ -195,7 +197,7 @@ mod tests {
 
     #[test]
     fn knocked_out_shards_fall() {
-        let mut pane = Pane::new(1.4, 1.4, 0.006).unwrap();
+        let mut pane = Pane::new(1.4, 1.4, 0.006, None).unwrap();
         pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
         let mut world = World::new(&pane).unwrap();
         world.sync(&pane).unwrap();
