@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Everything CI checks, in order. `make test` runs this; so does `.ci/run`.
-# Installs what it needs (rustup components and the wasm target) first.
+# Installs what it needs first (scripts/setup.sh: Rust targets, web/
+# packages, Debian's chromium; scripts/build-wasm.sh: the wasm-bindgen CLI).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 step() { printf '\n==> %s\n' "$*"; }
 
-step "toolchain"
-rustup component add rustfmt clippy >/dev/null
-rustup target add wasm32-unknown-unknown wasm32-wasip1 >/dev/null
+step "setup"
+bash scripts/setup.sh --browser
 cargo --version
 
 step "format"
@@ -20,7 +20,7 @@ cargo clippy --workspace --all-targets -- -D warnings
 step "docs"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 
-step "tests (unit, property, statistics, goldens, regressions, CLI, doc examples)"
+step "tests (unit, property, statistics, goldens, solids, physics, regressions, CLI, doc examples)"
 cargo test --workspace
 
 step "core builds for wasm32"
@@ -30,9 +30,33 @@ step "determinism goldens in WebAssembly (wasm32-wasip1 under Node's WASI)"
 CARGO_TARGET_WASM32_WASIP1_RUNNER="node --no-warnings $PWD/scripts/wasi-run.mjs" \
     cargo test -p splitter --target wasm32-wasip1 --test goldens
 
+step "glTF export passes the Khronos glTF-Validator"
+mkdir -p target/gltf
+cargo run --release -q -p splitter-cli -- break --seed 3 -o target/gltf/intact.glb --velocity 5
+cargo run --release -q -p splitter-cli -- break --seed 7 -o target/gltf/web.glb --velocity 25
+cargo run --release -q -p splitter-cli -- break --seed 11 -o target/gltf/fine.glb --velocity 40 \
+    --at 0.2,1.2
+cargo run --release -q -p splitter-cli -- break --seed 12 -o target/gltf/repeated.glb \
+    --strike 0.7,0.7,30 --strike 0.3,1.1,8 --strike 0.7,0.7,10
+cargo run --release -q -p splitter-cli -- break --seed 13 -o target/gltf/laminated.glb \
+    --glass laminated --velocity 35
+cargo run --release -q -p splitter-cli -- break --seed 14 -o target/gltf/tempered.glb \
+    --glass tempered --velocity 100
+node scripts/validate-gltf.mjs target/gltf/*.glb
+
+step "browser module (wasm-bindgen, wasm-opt)"
+bash scripts/build-wasm.sh
+
+step "wasm API under Node"
+node --test web/tests-node/
+
+step "web app builds and passes its browser tests (Chromium headless, software WebGL)"
+(cd web && npm test)
+
 step "benchmarks compile"
 cargo bench --workspace --no-run
 
-step "the main job runs"
+step "the CLI's main jobs run"
 cargo run --release -q -p splitter-cli -- gallery -o target/gallery.png
 cargo run --release -q -p splitter-cli -- bench --strikes 20 --velocity 40
+cargo run --release -q -p splitter-cli -- bench --strikes 5 --velocity 100 --glass tempered
