@@ -98,7 +98,7 @@ fn tempered_pieces_are_smaller_near_where_it_broke() {
     // Pieces at the origin are dice_centre_scale (0.4) times the size, so
     // about 0.16 times the area; within 4 cm the warp has not yet let go.
     assert!(near < 0.5 * far, "near {near} m², far {far} m²");
-    // Far away, a piece is about dice_size² (7.2 mm squared).
+    // Far away, a piece is about dice_size² (7.5 mm squared).
     let s = Model::default().dice_size * pane.thickness;
     assert!(
         (far / (s * s) - 1.0).abs() < 0.15,

@@ -101,15 +101,15 @@ pub struct Model {
     /// Default 4.5 (toughened glass is 4–5 times as strong).
     pub tempered_strength: f64,
     /// Tempered glass: the size of a piece far from where it broke, in pane
-    /// thicknesses (the spacing of the dicing's seed points). Default 1.2
-    /// (7.2 mm on a 6 mm pane: about 48 pieces in a 50 × 50 mm square; EN
+    /// thicknesses (the spacing of the dicing's seed points). Default 1.25
+    /// (7.5 mm on a 6 mm pane: about 44 pieces in a 50 × 50 mm square; EN
     /// 12150 asks for at least 40).
     pub dice_size: f64,
     /// Tempered glass: pieces at the origin, as a share of `dice_size`.
     /// Default 0.4.
     pub dice_centre_scale: f64,
     /// Tempered glass: how far from the origin pieces are smaller, units.
-    /// Default 0.5 (10 cm on the default pane).
+    /// Default 0.4 (8 cm on the default pane).
     pub dice_centre_radius: f64,
     /// Tempered glass: most pieces a pane dices into; larger panes get
     /// larger pieces. Default 250 000.
@@ -164,9 +164,9 @@ impl Model {
             weight_contact_share: 0.25,
             min_frame_contact: 0.2,
             tempered_strength: 4.5,
-            dice_size: 1.2,
+            dice_size: 1.25,
             dice_centre_scale: 0.4,
-            dice_centre_radius: 0.5,
+            dice_centre_radius: 0.4,
             max_dice_pieces: 250_000,
             laminated_ring_density: 2.0,
             punch_velocity: 30.0,
