@@ -1,24 +1,41 @@
 // The simulator: ties the engine to the views, the input and the frame
-// loop. One App per page; a pane-size change swaps the engine and the
-// views that depend on it.
+// loop. One App per page; a pane-size or glass change swaps the engine and
+// the views that depend on it.
+//
+// A strike is handled in two parts. In the click handler: the engine's
+// strike, the crack lines from its segment array, and one synchronous
+// render, so the cracks are on screen before the handler returns. In the
+// following frame(s): the physics' held glass is synced and the merged pane
+// mesh is rebuilt from the fragments whose ids are new (the rest come from a
+// cache by id), a time slice per frame.
 
 import * as THREE from 'three';
-import { Engine, type Room, type Vec3 } from './engine';
+import { Engine, type GlassKind, type HitKind, type Room, type Vec3 } from './engine';
 import { Hud } from './hud';
 import { rayDistance, type Aabb } from './input/collide';
 import { Controls, isTyping } from './input/controls';
 import { Panel, type PanelParams } from './panel';
 import type { Quality } from './quality';
-import { readFracture, type Fracture } from './scene/fracture';
+import { DebrisView } from './scene/debris';
 import { PaneView } from './scene/glass';
 import { glassMaterials } from './scene/glassMaterials';
 import { buildRoom, type RoomView } from './scene/room';
+import { PaneBuild, ShardCache } from './scene/shardCache';
+import { splitShard, type SplitShard } from './scene/shardGeometry';
 import { ShardsView } from './scene/shards';
 import { Stage } from './scene/stage';
 import { Recent } from './stats';
+import { fence, type StrikeTiming } from './timing';
+
+export type { StrikeTiming } from './timing';
 
 export const THICKNESS = 0.006;
-export const MAX_VELOCITY = 40;
+/** Velocity range of the panel and keys, m/s, by glass. */
+export function maxVelocity(glass: GlassKind): number {
+  // Tempered glass is about 4.5 times as strong (a mean limit near 45 m/s
+  // at the centre, some seeds above 55): 40 m/s would rarely break it.
+  return glass === 'tempered' ? 120 : 40;
+}
 const STEP = 1 / 60;
 const MAX_STEPS_PER_FRAME = 8;
 /**
@@ -29,34 +46,30 @@ const MAX_STEPS_PER_FRAME = 8;
 function stepBudgetMs(frameMs: number): number {
   return Math.min(120, Math.max(14, 0.6 * frameMs));
 }
+/** Time per frame for reading new fragments after a strike, ms. */
+function buildBudgetMs(frameMs: number): number {
+  return Math.min(60, Math.max(8, 0.5 * frameMs));
+}
 /** Simulated time the physics may lag behind before it slows down instead. */
 const MAX_LAG = 0.25;
 
-export interface StrikeTiming {
-  /** From the input event to the end of the first frame that shows the cracks. */
-  totalMs: number;
-  /** Engine: strike + rebuilding the held glass in the physics. */
-  engineMs: number;
-  /** Reading the fragments and cracks, building and uploading geometry. */
-  geometryMs: number;
-  /** The render of that frame (with a GPU finish). */
-  renderMs: number;
-  velocity: number;
-  fragments: number;
-}
-
-interface PendingStrike {
-  t0: number;
-  engineMs: number;
-  geometryMs: number;
-  velocity: number;
-}
-
 export type HitResult =
   | { kind: 'miss' }
+  | { kind: 'hole' }
+  | { kind: 'loose'; fragment: number | undefined; falling: number }
   | { kind: 'error'; message: string }
   | { kind: 'held'; limit: number }
   | { kind: 'broke'; fragments: number; loose: number };
+
+/** The last strike as the debug view reports it. */
+export interface LastHit {
+  x: number;
+  y: number;
+  velocity: number;
+  hit: HitKind;
+  fragment: number | undefined;
+  broke: boolean;
+}
 
 export class App {
   readonly stage: Stage;
@@ -69,6 +82,7 @@ export class App {
     randomSeed: false,
     width: 1.4,
     height: 1.4,
+    glass: 'annealed',
     shadows: true,
   };
   private readonly mats = glassMaterials();
@@ -76,11 +90,17 @@ export class App {
   private roomView: RoomView;
   private paneView: PaneView;
   private shardsView: ShardsView;
-  private fracture: Fracture;
-  private fallen = new Set<number>();
+  private debris: DebrisView;
+  private readonly cache = new ShardCache();
+  /** The pane mesh being rebuilt after a strike, a slice per frame. */
+  private build: PaneBuild | null = null;
+  private buildFrames = 0;
+  private buildSyncMs = 0;
+  /** The strike whose deferred work is still running (its timing is completed then). */
+  private buildTiming: StrikeTiming | null = null;
   private colliders: Aabb[] = [];
   private readonly raycaster = new THREE.Raycaster();
-  private pending: PendingStrike | null = null;
+  private readonly fenced: boolean;
   private lastTime = -1;
   private acc = 0;
   private frames = 0;
@@ -89,11 +109,13 @@ export class App {
   fps = 0;
   readonly stepTimes = new Recent(120);
   lastStrike: StrikeTiming | null = null;
+  lastHit: LastHit | null = null;
   /** Frames rendered so far. */
   frameCount = 0;
 
   constructor(canvas: HTMLCanvasElement, hudRoot: HTMLElement, quality: Quality) {
     this.stage = new Stage(canvas, quality);
+    this.fenced = quality.fence;
     this.params.shadows = quality.shadows;
     this.hud = new Hud(hudRoot, () => this.controls.lock());
     this.controls = new Controls(this.stage.camera, canvas, {
@@ -102,17 +124,18 @@ export class App {
     });
     this.panel = new Panel(this.params, {
       velocityChanged: (v) => this.setVelocity(v),
-      applySize: (w, h) => this.rebuild(w, h),
+      applySize: (w, h) => this.rebuild(w, h, this.params.glass),
+      glassChanged: (g) => this.rebuild(this.params.width, this.params.height, g),
       shadowsChanged: (on) => (this.stage.shadows = on),
       knockOut: () => this.knockOut(),
       reset: () => this.reset(),
       exportGlb: () => this.downloadGlb(),
     });
-    this.engine = new Engine(this.params.width, this.params.height, THICKNESS);
+    this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass);
     this.roomView = buildRoom(this.engine.room);
-    this.paneView = new PaneView(this.engine.room.paneOrigin, THICKNESS, this.mats);
+    this.paneView = this.newPaneView();
     this.shardsView = new ShardsView(this.mats, THICKNESS);
-    this.fracture = readFracture(this.engine);
+    this.debris = new DebrisView(this.mats, this.engine.room);
     this.attach();
     this.bindKeys();
     window.addEventListener('resize', () => this.stage.resize());
@@ -124,16 +147,25 @@ export class App {
     return this.engine.room;
   }
 
+  get glass(): GlassKind {
+    return this.engine.glass;
+  }
+
+  get maxVelocity(): number {
+    return maxVelocity(this.engine.glass);
+  }
+
   get paneSize(): { width: number; height: number; thickness: number } {
     return { width: this.engine.width, height: this.engine.height, thickness: this.engine.thickness };
   }
 
+  /** Fragments still in the pane (held or loose), from the engine. */
   get fragmentCount(): number {
-    return this.fracture.shards.length;
+    return this.engine.fragmentCount();
   }
 
   get looseCount(): number {
-    return this.fracture.looseCount;
+    return this.engine.looseCount();
   }
 
   get bodyCount(): number {
@@ -146,6 +178,44 @@ export class App {
 
   get strikeCount(): number {
     return this.engine.strikeCount();
+  }
+
+  /** Pieces that left the pane: bodies, plus tempered dice falling without physics. */
+  get fallenCount(): number {
+    return this.engine.fallenIds().length;
+  }
+
+  /** Tempered dice falling (or lying) without physics bodies. */
+  get debrisCount(): number {
+    return this.debris.count;
+  }
+
+  /** Fragments in the pane's merged mesh (lags the engine while a build runs). */
+  get meshFragments(): number {
+    return this.paneView.fragmentsShown;
+  }
+
+  get crackSegments(): number {
+    return this.paneView.crackSegmentCount();
+  }
+
+  /** True while the merged pane mesh is behind the engine. */
+  get building(): boolean {
+    return this.build !== null;
+  }
+
+  /** Centre of mass (pane frame x, y) of every loose piece still in place. */
+  looseCenters(): [number, number][] {
+    this.finishBuild();
+    const loose = this.engine.fragmentLoose();
+    const ids = this.engine.fragmentIds();
+    const out: [number, number][] = [];
+    for (let i = 0; i < ids.length; i++) {
+      if (!loose[i]) continue;
+      const c = this.cache.get(ids[i])?.mesh.center;
+      if (c) out.push([c[0], c[1]]);
+    }
+    return out;
   }
 
   /** World y of each body's centre of mass. */
@@ -199,25 +269,24 @@ export class App {
   // ---- actions ----
 
   setVelocity(v: number): void {
-    this.params.velocity = Math.round(Math.min(MAX_VELOCITY, Math.max(0, v)));
+    this.params.velocity = Math.round(Math.min(this.maxVelocity, Math.max(0, v)));
     this.panel.showVelocity();
   }
 
   /** A hit at a screen point (NDC), from a mouse event at time t. */
   hitScreen(ndcX: number, ndcY: number, t: number): HitResult {
     this.raycaster.setFromCamera(new THREE.Vector2(ndcX, ndcY), this.stage.camera);
-    this.paneView.group.updateMatrixWorld();
-    const hit = this.raycaster.intersectObject(this.paneView.mesh, false)[0];
-    if (!hit) {
+    const p = this.paneView.pick(this.raycaster.ray);
+    if (!p) {
       this.hud.say('missed the glass');
       return { kind: 'miss' };
     }
-    const o = this.engine.room.paneOrigin;
-    return this.strikeAt(hit.point.x - o[0], hit.point.y - o[1], this.params.velocity, t);
+    return this.strikeAt(p.x, p.y, this.params.velocity, t);
   }
 
   /** A strike at a pane-frame point; t is when it was asked for. */
   strikeAt(x: number, y: number, velocity: number, t = performance.now()): HitResult {
+    const h0 = performance.now();
     const { width, height } = this.paneSize;
     const px = Math.min(width, Math.max(0, x));
     const py = Math.min(height, Math.max(0, y));
@@ -232,36 +301,117 @@ export class App {
       this.hud.say(message);
       return { kind: 'error', message };
     }
-    if (!outcome.broke) {
-      this.hud.say(`the glass held (it needed more than ${outcome.limit.toFixed(1)} m/s here)`);
-      return { kind: 'held', limit: outcome.limit };
+    this.lastHit = { x: px, y: py, velocity, hit: outcome.hit, fragment: outcome.fragment, broke: outcome.broke };
+    if (outcome.hit === 'hole') {
+      this.hud.say('missed: hole');
+      return { kind: 'hole' };
     }
-    const g0 = performance.now();
-    this.refreshFracture();
-    const geometryMs = performance.now() - g0;
-    this.pending = { t0: t, engineMs: outcome.ms, geometryMs, velocity };
+    if (outcome.hit === 'loose') {
+      // The piece left the pane: make it fall now (with the physics this
+      // also takes every other loose piece still in place).
+      const falling = this.fall(false);
+      this.hud.say(falling > 1 ? `knocked out a loose piece (${falling} pieces fall)` : 'knocked out a loose piece');
+      return { kind: 'loose', fragment: outcome.fragment, falling };
+    }
+    if (!outcome.broke) {
+      const limit = outcome.limit;
+      this.hud.say(Number.isFinite(limit) ? `the glass held (it needed more than ${limit.toFixed(1)} m/s here)` : 'the glass held');
+      return { kind: 'held', limit };
+    }
+    // The cracks, on screen before the handler returns.
+    const c0 = performance.now();
+    this.paneView.setCracks(this.engine.cracks());
+    const r0 = performance.now();
+    this.stage.render();
+    if (this.fenced) fence(this.stage.renderer.getContext());
+    const end = performance.now();
+    const timing: StrikeTiming = {
+      totalMs: end - t,
+      inputMs: h0 - t,
+      engineMs: outcome.ms,
+      cracksMs: r0 - c0,
+      renderMs: end - r0,
+      fenced: this.fenced,
+      velocity,
+      fragments: this.fragmentCount,
+      segments: this.paneView.crackSegmentCount(),
+      syncMs: NaN,
+      meshMs: NaN,
+      meshRead: 0,
+      meshFrames: 0,
+    };
+    this.lastStrike = timing;
+    this.startBuild(timing);
     return { kind: 'broke', fragments: this.fragmentCount, loose: this.looseCount };
   }
 
   /** Every loose piece not yet falling falls, pushed along the view. */
   knockOut(): number {
+    const n = this.fall(true);
+    if (n === 0 && this.fragmentCount > 1) this.hud.say('no loose pieces left: hit the glass again');
+    return n;
+  }
+
+  /**
+   * The pieces that left the pane or are loose in it fall. With the physics
+   * (annealed, laminated) they become bodies; tempered dice fall without it
+   * (tens of thousands of bodies would stall the page for many seconds):
+   * `all` knocks every loose die out, else only those a strike knocked out.
+   */
+  private fall(all: boolean): number {
+    // The solids of the pieces about to fall, and the cracks on them.
+    this.finishBuild();
+    const cracks = this.engine.cracks();
+    const { width, height } = this.paneSize;
     const dir = new THREE.Vector3();
     this.stage.camera.getWorldDirection(dir);
-    const speed = 0.5 + 0.05 * this.params.velocity;
+    const speed = 0.5 + 0.05 * Math.min(40, this.params.velocity);
     const push: Vec3 = [dir.x * speed, dir.y * speed, dir.z * speed];
-    const n = this.engine.knockOut(push);
-    if (n === 0) {
-      if (this.fragmentCount > 1) this.hud.say('no loose pieces left: hit the glass again');
-      return 0;
+    let n: number;
+    if (this.engine.glass === 'tempered') {
+      const before = this.debris.count;
+      if (all) this.engine.knockOutLoose();
+      const ids = this.engine.fallenIds();
+      const shards: SplitShard[] = [];
+      for (let i = before; i < ids.length; i++) shards.push(this.fallenShard(ids, i));
+      this.debris.add(shards, push);
+      n = shards.length;
+    } else {
+      n = this.engine.knockOut(push);
+      if (n > 0) {
+        const bodies = this.engine.bodies();
+        const fallen = this.fallenIndex();
+        this.shardsView.addNew(bodies, {
+          shard: (id) => this.cache.get(id) ?? this.fallenShardById(fallen, id),
+          cracks,
+          width,
+          height,
+        });
+        this.shardsView.sync(bodies);
+        this.acc = 0;
+      }
     }
-    const bodies = this.engine.bodies();
-    this.shardsView.addNew(bodies, this.fracture);
-    this.shardsView.sync(bodies);
-    this.fallen = new Set(bodies.fragmentIds);
-    this.paneView.update(this.fracture, this.fallen);
-    this.acc = 0;
-    this.stage.shadowsDirty();
+    if (n > 0) {
+      this.stage.shadowsDirty();
+      this.startBuild(null);
+      this.finishBuild();
+    }
     return n;
+  }
+
+  private fallenIndex(): Map<number, number> {
+    const m = new Map<number, number>();
+    this.engine.fallenIds().forEach((id, i) => m.set(id, i));
+    return m;
+  }
+
+  private fallenShardById(index: Map<number, number>, id: number): SplitShard | undefined {
+    const i = index.get(id);
+    return i === undefined ? undefined : this.fallenShard(this.engine.fallenIds(), i);
+  }
+
+  private fallenShard(ids: Uint32Array, i: number): SplitShard {
+    return this.cache.get(ids[i]) ?? splitFallen(this.engine, i);
   }
 
   /** Takes n physics steps at once, timing each (ms); for benchmarks. */
@@ -274,6 +424,7 @@ export class App {
     }
     for (const t of times) this.stepTimes.push(t);
     this.shardsView.sync(this.engine.bodies());
+    this.debris.advance(n * STEP);
     this.stage.shadowsDirty();
     return times;
   }
@@ -282,17 +433,19 @@ export class App {
   reset(): void {
     this.engine.reset();
     this.shardsView.clear();
-    this.fallen = new Set();
-    this.pending = null;
-    this.refreshFracture();
+    this.debris.clear();
+    this.cache.clear();
+    this.paneView.setCracks(new Float32Array(0));
+    this.startBuild(null);
+    this.finishBuild();
     this.stage.shadowsDirty();
   }
 
-  /** A new pane of this size (and a room for it). Keeps the old one on error. */
-  rebuild(width: number, height: number): boolean {
+  /** A new pane of this size and glass (and a room for it). Keeps the old one on error. */
+  rebuild(width: number, height: number, glass: GlassKind): boolean {
     let engine: Engine;
     try {
-      engine = new Engine(width, height, THICKNESS);
+      engine = new Engine(width, height, THICKNESS, glass);
     } catch (err) {
       this.hud.say(err instanceof Error ? err.message : String(err));
       return false;
@@ -302,17 +455,23 @@ export class App {
     this.roomView.dispose();
     this.paneView.dispose();
     this.shardsView.clear();
+    this.debris.dispose();
+    this.cache.clear();
+    this.build = null;
+    this.buildTiming = null;
     this.engine = engine;
     this.roomView = buildRoom(engine.room);
-    this.paneView = new PaneView(engine.room.paneOrigin, THICKNESS, this.mats);
+    this.paneView = this.newPaneView();
     this.shardsView = new ShardsView(this.mats, THICKNESS);
-    this.fallen = new Set();
-    this.pending = null;
-    this.fracture = readFracture(engine);
+    this.debris = new DebrisView(this.mats, engine.room);
     this.attach();
     this.params.width = engine.width;
     this.params.height = engine.height;
+    this.params.glass = engine.glass;
+    this.panel.setVelocityMax(this.maxVelocity);
+    this.setVelocity(this.params.velocity);
     this.panel.refresh();
+    this.hud.say(`a new ${engine.glass} pane`);
     return true;
   }
 
@@ -330,6 +489,52 @@ export class App {
     this.hud.say(`exported ${this.fragmentCount} shards (${(bytes.length / 1024).toFixed(0)} KiB)`);
   }
 
+  // ---- deferred pane mesh ----
+
+  /** Starts rebuilding the merged pane mesh from the engine's fragments. */
+  private startBuild(timing: StrikeTiming | null): void {
+    this.build = new PaneBuild(this.engine, this.cache);
+    this.buildFrames = 0;
+    this.buildSyncMs = 0;
+    this.buildTiming = timing;
+  }
+
+  /** One frame's share of the deferred work. */
+  private continueBuild(frameMs: number): void {
+    const build = this.build;
+    if (!build) return;
+    this.buildFrames++;
+    const t0 = performance.now();
+    this.buildSyncMs += this.engine.syncWorld();
+    const spent = performance.now() - t0;
+    if (build.step(Math.max(0, buildBudgetMs(frameMs) - spent))) this.landBuild(build);
+  }
+
+  /** Finishes any deferred work now (before reading or dropping pieces). */
+  private finishBuild(): void {
+    const build = this.build;
+    if (!build) return;
+    this.buildSyncMs += this.engine.syncWorld();
+    build.step(Infinity);
+    this.landBuild(build);
+  }
+
+  private landBuild(build: PaneBuild): void {
+    const t0 = performance.now();
+    this.paneView.setShards(build.shards());
+    this.cache.prune(build.ids);
+    build.ms += performance.now() - t0;
+    const timing = this.buildTiming;
+    if (timing) {
+      timing.syncMs = this.buildSyncMs;
+      timing.meshMs = build.ms;
+      timing.meshRead = build.read;
+      timing.meshFrames = this.buildFrames;
+    }
+    this.build = null;
+    this.buildTiming = null;
+  }
+
   // ---- frame loop ----
 
   start(): void {
@@ -344,24 +549,10 @@ export class App {
     const dt = this.lastTime < 0 ? 0 : Math.min(0.1, (now - this.lastTime) / 1000);
     this.lastTime = now;
     this.controls.update(dt);
+    this.continueBuild(dt * 1000);
     this.stepPhysics(dt);
-
-    const pending = this.pending;
-    const r0 = performance.now();
+    if (this.debris.advance(dt)) this.stage.shadowsDirty();
     this.stage.render();
-    if (pending) {
-      this.stage.finish();
-      const end = performance.now();
-      this.lastStrike = {
-        totalMs: end - pending.t0,
-        engineMs: pending.engineMs,
-        geometryMs: pending.geometryMs,
-        renderMs: end - r0,
-        velocity: pending.velocity,
-        fragments: this.fragmentCount,
-      };
-      this.pending = null;
-    }
     this.frameCount++;
     this.frames++;
     if (now - this.fpsTime >= 1000) {
@@ -372,11 +563,12 @@ export class App {
     }
     this.hud.update({
       velocity: this.params.velocity,
+      glass: this.engine.glass,
       fps: this.fps,
       fragments: this.fragmentCount,
       loose: this.looseCount,
-      bodies: this.shardsView.count,
-      sleeping: this.shardsView.count > 0 ? this.engine.sleepingCount() : 0,
+      bodies: this.shardsView.count + this.debris.count,
+      sleeping: (this.shardsView.count > 0 ? this.engine.sleepingCount() : 0) + this.debris.resting,
       locked: this.controls.locked,
     });
   }
@@ -406,15 +598,16 @@ export class App {
 
   // ---- wiring ----
 
-  private refreshFracture(): void {
-    this.fracture = readFracture(this.engine);
-    this.paneView.update(this.fracture, this.fallen);
+  private newPaneView(): PaneView {
+    const { width, height, thickness } = this.paneSize;
+    return new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.mats);
   }
 
   private attach(): void {
     const room = this.engine.room;
-    this.stage.scene.add(this.roomView.group, this.paneView.group, this.shardsView.group);
-    this.paneView.update(this.fracture, this.fallen);
+    this.stage.scene.add(this.roomView.group, this.paneView.group, this.shardsView.group, this.debris.object);
+    this.startBuild(null);
+    this.finishBuild();
     this.stage.fitLights(room);
     this.colliders = colliders(room, this.paneSize);
     this.controls.setColliders(this.colliders);
@@ -422,7 +615,7 @@ export class App {
   }
 
   private detach(): void {
-    this.stage.scene.remove(this.roomView.group, this.paneView.group, this.shardsView.group);
+    this.stage.scene.remove(this.roomView.group, this.paneView.group, this.shardsView.group, this.debris.object);
   }
 
   /** A few steps in front of the window, looking at its centre. */
@@ -467,6 +660,10 @@ export class App {
       { passive: false },
     );
   }
+}
+
+function splitFallen(engine: Engine, index: number): SplitShard {
+  return splitShard(engine.fallen(index));
 }
 
 /** The room's boxes and the glass itself, as walker colliders. */

@@ -2,7 +2,7 @@
 // curious users. State getters, screen geometry of the pane, and a few
 // hooks (aim the camera, a physics benchmark, parse an exported .glb).
 
-import type { App, StrikeTiming } from './app';
+import type { App, LastHit, StrikeTiming } from './app';
 import { benchPhysics, type BenchOptions, type BenchResult } from './bench';
 
 export interface GlbSummary {
@@ -19,7 +19,21 @@ export interface SplitterDebug {
   readonly bodies: number;
   readonly sleeping: number;
   readonly strikes: number;
+  /** Pieces knocked out of the pane so far (bodies and tempered dice). */
+  readonly fallen: number;
+  /** Tempered dice falling without physics bodies. */
+  readonly debris: number;
   readonly velocity: number;
+  readonly maxVelocity: number;
+  readonly glass: string;
+  /** Fragments in the pane's merged mesh (catches up with `fragments` a frame or more after a strike). */
+  readonly meshFragments: number;
+  /** True while the merged pane mesh is being rebuilt after a strike. */
+  readonly building: boolean;
+  /** Crack segments given to the pane's lines. */
+  readonly crackSegments: number;
+  /** What the last strike landed on, where (pane frame) and how hard. */
+  readonly lastHit: LastHit | null;
   readonly fps: number;
   readonly frames: number;
   readonly locked: boolean;
@@ -29,12 +43,14 @@ export interface SplitterDebug {
   readonly renderer: string;
   /** Median of the recent physics steps, ms (NaN before any). */
   readonly stepMs: number;
-  /** Click to cracks on screen for the last strike that broke, ms. */
+  /** Click to cracks rendered for the last strike that broke, ms (see lastStrike for the split). */
   readonly lastStrikeMs: number;
   readonly lastStrike: StrikeTiming | null;
   readonly pane: { width: number; height: number; thickness: number };
   readonly paneOrigin: [number, number, number];
   readonly camera: { position: [number, number, number]; yaw: number; pitch: number };
+  /** Pane-frame centre (x, y) of every loose piece still in place. */
+  looseCenters(): [number, number][];
   bodyHeights(): number[];
   bodyBottoms(): number[];
   paneRegion(): { x: number; y: number; width: number; height: number };
@@ -101,8 +117,33 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     get strikes() {
       return num((a) => a.strikeCount);
     },
+    get fallen() {
+      return num((a) => a.fallenCount);
+    },
+    get debris() {
+      return num((a) => a.debrisCount);
+    },
     get velocity() {
       return num((a) => a.params.velocity);
+    },
+    get maxVelocity() {
+      return num((a) => a.maxVelocity);
+    },
+    get glass() {
+      return getApp()?.glass ?? '';
+    },
+    get meshFragments() {
+      return num((a) => a.meshFragments);
+    },
+    get building() {
+      return getApp()?.building ?? false;
+    },
+    get crackSegments() {
+      return num((a) => a.crackSegments);
+    },
+    get lastHit() {
+      const h = getApp()?.lastHit;
+      return h ? { ...h } : null;
     },
     get fps() {
       return num((a) => a.fps);
@@ -141,6 +182,7 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       const p = app.stage.camera.position;
       return { position: [p.x, p.y, p.z] as [number, number, number], yaw: app.controls.yaw, pitch: app.controls.pitch };
     },
+    looseCenters: () => need().looseCenters(),
     bodyHeights: () => need().bodyHeights(),
     bodyBottoms: () => need().bodyBottoms(),
     paneRegion: () => need().paneRegion(),

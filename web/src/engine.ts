@@ -2,7 +2,7 @@
 // owns the Pane and the World, frees wasm objects, and hands out plain
 // TypeScript data. Everything else in the app works with these types.
 
-import init, { Pane, World } from './wasm/splitter_wasm.js';
+import init, { Pane, World, type ShardMesh } from './wasm/splitter_wasm.js';
 import wasmUrl from './wasm/splitter_wasm_bg.wasm?url';
 
 export type Vec3 = [number, number, number];
@@ -21,14 +21,33 @@ export interface Room {
   /** World position of the pane frame's origin (lower-left, mid-thickness). */
   paneOrigin: Vec3;
   boxes: RoomBox[];
+  /** Corners of the room's inside (the air), world frame. */
+  innerMin: Vec3;
+  innerMax: Vec3;
 }
 
+/** The kinds of glass the engine knows (`new Pane(w, h, t, glass)`). */
+export const GLASS_KINDS = ['annealed', 'tempered', 'laminated'] as const;
+export type GlassKind = (typeof GLASS_KINDS)[number];
+
+export function isGlassKind(s: string): s is GlassKind {
+  return (GLASS_KINDS as readonly string[]).includes(s);
+}
+
+/** What a strike landed on: held glass, a loose piece still in place, or a hole. */
+export type HitKind = 'glass' | 'loose' | 'hole';
+
 export interface StrikeOutcome {
+  hit: HitKind;
+  /** Id of the piece struck (undefined for a hole). */
+  fragment: number | undefined;
   broke: boolean;
   radials: number;
+  /** m/s; NaN unless hit = glass. */
   limit: number;
+  /** m/s; NaN unless hit = glass. */
   energy: number;
-  /** Time the engine took (strike + rebuilding the physics' held glass), ms. */
+  /** Time the engine's strike took, ms (the physics' held glass is synced later). */
   ms: number;
 }
 
@@ -74,18 +93,25 @@ function errorText(err: unknown): string {
   return err instanceof Error ? err.message : String(err);
 }
 
+function toHit(s: string): HitKind {
+  return s === 'loose' || s === 'hole' ? s : 'glass';
+}
+
 /** A glass pane in its room: the fracture (Pane) and its physics (World). */
 export class Engine {
   readonly width: number;
   readonly height: number;
   readonly thickness: number;
+  readonly glass: GlassKind;
   readonly room: Room;
   private pane: Pane;
   private world: World;
+  /** The held glass changed since the world last saw it. */
+  private unsynced = false;
 
   /** Throws the engine's message on bad sizes. */
-  constructor(width: number, height: number, thickness: number) {
-    this.pane = new Pane(width, height, thickness);
+  constructor(width: number, height: number, thickness: number, glass: GlassKind = 'annealed') {
+    this.pane = new Pane(width, height, thickness, glass);
     try {
       this.world = new World(this.pane);
     } catch (err) {
@@ -95,22 +121,50 @@ export class Engine {
     this.width = this.pane.width;
     this.height = this.pane.height;
     this.thickness = this.pane.thickness;
+    const g = this.pane.glass;
+    this.glass = isGlassKind(g) ? g : glass;
     this.room = readRoom(this.world);
   }
 
-  /** Strikes the pane at (x, y) in the pane frame. Throws the engine's error. */
+  /**
+   * Strikes the pane at (x, y) in the pane frame. Throws the engine's error.
+   * A strike that broke leaves the physics' held glass stale until
+   * `syncWorld()` (cheap to defer, costly to do in the click handler).
+   */
   strike(x: number, y: number, velocity: number, seed: number): StrikeOutcome {
+    // The world must have seen the glass as it was before this strike
+    // (a loose piece this strike knocks out falls at the next knockOut,
+    // which the engine only remembers until the next sync).
+    this.syncWorld();
     const t0 = performance.now();
     const report = this.pane.strike(x, y, velocity, seed);
-    const outcome = {
+    const outcome: StrikeOutcome = {
+      hit: toHit(report.hit),
+      fragment: report.fragment,
       broke: report.broke,
       radials: report.radials,
       limit: report.limit,
       energy: report.energy,
+      ms: 0,
     };
     freeIfClass(report);
-    if (outcome.broke) this.world.sync(this.pane);
-    return { ...outcome, ms: performance.now() - t0 };
+    if (outcome.broke) this.unsynced = true;
+    outcome.ms = performance.now() - t0;
+    return outcome;
+  }
+
+  /** True while the physics' held glass lags behind the pane. */
+  get needsSync(): boolean {
+    return this.unsynced;
+  }
+
+  /** Rebuilds the physics' held glass if a strike changed it; returns ms spent. */
+  syncWorld(): number {
+    if (!this.unsynced) return 0;
+    const t0 = performance.now();
+    this.world.sync(this.pane);
+    this.unsynced = false;
+    return performance.now() - t0;
   }
 
   /** Strikes since the last reset (those that did not break included). */
@@ -126,25 +180,38 @@ export class Engine {
     return this.pane.looseCount();
   }
 
-  /** Every fragment's solid, in fragment order. */
-  fragments(): FragmentMesh[] {
-    const n = this.pane.fragmentCount();
-    const out: FragmentMesh[] = [];
-    for (let i = 0; i < n; i++) {
-      const m = this.pane.shardMesh(i);
-      const c = m.center;
-      out.push({
-        id: m.id,
-        loose: m.loose,
-        positions: m.positions,
-        normals: m.normals,
-        uvs: m.uvs,
-        indices: m.indices,
-        center: [c[0], c[1], c[2]],
-      });
-      m.free();
-    }
-    return out;
+  /** Id of each fragment in place, in fragment order (ids last across strikes). */
+  fragmentIds(): Uint32Array {
+    return this.pane.fragmentIds();
+  }
+
+  /** 1 where the fragment in place is loose, in fragment order. */
+  fragmentLoose(): Uint8Array {
+    return this.pane.fragmentLoose();
+  }
+
+  /** The solid of fragment `index` (fragment order: the pieces in place). */
+  fragment(index: number): FragmentMesh {
+    return copyMesh(this.pane.shardMesh(index));
+  }
+
+  /** Ids of the pieces knocked out of the pane so far, in the order they fell. */
+  fallenIds(): Uint32Array {
+    return this.pane.fallenIds();
+  }
+
+  /** The solid of fallen piece `index` (in the order they fell). */
+  fallen(index: number): FragmentMesh {
+    return copyMesh(this.pane.fallenMesh(index));
+  }
+
+  /**
+   * Knocks every loose piece in place out of the pane without the physics
+   * (no bodies); returns their ids. For tempered glass, whose tens of
+   * thousands of dice the physics cannot carry at interactive rates.
+   */
+  knockOutLoose(): Uint32Array {
+    return this.pane.knockOutLoose();
   }
 
   /** x0, y0, x1, y1, … of every crack edge, pane frame. */
@@ -152,8 +219,12 @@ export class Engine {
     return this.pane.crackSegments();
   }
 
-  /** Loose fragments not yet falling become bodies with this velocity (m/s). */
+  /**
+   * Loose fragments not yet falling (and pieces a strike knocked out) become
+   * bodies with this velocity (m/s) and leave the pane.
+   */
   knockOut(push: Vec3): number {
+    this.syncWorld();
     return this.world.knockOut(this.pane, push[0], push[1], push[2]);
   }
 
@@ -182,6 +253,7 @@ export class Engine {
     this.world.reset();
     this.pane.reset();
     this.world.sync(this.pane);
+    this.unsynced = false;
   }
 
   /** glTF 2.0 binary of every shard. */
@@ -199,10 +271,31 @@ export class Engine {
   }
 }
 
+function copyMesh(m: ShardMesh): FragmentMesh {
+  const c = m.center;
+  const out: FragmentMesh = {
+    id: m.id,
+    loose: m.loose,
+    positions: m.positions,
+    normals: m.normals,
+    uvs: m.uvs,
+    indices: m.indices,
+    center: [c[0], c[1], c[2]],
+  };
+  m.free();
+  return out;
+}
+
+function vec3(a: Float64Array): Vec3 {
+  return [a[0], a[1], a[2]];
+}
+
 function readRoom(world: World): Room {
   const layout = world.room();
   const origin = layout.paneOrigin;
   const raw = layout.boxes;
+  const innerMin = vec3(layout.innerMin);
+  const innerMax = vec3(layout.innerMax);
   freeIfClass(layout);
   const boxes: RoomBox[] = [];
   for (let i = 0; i + 6 < raw.length; i += 7) {
@@ -212,7 +305,7 @@ function readRoom(world: World): Room {
       kind: toKind(raw[i + 6]),
     });
   }
-  return { paneOrigin: [origin[0], origin[1], origin[2]], boxes };
+  return { paneOrigin: vec3(origin), boxes, innerMin, innerMax };
 }
 
 function toKind(k: number): BoxKind {

@@ -4,6 +4,7 @@
 
 export interface HudState {
   velocity: number;
+  glass: string;
   fps: number;
   fragments: number;
   loose: number;
@@ -17,6 +18,11 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, parent: 
   e.className = cls;
   parent.append(e);
   return e;
+}
+
+/** A whole number for the HUD; a dash for NaN or infinity (never "NaN"). */
+export function count(x: number): string {
+  return Number.isFinite(x) ? x.toFixed(0) : '–';
 }
 
 export class Hud {
@@ -44,7 +50,7 @@ export class Hud {
     });
     const help = el('div', 'hud-help', hud);
     help.innerHTML =
-      '<b>Click</b> hit the glass &nbsp; <b>Right click / R</b> knock the loose pieces out &nbsp; ' +
+      '<b>Click</b> hit the glass (hits add up) &nbsp; <b>Right click / R</b> knock the loose pieces out &nbsp; ' +
       '<b>Space</b> new pane<br><b>+ / − / wheel</b> velocity &nbsp; <b>W A S D / arrows</b> walk &nbsp; ' +
       '<b>Drag</b> or <b>L</b> (mouse lock, <b>Esc</b> frees it) look around';
     this.message = el('div', 'hud-message', hud);
@@ -53,12 +59,12 @@ export class Hud {
 
   update(s: HudState): void {
     const text =
-      `${s.velocity.toFixed(0)}|${s.fps.toFixed(0)}|${s.fragments}|${s.loose}|${s.bodies}|${s.sleeping}|${s.locked}`;
+      `${s.velocity.toFixed(0)}|${s.glass}|${s.fps.toFixed(0)}|${s.fragments}|${s.loose}|${s.bodies}|${s.sleeping}|${s.locked}`;
     if (text === this.last) return;
     this.last = text;
-    this.velocity.textContent = `impact ${s.velocity.toFixed(0)} m/s`;
+    this.velocity.textContent = `impact ${count(s.velocity)} m/s · ${s.glass}`;
     this.stats.textContent =
-      `${s.fps.toFixed(0)} fps · ${s.fragments} fragment${s.fragments === 1 ? '' : 's'}, ` +
+      `${count(s.fps)} fps · ${s.fragments} fragment${s.fragments === 1 ? '' : 's'}, ` +
       `${s.loose} loose · ${s.bodies} falling (${s.sleeping} at rest)`;
     this.lockButton.textContent = s.locked ? 'mouse locked (Esc frees it)' : 'look (lock the mouse: L)';
   }

@@ -1,6 +1,7 @@
 // The lil-gui panel: velocity, seed, pane size and the actions.
 
 import GUI, { type Controller } from 'lil-gui';
+import { GLASS_KINDS, isGlassKind, type GlassKind } from './engine';
 
 export interface PanelParams {
   velocity: number;
@@ -8,12 +9,15 @@ export interface PanelParams {
   randomSeed: boolean;
   width: number;
   height: number;
+  glass: GlassKind;
   shadows: boolean;
 }
 
 export interface PanelActions {
   velocityChanged(v: number): void;
   applySize(width: number, height: number): void;
+  /** A new pane and room of this glass (annealed, tempered, laminated). */
+  glassChanged(glass: GlassKind): void;
   shadowsChanged(on: boolean): void;
   knockOut(): void;
   reset(): void;
@@ -23,6 +27,7 @@ export interface PanelActions {
 export class Panel {
   private readonly gui: GUI;
   private readonly velocityCtl: Controller;
+  private readonly velocityMin = 0;
 
   constructor(
     readonly params: PanelParams,
@@ -37,6 +42,12 @@ export class Panel {
     strike.add(params, 'seed', 0, 2 ** 31, 1).name('seed');
     strike.add(params, 'randomSeed').name('random seed');
     const pane = this.gui.addFolder('Pane');
+    pane
+      .add(params, 'glass', [...GLASS_KINDS])
+      .name('glass')
+      .onChange((g: string) => {
+        if (isGlassKind(g)) actions.glassChanged(g);
+      });
     pane.add(params, 'width', 0.2, 3, 0.05).name('width (m)');
     pane.add(params, 'height', 0.2, 2.2, 0.05).name('height (m)');
     pane.add({ apply: () => actions.applySize(params.width, params.height) }, 'apply').name('apply size');
@@ -53,6 +64,12 @@ export class Panel {
 
   /** Shows a velocity changed from the keyboard or the wheel. */
   showVelocity(): void {
+    this.velocityCtl.updateDisplay();
+  }
+
+  /** The velocity slider's range, 0–max m/s. */
+  setVelocityMax(max: number): void {
+    this.velocityCtl.min(this.velocityMin).max(max);
     this.velocityCtl.updateDisplay();
   }
 

@@ -1,7 +1,7 @@
 // Render quality: what the GPU can afford. Software WebGL (SwiftShader,
 // llvmpipe) is fill-rate bound, so there the defaults drop antialiasing and
 // draw at a reduced internal resolution. URL parameters override:
-// ?aa=0|1, ?scale=0.25…1 (fixed render scale), ?shadows=0|1.
+// ?aa=0|1, ?scale=0.25…1 (fixed render scale), ?shadows=0|1; ?fence=1 for tests.
 
 export interface Quality {
   antialias: boolean;
@@ -12,6 +12,11 @@ export interface Quality {
   shadows: boolean;
   software: boolean;
   renderer: string;
+  /**
+   * ?fence=1 (tests): a strike's timing waits for the GPU (readPixels)
+   * before it stops the clock.
+   */
+  fence: boolean;
 }
 
 function rendererName(): string {
@@ -41,5 +46,6 @@ export function chooseQuality(search = window.location.search): Quality {
     shadows: flag(params, 'shadows', true),
     software,
     renderer,
+    fence: flag(params, 'fence', false),
   };
 }

@@ -11,7 +11,42 @@ export interface GlassMaterials {
   crack: THREE.LineBasicMaterial;
   /** [face, edge], indexed by the geometry groups of shardGeometry.ts. */
   pair: THREE.Material[];
+  /**
+   * The pane's own [face, edge]: as `pair`, and they mark the stencil
+   * buffer where there is glass in place.
+   */
+  panePair: THREE.Material[];
+  /** The pane's cracks: drawn only where the stencil says there is glass. */
+  paneCrack: THREE.LineBasicMaterial;
   dispose(): void;
+}
+
+/** Stencil value of the pane's glass (the renderer clears it every frame). */
+const GLASS_STENCIL = 1;
+
+function markGlass<M extends THREE.Material>(m: M): M {
+  m.stencilWrite = true;
+  m.stencilRef = GLASS_STENCIL;
+  m.stencilFunc = THREE.AlwaysStencilFunc;
+  m.stencilZPass = THREE.ReplaceStencilOp;
+  m.stencilZFail = THREE.ReplaceStencilOp;
+  m.stencilFail = THREE.ReplaceStencilOp;
+  return m;
+}
+
+/**
+ * Lines drawn only over the pane's glass: the engine's crack segments
+ * include those around pieces that fell, and those vanish with them without
+ * sorting segments by fragment.
+ */
+function onGlassOnly<M extends THREE.Material>(m: M): M {
+  m.stencilWrite = true;
+  m.stencilRef = GLASS_STENCIL;
+  m.stencilFunc = THREE.EqualStencilFunc;
+  m.stencilZPass = THREE.KeepStencilOp;
+  m.stencilZFail = THREE.KeepStencilOp;
+  m.stencilFail = THREE.KeepStencilOp;
+  return m;
 }
 
 export function glassMaterials(): GlassMaterials {
@@ -47,15 +82,18 @@ export function glassMaterials(): GlassMaterials {
     opacity: 0.9,
     depthWrite: false,
   });
+  const paneFace = markGlass(face.clone());
+  const paneEdge = markGlass(edge.clone());
+  const paneCrack = onGlassOnly(crack.clone());
   return {
     face,
     edge,
     crack,
     pair: [face, edge],
+    panePair: [paneFace, paneEdge],
+    paneCrack,
     dispose() {
-      face.dispose();
-      edge.dispose();
-      crack.dispose();
+      for (const m of [face, edge, crack, paneFace, paneEdge, paneCrack]) m.dispose();
     },
   };
 }

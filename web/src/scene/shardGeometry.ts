@@ -17,16 +17,27 @@ export interface SplitShard {
 
 export function splitShard(mesh: FragmentMesh): SplitShard {
   const { indices, normals } = mesh;
-  const faces: number[] = [];
-  const edges: number[] = [];
-  for (let t = 0; t + 2 < indices.length; t += 3) {
+  const n = indices.length - (indices.length % 3);
+  const faces = new Uint32Array(n);
+  const edges = new Uint32Array(n);
+  let f = 0;
+  let e = 0;
+  for (let t = 0; t < n; t += 3) {
     const a = indices[t];
     const b = indices[t + 1];
     const c = indices[t + 2];
     const nz = Math.abs(normals[3 * a + 2]) + Math.abs(normals[3 * b + 2]) + Math.abs(normals[3 * c + 2]);
-    (nz > 1.5 ? faces : edges).push(a, b, c);
+    if (nz > 1.5) {
+      faces[f++] = a;
+      faces[f++] = b;
+      faces[f++] = c;
+    } else {
+      edges[e++] = a;
+      edges[e++] = b;
+      edges[e++] = c;
+    }
   }
-  return { mesh, faces: Uint32Array.from(faces), edges: Uint32Array.from(edges) };
+  return { mesh, faces: faces.slice(0, f), edges: edges.slice(0, e) };
 }
 
 /** Merges shards into one geometry with a face group and an edge group. */
@@ -50,8 +61,9 @@ export function mergeShards(shards: readonly SplitShard[]): THREE.BufferGeometry
     positions.set(s.mesh.positions, 3 * v);
     normals.set(s.mesh.normals, 3 * v);
     uvs.set(s.mesh.uvs.subarray(0, 2 * (s.mesh.positions.length / 3)), 2 * v);
-    for (const i of s.faces) index[fi++] = i + v;
-    for (const i of s.edges) index[ei++] = i + v;
+    const { faces, edges } = s;
+    for (let k = 0; k < faces.length; k++) index[fi++] = faces[k] + v;
+    for (let k = 0; k < edges.length; k++) index[ei++] = edges[k] + v;
     v += s.mesh.positions.length / 3;
   }
   const geo = new THREE.BufferGeometry();

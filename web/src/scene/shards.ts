@@ -4,10 +4,19 @@
 
 import * as THREE from 'three';
 import type { Bodies } from '../engine';
-import { crackLines } from './crackOwners';
-import type { Fracture } from './fracture';
+import { crackLines, crackOwners } from './crackOwners';
 import { CRACK_OFFSET, type GlassMaterials } from './glassMaterials';
-import { mergeShards } from './shardGeometry';
+import { mergeShards, type SplitShard } from './shardGeometry';
+
+/** Where the new bodies' solids and the pane's cracks come from. */
+export interface FallSource {
+  /** The solid of a fragment by id (it was in the pane until now). */
+  shard(id: number): SplitShard | undefined;
+  /** The pane's crack segments (x0, y0, x1, y1, …) while they were in it. */
+  cracks: Float32Array;
+  width: number;
+  height: number;
+}
 
 export class ShardsView {
   readonly group = new THREE.Group();
@@ -26,24 +35,31 @@ export class ShardsView {
     return this.meshes.length;
   }
 
-  /** Creates meshes for bodies added since the last call (bodies only grow). */
-  addNew(bodies: Bodies, fracture: Fracture): void {
-    for (let b = this.meshes.length; b < bodies.fragmentIds.length; b++) {
-      const f = fracture.indexById.get(bodies.fragmentIds[b]);
-      const shard = f === undefined ? undefined : fracture.shards[f];
+  /**
+   * Creates meshes for bodies added since the last call (bodies only grow).
+   * Cracks that end inside a piece (both sides the same piece) fall with it.
+   */
+  addNew(bodies: Bodies, source: FallSource): void {
+    const first = this.meshes.length;
+    const shards: SplitShard[] = [];
+    const slot: number[] = [];
+    for (let b = first; b < bodies.fragmentIds.length; b++) {
+      const shard = source.shard(bodies.fragmentIds[b]);
+      slot.push(shard ? shards.length : -1);
+      if (shard) shards.push(shard);
+    }
+    const owners = crackOwners(source.cracks, shards, source.width, source.height);
+    for (let b = first; b < bodies.fragmentIds.length; b++) {
+      const f = slot[b - first];
+      const shard = f >= 0 ? shards[f] : undefined;
       const geo = shard ? mergeShards([shard]) : new THREE.BufferGeometry();
       const mesh = new THREE.Mesh(geo, this.mats.pair);
       mesh.name = `shard-${bodies.fragmentIds[b]}`;
       mesh.castShadow = true;
       mesh.matrixAutoUpdate = false;
       mesh.renderOrder = 1;
-      if (f !== undefined) {
-        const lines = crackLines(
-          fracture.cracks,
-          fracture.owners,
-          this.thickness / 2 + CRACK_OFFSET,
-          (l, r) => l === f && r === f,
-        );
+      if (shard) {
+        const lines = crackLines(source.cracks, owners, this.thickness / 2 + CRACK_OFFSET, (l, r) => l === f && r === f);
         if (lines.length > 0) {
           const lg = new THREE.BufferGeometry();
           lg.setAttribute('position', new THREE.BufferAttribute(lines, 3));

@@ -21,7 +21,13 @@ export class Stage {
     canvas: HTMLCanvasElement,
     readonly quality: Quality,
   ) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: quality.antialias, powerPreference: 'high-performance' });
+    // A stencil buffer: the pane's cracks are drawn only over its glass.
+    this.renderer = new THREE.WebGLRenderer({
+      canvas,
+      antialias: quality.antialias,
+      stencil: true,
+      powerPreference: 'high-performance',
+    });
     this.scale = quality.renderScale;
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 1.5) * this.scale);
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
