@@ -6,11 +6,17 @@
 //! by `c` (pieces `c` times the size, and squeezed along the radius in the
 //! transition, as real tempered glass dices), far away they are unchanged.
 //! The pieces are the seeds' Voronoi cells, from `spade`'s Delaunay
-//! triangulation; every Voronoi edge goes into the arrangement through
-//! [`Arrangement::extend`], like any crack, so the pieces are exact faces
-//! of a valid arrangement.
+//! triangulation. The cells go into the arrangement in one piece (see
+//! [`bulk`]: corners shared bit for bit, exact convexity and tiling
+//! checks), and the fragments are made from them directly, as
+//! [`crate::fragments::build`] would make them. Should a check fail (a
+//! near-degenerate corner at the frame), every Voronoi edge goes through
+//! [`Arrangement::extend`] instead, like any crack.
+
+mod bulk;
 
 use crate::arrangement::{Arrangement, Step, VertexId};
+use crate::fragments::{FaceKey, Fragment};
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::rng::Random;
@@ -30,14 +36,33 @@ pub(crate) fn spacing(model: &Model, arrangement: &Arrangement) -> f64 {
     s * (pieces / model.max_dice_pieces as f64).sqrt().max(1.0)
 }
 
-/// Dices the whole pane around `origin` (metres).
-pub(crate) fn dice(arrangement: &mut Arrangement, origin: Point, model: &Model, rng: &mut Random) {
+/// Dices the whole pane around `origin` (metres). Returns the pieces
+/// (face key and fragment, as [`crate::fragments::build`] would give them,
+/// triangles not yet filled) when they were built directly; `None` when the
+/// cracks went in one by one and the caller must build the faces.
+pub(crate) fn dice(
+    arrangement: &mut Arrangement,
+    origin: Point,
+    model: &Model,
+    rng: &mut Random,
+) -> Option<Vec<(FaceKey, Fragment)>> {
     let s = spacing(model, arrangement);
     let seeds = seed_points(arrangement, origin, model, s, rng);
     let Ok(delaunay) = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds) else {
-        return;
+        return None;
     };
     arrangement.refine_grid(s);
+    if let Some(pieces) = bulk::dice(arrangement, &delaunay) {
+        return Some(pieces);
+    }
+    dice_by_extend(arrangement, &delaunay);
+    None
+}
+
+/// The careful path, for the rare pane the bulk path refuses (a Voronoi
+/// corner within two tolerances of the frame, a crossing near a pane
+/// corner): every Voronoi edge goes through [`Arrangement::extend`].
+fn dice_by_extend(arrangement: &mut Arrangement, delaunay: &DelaunayTriangulation<Point2<f64>>) {
     // Each seed's cell has about six corners, each shared by three cells,
     // and six sides, each shared by two.
     let cells = delaunay.num_vertices();
@@ -210,6 +235,35 @@ fn clip(arrangement: &Arrangement, a: Point, b: Point) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::arrangement::BroadPhase;
+    use crate::glass::Glass;
+    use crate::pane::Pane;
+
+    /// The bulk path builds exactly the faces the generic face walk finds
+    /// on the arrangement it made, and the arrangement validates.
+    #[test]
+    fn bulk_cells_are_the_faces_of_the_arrangement() {
+        let model = Model::default();
+        let mut bulk = 0;
+        for (i, (w, h, t)) in [(0.4, 0.3, 0.006), (0.3, 0.5, 0.003), (0.35, 0.3, 0.012)]
+            .into_iter()
+            .enumerate()
+        {
+            for seed in 0..3u64 {
+                let pane = Pane::new(w, h, t).with_glass(Glass::Tempered);
+                let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
+                let mut rng = Random::new(seed + 10 * i as u64);
+                let origin = Point::new(w * 0.3, h * (0.2 + 0.3 * seed as f64));
+                let pieces = dice(&mut arrangement, origin, &model, &mut rng);
+                arrangement.validate().unwrap();
+                if let Some(pieces) = pieces {
+                    bulk += 1;
+                    assert_eq!(pieces, crate::fragments::build(&arrangement));
+                }
+            }
+        }
+        assert!(bulk >= 7, "the bulk path ran only {bulk} times of 9");
+    }
 
     #[test]
     fn the_warp_shrinks_distances_near_the_origin_only() {

@@ -213,6 +213,62 @@ impl Arrangement {
         }
     }
 
+    /// Adds a whole planar graph at once: tempered dicing's Voronoi cells
+    /// (see [`crate::dicing`]). Only on an intact arrangement (the four
+    /// corners and frame edges, no crack); returns `false` and changes
+    /// nothing otherwise.
+    ///
+    /// `points` become vertices `4, 5, …` in order. `sides[i]` lists the
+    /// vertices on frame side `i` (from corner `i` towards corner
+    /// `i + 1`, counter-clockwise), in order: frame edge `i` is split there,
+    /// keeping its id for the piece at corner `i`; the other pieces become
+    /// new frame edges, side 0's first, in order. Then every `cracks` pair
+    /// becomes a crack edge, in order. `separated` says whether the caller
+    /// proved every vertex at least half the tolerance from every edge it
+    /// is not on.
+    ///
+    /// Why this is safe without [`Arrangement::extend`]'s checks: the
+    /// caller's graph is the dual of a Delaunay triangulation built with
+    /// exact predicates, so its edges meet only at shared corners; corners
+    /// closer than the tolerance were merged into one, no corner lies
+    /// within two tolerances of the frame, and the caller has proven every
+    /// cell a strictly convex counter-clockwise ring (exact `orient`),
+    /// each crack a side of exactly two cells in opposite directions and
+    /// each frame piece a side of one, with cell areas summing to the
+    /// pane's: a consistently oriented cover of degree one, hence a planar
+    /// subdivision. [`Arrangement::validate`] checks all of it again from
+    /// scratch (crossings, vertices inside edges, separation).
+    pub(crate) fn insert_planar(
+        &mut self,
+        points: &[Point],
+        sides: [&[u32]; 4],
+        cracks: &[[u32; 2]],
+        separated: bool,
+    ) -> bool {
+        if self.vertices.len() != 4 || self.edges.len() != 4 || self.cracks != 0 {
+            return false;
+        }
+        let frame: usize = sides.iter().map(|s| s.len()).sum();
+        self.reserve(points.len(), frame + cracks.len());
+        self.vertices.extend_from_slice(points);
+        for (i, side) in sides.iter().enumerate() {
+            let Some(&first) = side.first() else {
+                continue;
+            };
+            self.shorten(EdgeId(i as u32), VertexId(first));
+            let end = VertexId(((i + 1) % 4) as u32);
+            let chain = side.iter().map(|&v| VertexId(v)).chain([end]);
+            for (a, b) in side.iter().map(|&v| VertexId(v)).zip(chain.skip(1)) {
+                self.push_edge(a, b, EdgeKind::Frame);
+            }
+        }
+        for &[a, b] in cracks {
+            self.push_edge(VertexId(a), VertexId(b), EdgeKind::Crack);
+        }
+        self.separated &= separated;
+        true
+    }
+
     /// Lists edge `id` in the grid under its current geometry.
     fn index_edge(&mut self, id: u32) {
         if self.broad_phase == BroadPhase::AllPairs {

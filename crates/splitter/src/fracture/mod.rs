@@ -90,7 +90,7 @@ impl Fracture {
             punched: Vec::new(),
             ids: Ids::default(),
         };
-        fracture.rebuild_fragments();
+        fracture.rebuild_fragments(None);
         Ok(fracture)
     }
 
@@ -130,12 +130,12 @@ impl Fracture {
                     fragment: fragment.id,
                 };
                 let cracked = self.is_cracked().then(|| fragment.area / pane.area());
-                let (decision, radials, broke) = self.break_glass(strike, cracked)?;
+                let (decision, radials, broke, built) = self.break_glass(strike, cracked)?;
                 outcome.decision = Some(decision);
                 outcome.radials = radials;
                 outcome.broke = broke;
                 if broke {
-                    self.rebuild_fragments();
+                    self.rebuild_fragments(built);
                 }
             }
         }
@@ -164,20 +164,22 @@ impl Fracture {
     }
 
     /// Decides and, if it breaks, grows the strike's cracks. Returns the
-    /// decision, the number of radials planned and whether cracks were
-    /// added.
+    /// decision, the number of radials planned, whether cracks were added,
+    /// and the new faces when the growth built them itself (tempered
+    /// dicing: the same faces [`fragments::build`] would find).
+    #[allow(clippy::type_complexity)]
     fn break_glass(
         &mut self,
         strike: &Strike,
         cracked: Option<f64>,
-    ) -> Result<(BreakDecision, usize, bool), Error> {
+    ) -> Result<(BreakDecision, usize, bool, Option<Vec<(FaceKey, Fragment)>>), Error> {
         let pane = *self.arrangement.pane();
         let model = &self.model;
         let mut rng = Random::new(strike.seed);
         let decision =
             strength::decide(model, &pane, strike.at, strike.velocity, cracked, &mut rng);
         if !decision.broke() {
-            return Ok((decision, 0, false));
+            return Ok((decision, 0, false, None));
         }
         let off_pane = Error::StrikeOffPane {
             x: strike.at.x,
@@ -187,8 +189,11 @@ impl Fracture {
         };
         let before = self.arrangement.crack_count();
         let mut radials = 0;
+        let mut built = None;
         match pane.glass {
-            Glass::Tempered => dicing::dice(&mut self.arrangement, strike.at, model, &mut rng),
+            Glass::Tempered => {
+                built = dicing::dice(&mut self.arrangement, strike.at, model, &mut rng);
+            }
             Glass::Annealed | Glass::Laminated => {
                 let origin = self.arrangement.insert_point(strike.at).ok_or(off_pane)?;
                 let model = model.for_glass(pane.glass);
@@ -207,7 +212,7 @@ impl Fracture {
         }
         // A strike exactly on a corner can aim every crack off the pane.
         let broke = self.arrangement.crack_count() > before;
-        Ok((decision, radials, broke))
+        Ok((decision, radials, broke, built))
     }
 
     /// Moves piece `index` from the pane to [`Fracture::fallen`].
@@ -220,9 +225,12 @@ impl Fracture {
         self.fallen.push(piece);
     }
 
-    fn rebuild_fragments(&mut self) {
+    /// Rebuilds the pieces from the arrangement, or takes `built` (faces
+    /// made together with the cracks, identical to what
+    /// [`fragments::build`] finds).
+    fn rebuild_fragments(&mut self, built: Option<Vec<(FaceKey, Fragment)>>) {
         let pane = *self.arrangement.pane();
-        let built = fragments::build(&self.arrangement);
+        let built = built.unwrap_or_else(|| fragments::build(&self.arrangement));
         let assigned = self.ids.assign(built, pane.area());
         let (mut fragments, keys) = (assigned.fragments, assigned.keys);
         let mut triangulator = Triangulator::new(self.quantum());

@@ -1,0 +1,395 @@
+//! The Voronoi cells straight into the arrangement and out as fragments.
+//!
+//! Every Delaunay triangle's circumcentre is computed once, so neighbouring
+//! cells share their corners bit for bit. Corners closer than the
+//! arrangement's tolerance are one corner (union-find over the Delaunay
+//! edges whose Voronoi edge is that short; the group's lowest triangle
+//! gives the position), and the Voronoi edges between them vanish. Each
+//! remaining Voronoi edge is clipped to the pane once, from its endpoints
+//! in a canonical order (lower group first), so both cells it parts see the
+//! same frame crossing. The cells are then walked counter-clockwise around
+//! their seeds (spade lists a vertex's out-edges in that order), going
+//! along the frame between an exit and the next entry.
+//!
+//! Nothing is committed unless every check passes, each exact or
+//! conservative:
+//! - no corner within two tolerances of the frame, no frame crossing within
+//!   two tolerances of a pane corner or of another crossing, no clipped
+//!   side two tolerances long or less (the one-tolerance rule then holds
+//!   without snapping);
+//! - every cell a strictly convex counter-clockwise ring (exact `orient`);
+//! - every crack a side of exactly two cells, once each way, and every
+//!   frame piece a side of exactly one;
+//! - the cells' areas summing to the pane's.
+//!
+//! The fragments are exactly those [`crate::fragments::build`] would find
+//! on the same arrangement: same rings from the same first vertex (the
+//! origin of the ring's lowest half-edge, which is also the face key), same
+//! area and frame contact bits, in key order (a unit test compares them).
+
+use crate::arrangement::Arrangement;
+use crate::fragments::{FaceKey, Fragment};
+use crate::geometry::{orient, ring_area, Point};
+use crate::triangulate::Triangles;
+use spade::{DelaunayTriangulation, Point2, Triangulation};
+
+const NONE: u32 = u32::MAX;
+
+type Delaunay = DelaunayTriangulation<Point2<f64>>;
+
+/// Root of `f`'s group (the lowest face index in it), halving paths.
+fn find(parent: &mut [u32], mut f: u32) -> u32 {
+    while parent[f as usize] != f {
+        let up = parent[parent[f as usize] as usize];
+        parent[f as usize] = up;
+        f = up;
+    }
+    f
+}
+
+/// Dices the intact `arrangement` along `delaunay`'s Voronoi cells, or
+/// returns `None` (changing nothing) when a check fails or the
+/// arrangement is not intact.
+pub(super) fn dice(
+    arrangement: &mut Arrangement,
+    delaunay: &Delaunay,
+) -> Option<Vec<(FaceKey, Fragment)>> {
+    if arrangement.vertices().len() != 4 || arrangement.edges().len() != 4 {
+        return None;
+    }
+    let pane = *arrangement.pane();
+    let (w, h) = (pane.width, pane.height);
+    let tol = arrangement.tolerance();
+    let band = 2.0 * tol;
+
+    // Corners, merged.
+    let faces = delaunay.num_all_faces();
+    let mut centre = vec![Point::default(); faces];
+    for face in delaunay.inner_faces() {
+        let c = face.circumcenter();
+        centre[face.fix().index()] = Point::new(c.x, c.y);
+    }
+    let mut parent: Vec<u32> = (0..faces as u32).collect();
+    let edges = delaunay.num_undirected_edges();
+    // Per undirected Delaunay edge: both faces' groups, or NONE.
+    let mut groups = vec![[NONE; 2]; edges];
+    for edge in delaunay.undirected_edges() {
+        let d = edge.as_directed();
+        let inner = |f: spade::handles::FaceHandle<'_, _, _, _, _, _>| {
+            f.as_inner().map(|f| f.fix().index() as u32)
+        };
+        let (Some(l), Some(r)) = (inner(d.face()), inner(d.rev().face())) else {
+            continue;
+        };
+        groups[edge.fix().index()] = [l, r];
+        if centre[l as usize].distance(centre[r as usize]) <= tol {
+            let (a, b) = (find(&mut parent, l), find(&mut parent, r));
+            let (lo, hi) = (a.min(b), a.max(b));
+            parent[hi as usize] = lo;
+        }
+    }
+
+    // Clipped Voronoi edges as cracks, in Delaunay edge order.
+    let mut points: Vec<Point> = Vec::with_capacity(2 * delaunay.num_vertices());
+    let mut vertex_of = vec![NONE; faces];
+    // Frame crossings per side: (position along the side, vertex id).
+    let mut crossings: [Vec<(f64, u32)>; 4] = Default::default();
+    let mut cracks: Vec<[u32; 2]> = Vec::with_capacity(3 * delaunay.num_vertices());
+    // Per undirected Delaunay edge: its crack, or NONE.
+    let mut crack_of = vec![NONE; edges];
+    // The lower group of each crack (its first endpoint's side).
+    let mut crack_lo: Vec<u32> = Vec::with_capacity(cracks.capacity());
+    let near_pane = |p: Point, q: Point| {
+        p.x.max(q.x) >= -band
+            && p.x.min(q.x) <= w + band
+            && p.y.max(q.y) >= -band
+            && p.y.min(q.y) <= h + band
+    };
+    // Distance from `p` to the pane's border.
+    let to_border = |p: Point| {
+        let (dx, dy) = ((-p.x).max(p.x - w), (-p.y).max(p.y - h));
+        if dx <= 0.0 && dy <= 0.0 {
+            -(dx.max(dy))
+        } else {
+            dx.max(0.0).hypot(dy.max(0.0))
+        }
+    };
+    for (e, pair) in groups.iter_mut().enumerate() {
+        if pair[0] == NONE {
+            continue;
+        }
+        let (a, b) = (find(&mut parent, pair[0]), find(&mut parent, pair[1]));
+        *pair = [a, b];
+        if a == b {
+            continue;
+        }
+        let (lo, hi) = (a.min(b), a.max(b));
+        let (p, q) = (centre[lo as usize], centre[hi as usize]);
+        if !near_pane(p, q) {
+            continue;
+        }
+        if to_border(p) <= band || to_border(q) <= band {
+            return None;
+        }
+        let Some(((t0, s0), (t1, s1))) = clip(p, q, w, h) else {
+            continue;
+        };
+        let mut end = |t: f64, side: Option<usize>, group: u32, points: &mut Vec<Point>| {
+            let Some(side) = side else {
+                let v = &mut vertex_of[group as usize];
+                if *v == NONE {
+                    *v = 4 + points.len() as u32;
+                    points.push(centre[group as usize]);
+                }
+                return Some(*v);
+            };
+            let mut x = p + (q - p) * t;
+            let along = match side {
+                0 => {
+                    x.y = 0.0;
+                    x.x = x.x.clamp(0.0, w);
+                    x.x
+                }
+                1 => {
+                    x.x = w;
+                    x.y = x.y.clamp(0.0, h);
+                    x.y
+                }
+                2 => {
+                    x.y = h;
+                    x.x = x.x.clamp(0.0, w);
+                    w - x.x
+                }
+                _ => {
+                    x.x = 0.0;
+                    x.y = x.y.clamp(0.0, h);
+                    h - x.y
+                }
+            };
+            let length = if side % 2 == 0 { w } else { h };
+            if along <= band || along >= length - band {
+                return None;
+            }
+            let v = 4 + points.len() as u32;
+            points.push(x);
+            crossings[side].push((along, v));
+            Some(v)
+        };
+        let u = end(t0, s0, lo, &mut points)?;
+        let v = end(t1, s1, hi, &mut points)?;
+        let (pu, pv) = (points[u as usize - 4], points[v as usize - 4]);
+        if pu.distance(pv) <= band {
+            return None;
+        }
+        crack_of[e] = cracks.len() as u32;
+        cracks.push([u, v]);
+        crack_lo.push(lo);
+    }
+
+    // The frame: corner i, the crossings on side i in order, corner i + 1.
+    // `frame_next[v]` = (next vertex counter-clockwise, frame edge id).
+    let total = 4 + points.len();
+    let mut frame_next = vec![(NONE, NONE); total];
+    let mut sides: [Vec<u32>; 4] = Default::default();
+    let mut next_edge = 4u32;
+    for i in 0..4 {
+        let list = &mut crossings[i];
+        list.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        if list.windows(2).any(|p| p[1].0 - p[0].0 <= band) {
+            return None;
+        }
+        sides[i] = list.iter().map(|&(_, v)| v).collect();
+        let mut from = i as u32;
+        let mut id = i as u32;
+        for &v in sides[i].iter().chain([&(((i + 1) % 4) as u32)]) {
+            frame_next[from as usize] = (v, id);
+            from = v;
+            id = next_edge;
+            next_edge += 1;
+        }
+        next_edge -= 1;
+    }
+    let first_crack = next_edge;
+    let edge_count = first_crack as usize + cracks.len();
+
+    // The cells.
+    let position = |v: u32| {
+        if v < 4 {
+            pane.corners()[v as usize]
+        } else {
+            points[v as usize - 4]
+        }
+    };
+    let mut used = vec![0u8; edge_count];
+    let mut pieces: Vec<(u32, u32, u32)> = Vec::with_capacity(16);
+    let mut ring: Vec<(u32, u32)> = Vec::with_capacity(24);
+    let mut out: Vec<(FaceKey, Fragment)> = Vec::with_capacity(delaunay.num_vertices());
+    let mut total_area = 0.0;
+    let mut separated = true;
+    for seed in delaunay.vertices() {
+        pieces.clear();
+        let mut bounded = true;
+        for d in seed.out_edges() {
+            let e = d.as_undirected().fix().index();
+            let k = crack_of[e];
+            if k == NONE {
+                bounded &= groups[e][0] != NONE;
+                continue;
+            }
+            let [u, v] = cracks[k as usize];
+            let id = first_crack + k;
+            // This cell's side runs from the right face's corner to the
+            // left face's.
+            let canonical = d.fix() == d.as_undirected().as_directed().fix();
+            let right = groups[e][usize::from(canonical)];
+            if right == crack_lo[k as usize] {
+                pieces.push((u, v, 2 * id));
+            } else {
+                pieces.push((v, u, 2 * id + 1));
+            }
+        }
+        if pieces.is_empty() {
+            continue;
+        }
+        if !bounded {
+            // A hull seed's open cell reaching into the pane.
+            return None;
+        }
+        ring.clear();
+        let n = pieces.len();
+        for i in 0..n {
+            let (from, to, half) = pieces[i];
+            ring.push((from, half));
+            let next = pieces[(i + 1) % n].0;
+            if to == next {
+                continue;
+            }
+            // `to` left the pane: follow the frame to where the next side
+            // comes back in.
+            let mut at = to;
+            for _ in 0..6 {
+                let (v, id) = frame_next[at as usize];
+                if v == NONE {
+                    return None;
+                }
+                ring.push((at, 2 * id));
+                at = v;
+                if at == next {
+                    break;
+                }
+            }
+            if at != next {
+                return None;
+            }
+        }
+        let k = ring.len();
+        if k < 3 {
+            return None;
+        }
+        // Strictly convex, counter-clockwise; each half-edge once.
+        for i in 0..k {
+            let (a, b, c) = (
+                position(ring[i].0),
+                position(ring[(i + 1) % k].0),
+                position(ring[(i + 2) % k].0),
+            );
+            if orient(a, b, c) <= 0.0 {
+                return None;
+            }
+            // Conservative separation: `c`'s distance to the line of the
+            // side before it, and `a`'s to the side after it (for a convex
+            // ring the nearest sides a vertex is not on).
+            let ab = b - a;
+            let bc = c - b;
+            let cross = ab.cross(c - a);
+            if cross < tol * ab.length() || cross < tol * bc.length() {
+                separated = false;
+            }
+            let (half, bit) = (ring[i].1, 1u8 << (ring[i].1 & 1));
+            let slot = &mut used[(half >> 1) as usize];
+            if *slot & bit != 0 {
+                return None;
+            }
+            *slot |= bit;
+        }
+        // The ring from the origin of its lowest half-edge, as the face
+        // walk would give it.
+        let start = (0..k).min_by_key(|&i| ring[i].1).unwrap_or(0);
+        let key = ring[start].1;
+        let mut outer = Vec::with_capacity(k);
+        let mut frame_contact = 0.0;
+        for j in 0..k {
+            let (v, half) = ring[(start + j) % k];
+            let p = position(v);
+            outer.push(p);
+            if (half >> 1) < first_crack {
+                frame_contact += p.distance(position(ring[(start + j + 1) % k].0));
+            }
+        }
+        let area = ring_area(&outer);
+        total_area += area;
+        out.push((
+            key,
+            Fragment {
+                id: 0,
+                outer,
+                holes: Vec::new(),
+                cracks: Vec::new(),
+                area,
+                frame_contact,
+                loose: frame_contact == 0.0,
+                triangles: Triangles::default(),
+            },
+        ));
+    }
+    // Frame pieces on one side (counter-clockwise), cracks on both.
+    let frame_ok = used[..first_crack as usize].iter().all(|&u| u == 1);
+    let cracks_ok = used[first_crack as usize..].iter().all(|&u| u == 3);
+    if !frame_ok || !cracks_ok || (total_area - pane.area()).abs() > 1e-9 * pane.area() {
+        return None;
+    }
+    out.sort_unstable_by_key(|(key, _)| *key);
+    for (face, (_, fragment)) in out.iter_mut().enumerate() {
+        fragment.id = face as u32;
+    }
+    let sides = [&sides[0][..], &sides[1][..], &sides[2][..], &sides[3][..]];
+    arrangement
+        .insert_planar(&points, sides, &cracks, separated)
+        .then_some(out)
+}
+
+/// Liang–Barsky: the parameters where segment `p q` enters and leaves the
+/// pane `[0, w] × [0, h]`, each with the side it crosses there (`None`
+/// when that end is inside), or `None` when it misses.
+#[allow(clippy::type_complexity)]
+fn clip(p: Point, q: Point, w: f64, h: f64) -> Option<((f64, Option<usize>), (f64, Option<usize>))> {
+    let d = q - p;
+    let (mut t0, mut s0) = (0.0f64, None);
+    let (mut t1, mut s1) = (1.0f64, None);
+    // Inward-normal form: for each side, f(t) = a + b·t ≥ 0 inside.
+    for (side, a, b) in [
+        (3usize, p.x, d.x),
+        (1, w - p.x, -d.x),
+        (0, p.y, d.y),
+        (2, h - p.y, -d.y),
+    ] {
+        if b == 0.0 {
+            if a < 0.0 {
+                return None;
+            }
+            continue;
+        }
+        let t = -a / b;
+        if b > 0.0 {
+            // Entering.
+            if t > t0 {
+                t0 = t;
+                s0 = Some(side);
+            }
+        } else if t < t1 {
+            t1 = t;
+            s1 = Some(side);
+        }
+    }
+    (t0 < t1).then_some(((t0, s0), (t1, s1)))
+}
