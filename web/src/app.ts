@@ -104,9 +104,14 @@ export class App {
   private lastTime = -1;
   private acc = 0;
   private frames = 0;
+  private rendered = 0;
+  /** Frames that had something new to draw (drawn, or waiting for the GPU). */
+  private wanted = 0;
   private fpsTime = 0;
-  /** Frames per second over the last full second. */
+  /** Frames (of the loop) per second over the last full second. */
   fps = 0;
+  /** Full renders per second over the last full second (0 while the view is still). */
+  renderFps = 0;
   readonly stepTimes = new Recent(120);
   lastStrike: StrikeTiming | null = null;
   lastHit: LastHit | null = null;
@@ -318,11 +323,12 @@ export class App {
       this.hud.say(Number.isFinite(limit) ? `the glass held (it needed more than ${limit.toFixed(1)} m/s here)` : 'the glass held');
       return { kind: 'held', limit };
     }
-    // The cracks, on screen before the handler returns.
+    // The cracks, on screen before the handler returns: drawn over the
+    // last frame (the next frame redraws everything).
     const c0 = performance.now();
     this.paneView.setCracks(this.engine.cracks());
     const r0 = performance.now();
-    this.stage.render();
+    this.stage.overlay(this.paneView.crackObject);
     if (this.fenced) fence(this.stage.renderer.getContext());
     const end = performance.now();
     const timing: StrikeTiming = {
@@ -436,6 +442,7 @@ export class App {
     this.debris.clear();
     this.cache.clear();
     this.paneView.setCracks(new Float32Array(0));
+    this.stage.invalidate();
     this.startBuild(null);
     this.finishBuild();
     this.stage.shadowsDirty();
@@ -524,6 +531,7 @@ export class App {
     this.paneView.setShards(build.shards());
     this.cache.prune(build.ids);
     build.ms += performance.now() - t0;
+    this.stage.invalidate();
     const timing = this.buildTiming;
     if (timing) {
       timing.syncMs = this.buildSyncMs;
@@ -550,15 +558,21 @@ export class App {
     this.lastTime = now;
     this.controls.update(dt);
     this.continueBuild(dt * 1000);
-    this.stepPhysics(dt);
-    if (this.debris.advance(dt)) this.stage.shadowsDirty();
-    this.stage.render();
+    const stepped = this.stepPhysics(dt);
+    if (this.debris.advance(dt)) this.stage.invalidate();
+    const drawn = this.stage.renderIfNeeded(stepped ? 2 : 1);
+    if (drawn === 'drawn') this.rendered++;
+    if (drawn !== 'still') this.wanted++;
     this.frameCount++;
     this.frames++;
     if (now - this.fpsTime >= 1000) {
       this.fps = (this.frames * 1000) / (now - this.fpsTime);
-      if (this.fpsTime > 0) this.stage.adapt(this.fps);
+      this.renderFps = (this.rendered * 1000) / (now - this.fpsTime);
+      // Resolution follows the render rate while the view keeps changing.
+      if (this.fpsTime > 0 && this.wanted >= 0.8 * this.frames) this.stage.adapt(this.renderFps);
       this.frames = 0;
+      this.rendered = 0;
+      this.wanted = 0;
       this.fpsTime = now;
     }
     this.hud.update({
@@ -573,10 +587,11 @@ export class App {
     });
   }
 
-  private stepPhysics(dt: number): void {
+  /** Steps the falling bodies; true when it took a step. */
+  private stepPhysics(dt: number): boolean {
     if (this.shardsView.count === 0 || this.engine.sleepingCount() >= this.shardsView.count) {
       this.acc = 0;
-      return;
+      return false;
     }
     this.acc = Math.min(this.acc + dt, MAX_LAG);
     let steps = 0;
@@ -594,6 +609,7 @@ export class App {
       this.shardsView.sync(this.engine.bodies());
       this.stage.shadowsDirty();
     }
+    return steps > 0;
   }
 
   // ---- wiring ----
@@ -609,6 +625,13 @@ export class App {
     this.startBuild(null);
     this.finishBuild();
     this.stage.fitLights(room);
+    // Shader programs and the crack lines' pipeline now, not in the first
+    // strike's handler (a sub-pixel segment, drawn once over nothing).
+    this.stage.renderer.compile(this.stage.scene, this.stage.camera);
+    this.paneView.setCracks(new Float32Array([0, 0, 1e-5, 1e-5]));
+    this.stage.overlay(this.paneView.crackObject);
+    this.paneView.setCracks(new Float32Array(0));
+    this.stage.invalidate();
     this.colliders = colliders(room, this.paneSize);
     this.controls.setColliders(this.colliders);
     this.placeCamera();

@@ -34,8 +34,14 @@ export interface SplitterDebug {
   readonly crackSegments: number;
   /** What the last strike landed on, where (pane frame) and how hard. */
   readonly lastHit: LastHit | null;
+  /** Frames of the loop per second (the view is only redrawn when it changed). */
   readonly fps: number;
+  /** Full renders per second (0 while nothing moves). */
+  readonly renderFps: number;
+  /** Frames of the loop so far. */
   readonly frames: number;
+  /** Full renders so far. */
+  readonly renders: number;
   readonly locked: boolean;
   /** Internal resolution relative to the CSS size (dynamic in software GL). */
   readonly renderScale: number;
@@ -148,8 +154,14 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     get fps() {
       return num((a) => a.fps);
     },
+    get renderFps() {
+      return num((a) => a.renderFps);
+    },
     get frames() {
       return num((a) => a.frameCount);
+    },
+    get renders() {
+      return num((a) => a.stage.renders);
     },
     get locked() {
       return getApp()?.controls.locked ?? false;

@@ -74,8 +74,23 @@ let loaded: Promise<void> | null = null;
 
 /** Loads and instantiates the wasm module once. */
 export function loadEngine(): Promise<void> {
-  loaded ??= init({ module_or_path: wasmUrl }).then(() => undefined);
+  loaded ??= init({ module_or_path: wasmUrl }).then(warmUp);
   return loaded;
+}
+
+/**
+ * One throwaway strike at load: the module's memory grows to a broken
+ * pane's size here rather than in the first click's handler.
+ */
+function warmUp(): void {
+  const pane = new Pane(1.4, 1.4, 0.006);
+  try {
+    const report = pane.strike(0.7, 0.7, 40, 0);
+    report.free();
+    pane.crackSegments();
+  } finally {
+    pane.free();
+  }
 }
 
 interface Freeable {

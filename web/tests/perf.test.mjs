@@ -2,8 +2,10 @@
 // printed as one JSON line (not asserted against budgets: the machine is
 // shared and noisy; the numbers go into the report).
 //  - strike to screen at 40 m/s: from the click event to the end of the
-//    first frame that shows the cracks (strike, geometry upload, render,
-//    GPU finish);
+//    synchronous render of the cracks in the click handler, fenced with a
+//    readPixels (?fence=1), split into input, engine, cracks and render;
+//    then the deferred work (physics sync, merged pane mesh) and the frames
+//    it spanned; a second strike on the cracked pane too;
 //  - one physics step with >= 300 falling shards (wasm);
 //  - frames per second of headless software rendering with shards falling.
 
@@ -24,32 +26,66 @@ after(async () => {
   await server?.stop();
 });
 
+/** Loop frames and full renders per second over `ms`. */
 async function fpsOver(page, ms) {
-  const f0 = await page.evaluate(() => window.splitterDebug.frames);
+  const read = () => page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+  const [f0, r0] = await read();
   const t0 = Date.now();
   await sleep(ms);
-  const f1 = await page.evaluate(() => window.splitterDebug.frames);
-  return ((f1 - f0) * 1000) / (Date.now() - t0);
+  const [f1, r1] = await read();
+  const s = (Date.now() - t0) / 1000;
+  return { loop: (f1 - f0) / s, renders: (r1 - r0) / s };
 }
 
 test('performance figures', async () => {
   // Default quality (what a visitor gets): adaptive resolution in software GL.
-  const { page, problems } = await openApp(chrome.context, server.url);
+  const { page, problems } = await openApp(chrome.context, server.url + '?fence=1');
   await frames(page, 3);
   const idleFps = await fpsOver(page, 3000);
   for (let i = 0; i < 20; i++) await page.keyboard.press('Equal');
   assert.equal(await page.evaluate(() => window.splitterDebug.velocity), 40);
 
   const strikes = [];
-  for (let k = 0; k < 3; k++) {
-    await page.keyboard.press('Space');
+  const seconds = [];
+  const landed = () => page.waitForFunction(() => !window.splitterDebug.building && Number.isFinite(window.splitterDebug.lastStrike?.meshMs));
+  // The view stands still before each click (as when aiming): nothing is
+  // being drawn, so the GPU is idle when the click comes.
+  const still = async () => {
     await frames(page, 2);
+    await sleep(400);
+  };
+  for (let k = 0; k < 5; k++) {
+    await page.keyboard.press('Space');
+    await still();
     await clickPane(page, 0.5, 0.5);
     await page.waitForFunction(() => window.splitterDebug.lastStrike && window.splitterDebug.strikes === 1);
-    await frames(page, 1);
+    await landed();
     strikes.push(await page.evaluate(() => window.splitterDebug.lastStrike));
+    await still();
+    // A second hit on the cracked pane, away from the first.
+    await clickPane(page, 0.25, 0.3);
+    await page.waitForFunction(() => window.splitterDebug.strikes === 2);
+    await landed();
+    const second = await page.evaluate(() => window.splitterDebug.lastStrike);
+    if (second.fragments > strikes[k].fragments) seconds.push(second);
   }
-  for (const s of strikes) assert.ok(s.fragments > 1 && Number.isFinite(s.totalMs));
+  for (const s of strikes) assert.ok(s.fragments > 1 && Number.isFinite(s.totalMs) && s.fenced);
+
+  // Busy: the view keeps moving (walking sideways), so every frame is
+  // drawn and the GPU has a frame in flight when the click comes.
+  const busy = [];
+  for (let k = 0; k < 3; k++) {
+    await page.keyboard.press('Space');
+    await still();
+    await page.keyboard.down(k % 2 ? 'KeyA' : 'KeyD');
+    await sleep(700);
+    await clickPane(page, 0.5, 0.5);
+    await page.keyboard.up(k % 2 ? 'KeyA' : 'KeyD');
+    await page.waitForFunction(() => window.splitterDebug.strikes === 1);
+    await landed();
+    const s = await page.evaluate(() => window.splitterDebug.lastStrike);
+    if (s.fragments > 1) busy.push(s);
+  }
 
   const bench = await page.evaluate(() => window.splitterDebug.benchPhysics({ minShards: 300, steps: 60 }));
   assert.ok(bench.shards >= 300, `bench made ${bench.shards} shards`);
@@ -57,13 +93,26 @@ test('performance figures', async () => {
   const loopStepMs = await page.evaluate(() => window.splitterDebug.stepMs);
   const renderScale = await page.evaluate(() => window.splitterDebug.renderScale);
 
-  const med = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+  const med = (xs) => (xs.length ? [...xs].sort((a, b) => a - b)[xs.length >> 1] : null);
+  const split = (list) => ({
+    n: list.length,
+    totalMs: med(list.map((s) => s.totalMs)),
+    totalAllMs: list.map((s) => Math.round(s.totalMs * 10) / 10),
+    inputMs: med(list.map((s) => s.inputMs)),
+    engineMs: med(list.map((s) => s.engineMs)),
+    cracksMs: med(list.map((s) => s.cracksMs)),
+    renderMs: med(list.map((s) => s.renderMs)),
+    deferredSyncMs: med(list.map((s) => s.syncMs)),
+    deferredMeshMs: med(list.map((s) => s.meshMs)),
+    deferredFrames: med(list.map((s) => s.meshFrames)),
+    meshRead: med(list.map((s) => s.meshRead)),
+    fragments: med(list.map((s) => s.fragments)),
+    segments: med(list.map((s) => s.segments)),
+  });
   const figures = {
-    strikeToScreenMs: med(strikes.map((s) => s.totalMs)),
-    strikeEngineMs: med(strikes.map((s) => s.engineMs)),
-    strikeGeometryMs: med(strikes.map((s) => s.geometryMs)),
-    strikeRenderMs: med(strikes.map((s) => s.renderMs)),
-    strikeFragments: strikes[0].fragments,
+    strikeToScreen40: split(strikes),
+    secondStrike40: split(seconds),
+    busyStrike40: split(busy),
     stepShards: bench.shards,
     stepMedianMs: bench.medianMs,
     stepP90Ms: bench.p90Ms,

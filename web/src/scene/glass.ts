@@ -63,6 +63,11 @@ export class PaneView {
     return { x, y };
   }
 
+  /** The crack lines (for drawing them alone over the last frame). */
+  get crackObject(): THREE.Object3D {
+    return this.cracks.object;
+  }
+
   /** Fragments in the merged mesh (lags the engine until a build lands). */
   get fragmentsShown(): number {
     return this.meshFragments;

@@ -16,16 +16,27 @@ export class Stage {
   private readonly sun = new THREE.DirectionalLight(0xfff1dc, 2.2);
   private readonly envTarget: THREE.WebGLRenderTarget;
   private scale: number;
+  /** Something other than the camera changed since the last render. */
+  private dirty = true;
+  private readonly lastView = new THREE.Matrix4();
+  private readonly lastProjection = new THREE.Matrix4();
+  /** Full renders so far. */
+  renders = 0;
+  /** One fence per full render the GPU may still be drawing (WebGL 2), oldest first. */
+  private readonly inFlight: WebGLSync[] = [];
 
   constructor(
     canvas: HTMLCanvasElement,
     readonly quality: Quality,
   ) {
     // A stencil buffer: the pane's cracks are drawn only over its glass.
+    // The drawing buffer is preserved so that a strike can draw its cracks
+    // over the last frame at once (`overlay`) instead of a whole new frame.
     this.renderer = new THREE.WebGLRenderer({
       canvas,
       antialias: quality.antialias,
       stencil: true,
+      preserveDrawingBuffer: true,
       powerPreference: 'high-performance',
     });
     this.scale = quality.renderScale;
@@ -85,6 +96,12 @@ export class Stage {
 
   shadowsDirty(): void {
     this.renderer.shadowMap.needsUpdate = true;
+    this.dirty = true;
+  }
+
+  /** The next frame must be drawn (the scene changed). */
+  invalidate(): void {
+    this.dirty = true;
   }
 
   /** Current internal resolution relative to the CSS size. */
@@ -113,10 +130,76 @@ export class Stage {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / Math.max(1, h);
     this.camera.updateProjectionMatrix();
+    this.dirty = true;
+  }
+
+  /**
+   * Renders only when the scene changed or the camera moved since the last
+   * render: a still view costs nothing, so the GPU (software GL: ~100 ms a
+   * frame) is idle when a click comes. 'still': nothing to draw; 'waiting':
+   * a frame is due but the GPU is still on the last `maxInFlight`; 'drawn'.
+   */
+  renderIfNeeded(maxInFlight = 1): 'still' | 'waiting' | 'drawn' {
+    this.camera.updateMatrixWorld();
+    if (!this.dirty && this.lastView.equals(this.camera.matrixWorld) && this.lastProjection.equals(this.camera.projectionMatrix)) {
+      return 'still';
+    }
+    if (this.framesInFlight() >= maxInFlight) return 'waiting';
+    this.render();
+    return 'drawn';
+  }
+
+  /**
+   * Full frames the GPU is still drawing. The loop keeps this at one while
+   * only the view moves: with software GL a queue of frames builds up
+   * otherwise, and a click's cracks (like every input) wait behind it.
+   * (A fence's status only changes between tasks, so a loop whose frames
+   * are long anyway, e.g. busy with physics, allows two.)
+   */
+  private framesInFlight(): number {
+    const gl = this.renderer.getContext();
+    if (!(gl instanceof WebGL2RenderingContext)) return 0;
+    while (this.inFlight.length > 0) {
+      const sync = this.inFlight[0];
+      if (gl.getSyncParameter(sync, gl.SYNC_STATUS) !== gl.SIGNALED) break;
+      gl.deleteSync(sync);
+      this.inFlight.shift();
+    }
+    return this.inFlight.length;
   }
 
   render(): void {
     this.renderer.render(this.scene, this.camera);
+    this.dirty = false;
+    this.lastView.copy(this.camera.matrixWorld);
+    this.lastProjection.copy(this.camera.projectionMatrix);
+    this.renders++;
+    const gl = this.renderer.getContext();
+    if (gl instanceof WebGL2RenderingContext && this.inFlight.length < 4) {
+      const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      if (sync) this.inFlight.push(sync);
+      gl.flush();
+    }
+  }
+
+  /**
+   * Draws `object` (and its children) over the last frame, keeping its
+   * colour, depth and stencil: a few draw calls instead of the whole room
+   * (a full frame costs ~100 ms in software GL). The next frame redraws
+   * everything.
+   */
+  overlay(object: THREE.Object3D): void {
+    const r = this.renderer;
+    const autoClear = r.autoClear;
+    const shadows = r.shadowMap.needsUpdate;
+    r.autoClear = false;
+    r.shadowMap.needsUpdate = false;
+    try {
+      r.render(object, this.camera);
+    } finally {
+      r.autoClear = autoClear;
+      r.shadowMap.needsUpdate = shadows;
+    }
   }
 
   /** Blocks until the GPU has drawn what was submitted (for timing only). */
