@@ -11,7 +11,7 @@
 import * as THREE from 'three';
 import type { Room, Vec3 } from '../engine';
 import type { GlassMaterials } from './glassMaterials';
-import { EDGE_GROUP, FACE_GROUP, type SplitShard } from './shardGeometry';
+import { EDGE_GROUP, FACE_GROUP, LITE_ABOVE, shardParts, type SplitShard } from './shardGeometry';
 
 const G = 9.81;
 /** Random speed added to the push, m/s, and the largest tumble rate, rad/s. */
@@ -115,11 +115,13 @@ export class DebrisView {
   /** These pieces start to fall now, with `push` (m/s) plus a spread. */
   add(shards: readonly SplitShard[], push: Vec3): void {
     if (shards.length === 0) return;
+    const lite = shards.length > LITE_ABOVE;
+    const parts = shards.map((s) => shardParts(s, lite));
     let vertices = 0;
     let faceCount = 0;
     let edgeCount = 0;
-    for (const s of shards) {
-      vertices += s.mesh.positions.length / 3;
+    for (const s of parts) {
+      vertices += s.positions.length / 3;
       faceCount += s.faces.length;
       edgeCount += s.edges.length;
     }
@@ -135,7 +137,8 @@ export class DebrisView {
     let fi = 0;
     let ei = faceCount;
     shards.forEach((s, k) => {
-      const { positions: p, normals: n, center, id } = s.mesh;
+      const { center, id } = s.mesh;
+      const { positions: p, normals: n, faces, edges } = parts[k];
       const count = p.length / 3;
       positions.set(p, 3 * v);
       normals.set(n, 3 * v);
@@ -161,7 +164,6 @@ export class DebrisView {
       }
       const h = Math.max(center[1] - floor, 0);
       land[k] = (vy + Math.sqrt(vy * vy + 2 * G * h)) / G;
-      const { faces, edges } = s;
       for (let i = 0; i < faces.length; i++) index[fi++] = faces[i] + v;
       for (let i = 0; i < edges.length; i++) index[ei++] = edges[i] + v;
       v += count;

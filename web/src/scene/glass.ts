@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import type { Vec3 } from '../engine';
 import { CrackLines } from './cracks';
 import { CRACK_OFFSET, type GlassMaterials } from './glassMaterials';
-import { mergeShards, type SplitShard } from './shardGeometry';
+import { LITE_ABOVE, mergeShards, type SplitShard } from './shardGeometry';
 
 export class PaneView {
   /** Positioned at the pane frame's origin; children are in the pane frame. */
@@ -41,7 +41,7 @@ export class PaneView {
   /** The merged solid of these fragments becomes the pane's glass. */
   setShards(shards: readonly SplitShard[]): void {
     this.mesh.geometry.dispose();
-    this.mesh.geometry = mergeShards(shards);
+    this.mesh.geometry = mergeShards(shards, shards.length > LITE_ABOVE);
     this.meshFragments = shards.length;
   }
 

@@ -13,6 +13,58 @@ export interface SplitShard {
   mesh: FragmentMesh;
   faces: Uint32Array;
   edges: Uint32Array;
+  /** The front face alone (made on demand, see `shardParts`). */
+  front?: ShardParts;
+}
+
+/** Vertex data and triangles of a shard, or of its front face alone. */
+export interface ShardParts {
+  positions: Float32Array;
+  normals: Float32Array;
+  uvs: Float32Array;
+  faces: Uint32Array;
+  edges: Uint32Array;
+}
+
+/**
+ * Above this many pieces the pane and the falling dice are drawn from each
+ * piece's front face only (the materials are double-sided): a diced
+ * tempered pane has ~44 000 pieces and 1.6 M vertices as solids, ~0.8 s a
+ * frame in software GL; its front faces are a sixth of that.
+ */
+export const LITE_ABOVE = 5000;
+
+/** The shard's parts: the whole solid, or (lite) its front face alone. */
+export function shardParts(s: SplitShard, lite: boolean): ShardParts {
+  if (!lite) return { positions: s.mesh.positions, normals: s.mesh.normals, uvs: s.mesh.uvs, faces: s.faces, edges: s.edges };
+  s.front ??= frontFace(s);
+  return s.front;
+}
+
+function frontFace(s: SplitShard): ShardParts {
+  const { positions: p, normals: n, uvs: uv } = s.mesh;
+  const map = new Int32Array(p.length / 3).fill(-1);
+  const tri: number[] = [];
+  let used = 0;
+  for (let k = 0; k + 2 < s.faces.length; k += 3) {
+    if (p[3 * s.faces[k] + 2] <= 0) continue; // back face
+    for (let j = 0; j < 3; j++) {
+      const v = s.faces[k + j];
+      if (map[v] < 0) map[v] = used++;
+      tri.push(map[v]);
+    }
+  }
+  const positions = new Float32Array(3 * used);
+  const normals = new Float32Array(3 * used);
+  const uvs = new Float32Array(2 * used);
+  for (let v = 0; v < map.length; v++) {
+    const m = map[v];
+    if (m < 0) continue;
+    positions.set(p.subarray(3 * v, 3 * v + 3), 3 * m);
+    normals.set(n.subarray(3 * v, 3 * v + 3), 3 * m);
+    uvs.set(uv.subarray(2 * v, 2 * v + 2), 2 * m);
+  }
+  return { positions, normals, uvs, faces: Uint32Array.from(tri), edges: new Uint32Array(0) };
 }
 
 export function splitShard(mesh: FragmentMesh): SplitShard {
@@ -40,13 +92,17 @@ export function splitShard(mesh: FragmentMesh): SplitShard {
   return { mesh, faces: faces.slice(0, f), edges: edges.slice(0, e) };
 }
 
-/** Merges shards into one geometry with a face group and an edge group. */
-export function mergeShards(shards: readonly SplitShard[]): THREE.BufferGeometry {
+/**
+ * Merges shards into one geometry with a face group and an edge group
+ * (lite: front faces only, no edges).
+ */
+export function mergeShards(shards: readonly SplitShard[], lite = false): THREE.BufferGeometry {
+  const parts = shards.map((s) => shardParts(s, lite));
   let vertices = 0;
   let faceCount = 0;
   let edgeCount = 0;
-  for (const s of shards) {
-    vertices += s.mesh.positions.length / 3;
+  for (const s of parts) {
+    vertices += s.positions.length / 3;
     faceCount += s.faces.length;
     edgeCount += s.edges.length;
   }
@@ -57,14 +113,15 @@ export function mergeShards(shards: readonly SplitShard[]): THREE.BufferGeometry
   let v = 0;
   let fi = 0;
   let ei = faceCount;
-  for (const s of shards) {
-    positions.set(s.mesh.positions, 3 * v);
-    normals.set(s.mesh.normals, 3 * v);
-    uvs.set(s.mesh.uvs.subarray(0, 2 * (s.mesh.positions.length / 3)), 2 * v);
+  for (const s of parts) {
+    const count = s.positions.length / 3;
+    positions.set(s.positions, 3 * v);
+    normals.set(s.normals, 3 * v);
+    uvs.set(s.uvs.subarray(0, 2 * count), 2 * v);
     const { faces, edges } = s;
     for (let k = 0; k < faces.length; k++) index[fi++] = faces[k] + v;
     for (let k = 0; k < edges.length; k++) index[ei++] = edges[k] + v;
-    v += s.mesh.positions.length / 3;
+    v += count;
   }
   const geo = new THREE.BufferGeometry();
   geo.setAttribute('position', new THREE.BufferAttribute(positions, 3));

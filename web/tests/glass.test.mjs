@@ -1,0 +1,265 @@
+// Browser tests of repeated strikes and the glass kinds: hits add up until
+// Space, a loose piece struck falls at once, a hole is a miss, the glass
+// selector builds laminated and tempered panes (tempered: tens of thousands
+// of dice, one merged mesh, falling without physics bodies, the page keeps
+// answering). Real mouse and keyboard input; splitterDebug is only read.
+
+import assert from 'node:assert/strict';
+import { after, before, describe, test } from 'node:test';
+import { clickPane, frames, launch, openApp, serve, sleep } from './harness.mjs';
+
+const VIEW = { width: 800, height: 500 };
+
+let server;
+let chrome;
+let page;
+let problems;
+
+const dbg = (f, arg) => page.evaluate(f, arg);
+const state = () =>
+  dbg(() => {
+    const d = window.splitterDebug;
+    return {
+      fragments: d.fragments,
+      loose: d.loose,
+      bodies: d.bodies,
+      fallen: d.fallen,
+      debris: d.debris,
+      strikes: d.strikes,
+      velocity: d.velocity,
+      glass: d.glass,
+      lastHit: d.lastHit,
+    };
+  });
+
+/** Clicks a pane-frame point (it must be on screen). */
+async function clickAt(x, y, button = 'left') {
+  const p = await dbg(([px, py]) => window.splitterDebug.screenOf(px, py), [x, y]);
+  await page.mouse.click(p.x, p.y, { button });
+}
+
+/** Types a velocity into the panel (lil-gui clamps it to the slider's range). */
+async function panelVelocity(v) {
+  const input = page.locator('.lil-controller', { hasText: 'velocity (m/s)' }).locator('input');
+  await input.fill(String(v));
+  await input.press('Enter');
+  await frames(page, 1);
+  return (await state()).velocity;
+}
+
+async function chooseGlass(kind) {
+  const select = page.locator('.lil-controller', { hasText: /^glass/ }).locator('select');
+  await select.selectOption(kind);
+  await page.waitForFunction((k) => window.splitterDebug.glass === k, kind);
+  await frames(page, 2);
+}
+
+/** No "NaN" anywhere on the HUD. */
+async function hudHasNoNaN() {
+  const text = await page.evaluate(() => document.querySelector('.hud')?.textContent ?? '');
+  assert.doesNotMatch(text, /NaN/, `HUD: ${text}`);
+}
+
+/** Time (ms) until the page renders another frame of its loop. */
+async function nextFrameMs() {
+  const t0 = Date.now();
+  const f = await dbg(() => window.splitterDebug.frames);
+  await page.waitForFunction((s) => window.splitterDebug.frames > s, f, { timeout: 60_000 });
+  return Date.now() - t0;
+}
+
+before(async () => {
+  server = await serve();
+  chrome = await launch(VIEW);
+  ({ page, problems } = await openApp(chrome.context, server.url + '?scale=0.5'));
+  await frames(page, 2);
+});
+
+after(async () => {
+  await chrome?.stop();
+  await server?.stop();
+});
+
+describe('repeated strikes and glass kinds', () => {
+  test('two clicks at different spots both crack: fragments grow, strikes = 2', async () => {
+    assert.equal((await state()).glass, 'annealed');
+    await clickPane(page, 0.5, 0.5);
+    const one = await state();
+    assert.equal(one.strikes, 1);
+    assert.equal(one.lastHit.hit, 'glass');
+    assert.ok(one.fragments > 1, `first hit: ${one.fragments} fragments`);
+    // Far from the first impact, on glass the frame still holds.
+    await clickAt(0.2 * (await dbg(() => window.splitterDebug.pane.width)), 0.25);
+    const two = await state();
+    assert.equal(two.strikes, 2);
+    assert.equal(two.lastHit.hit, 'glass', JSON.stringify(two.lastHit));
+    assert.ok(two.lastHit.broke, 'the second hit broke the cracked pane');
+    assert.ok(two.fragments > one.fragments, `fragments ${one.fragments} → ${two.fragments}`);
+    // The merged pane mesh catches up with the engine within a few frames.
+    await page.waitForFunction(() => !window.splitterDebug.building && window.splitterDebug.meshFragments === window.splitterDebug.fragments);
+    const segs = await dbg(() => window.splitterDebug.crackSegments);
+    assert.ok(segs > 0);
+    await hudHasNoNaN();
+    assert.deepEqual(problems, []);
+  });
+
+  test('a loose piece still in place, struck, falls at once', async () => {
+    const s0 = await state();
+    assert.ok(s0.loose > 0, 'the hits cut loose pieces');
+    assert.equal(s0.bodies, 0);
+    const centers = await dbg(() => window.splitterDebug.looseCenters());
+    // The largest-looking target: the loose centre farthest from others is
+    // not needed; any loose piece whose centre lies in it will do, so try a few.
+    let hit = null;
+    for (const [x, y] of centers.slice(0, 8)) {
+      await clickAt(x, y);
+      hit = (await state()).lastHit;
+      if (hit.hit === 'loose') break;
+    }
+    assert.equal(hit?.hit, 'loose', `a click on a loose piece's centre: ${JSON.stringify(hit)}`);
+    const s1 = await state();
+    assert.ok(s1.bodies > 0, 'it falls (a physics body) at once, without a right click');
+    assert.ok(s1.fallen >= s1.bodies);
+    assert.ok(s1.fragments < s0.fragments, `pieces left the pane: ${s0.fragments} → ${s1.fragments}`);
+    assert.match(await page.textContent('#message'), /knocked out/);
+    await hudHasNoNaN();
+  });
+
+  test('a click on a hole after the knock-out is a miss', async () => {
+    await clickPane(page, 0.5, 0.5, 'right'); // whatever is still loose falls too
+    await frames(page, 2);
+    const s0 = await state();
+    assert.equal(s0.loose, 0);
+    // The first impact point: its pieces were all loose, so it is a hole now.
+    await clickPane(page, 0.5, 0.5);
+    const s1 = await state();
+    assert.equal(s1.lastHit.hit, 'hole', JSON.stringify(s1.lastHit));
+    assert.equal(s1.strikes, s0.strikes + 1, 'a miss still counts as a strike');
+    assert.equal(s1.fragments, s0.fragments);
+    assert.match(await page.textContent('#message'), /missed: hole/);
+    await hudHasNoNaN();
+    // Space resets: an intact pane, no strikes.
+    await page.keyboard.press('Space');
+    const s2 = await state();
+    assert.equal(s2.fragments, 1);
+    assert.equal(s2.strikes, 0);
+    assert.equal(s2.bodies, 0);
+    assert.deepEqual(problems, []);
+  });
+
+  test('laminated: 20 m/s leaves no loose piece, a 30 m/s hit punches loose pieces out only around the impact', async () => {
+    await chooseGlass('laminated');
+    assert.match(await page.textContent('#velocity'), /laminated/);
+    assert.equal(await panelVelocity(120), 40, 'annealed/laminated range ends at 40 m/s');
+    assert.equal(await panelVelocity(20), 20);
+    await clickPane(page, 0.5, 0.5);
+    const soft = await state();
+    assert.ok(soft.lastHit.broke && soft.fragments > 1, `20 m/s cracks laminated glass (${soft.fragments} fragments)`);
+    assert.equal(soft.loose, 0, 'the interlayer holds every piece at 20 m/s');
+    await page.keyboard.press('Space');
+    assert.equal(await panelVelocity(32), 32);
+    await clickPane(page, 0.5, 0.5);
+    const hard = await state();
+    assert.ok(hard.loose > 0, `a 32 m/s hit cuts loose pieces (${hard.loose})`);
+    const { x, y } = hard.lastHit;
+    const centers = await dbg(() => window.splitterDebug.looseCenters());
+    assert.equal(centers.length, hard.loose);
+    const far = Math.max(...centers.map(([cx, cy]) => Math.hypot(cx - x, cy - y)));
+    console.log(JSON.stringify({ laminated: { fragments: hard.fragments, loose: hard.loose, farthestLooseCentreM: far } }));
+    // The punch is a projectile-sized disc (radius 3.5 cm).
+    assert.ok(far < 0.045, `loose pieces only inside the punch: farthest centre ${far.toFixed(3)} m from the impact`);
+    await hudHasNoNaN();
+    assert.deepEqual(problems, []);
+  });
+
+  test('tempered: 120 m/s range; a hard hit dices the pane into > 20 000 pieces and the page keeps answering', async () => {
+    await chooseGlass('tempered');
+    assert.equal(await dbg(() => window.splitterDebug.maxVelocity), 120);
+    assert.equal(await panelVelocity(150), 120, 'tempered range ends at 120 m/s');
+    assert.equal(await panelVelocity(100), 100);
+    const t0 = Date.now();
+    await clickPane(page, 0.5, 0.5);
+    const clickMs = Date.now() - t0;
+    const s = await state();
+    assert.equal(s.lastHit.hit, 'glass');
+    assert.ok(s.lastHit.broke, 'tempered glass breaks at 100 m/s');
+    assert.ok(s.fragments > 20_000, `diced: ${s.fragments} pieces`);
+    const firstFrameMs = await nextFrameMs();
+    // The merged mesh of every die is built a slice per frame.
+    const b0 = Date.now();
+    const gaps = [];
+    while (await dbg(() => window.splitterDebug.building)) gaps.push(await nextFrameMs());
+    const buildMs = Date.now() - b0;
+    assert.equal(await dbg(() => window.splitterDebug.meshFragments), s.fragments);
+    assert.equal(await dbg(() => window.splitterDebug.crackSegments) > 3 * 20_000, true, 'the diced pattern is drawn');
+    const laterFrameMs = await nextFrameMs();
+    const timing = await dbg(() => window.splitterDebug.lastStrike);
+    // Walk sideways a moment: every frame is drawn (the diced pane included).
+    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const w0 = Date.now();
+    await page.keyboard.down('KeyA');
+    await sleep(3000);
+    await page.keyboard.up('KeyA');
+    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const ws = (Date.now() - w0) / 1000;
+    console.log(
+      JSON.stringify({
+        tempered: {
+          fragments: s.fragments,
+          segments: timing.segments,
+          clickRoundTripMs: clickMs,
+          engineMs: timing.engineMs,
+          cracksToScreenMs: timing.totalMs,
+          firstFrameAfterMs: firstFrameMs,
+          meshBuildMs: buildMs,
+          meshBuildFrames: gaps.length,
+          slowestFrameGapMs: Math.max(0, ...gaps),
+          laterFrameMs,
+          walkingLoopFps: (r1[0] - r0[0]) / ws,
+          walkingRenderFps: (r1[1] - r0[1]) / ws,
+        },
+      }),
+    );
+    assert.ok(laterFrameMs < 1000, `a later frame came within a second (${laterFrameMs} ms)`);
+    await hudHasNoNaN();
+    assert.deepEqual(problems, []);
+  });
+
+  test('tempered: a struck die falls alone (no physics bodies); right click lets every die fall and the page keeps answering', async () => {
+    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await frames(page, 1);
+    const s0 = await state();
+    assert.ok(s0.loose === s0.fragments && s0.fragments > 20_000, 'every die is loose');
+    await clickPane(page, 0.3, 0.6);
+    const s1 = await state();
+    assert.equal(s1.lastHit.hit, 'loose', JSON.stringify(s1.lastHit));
+    assert.equal(s1.fragments, s0.fragments - 1);
+    assert.equal(s1.debris, 1, 'the struck die falls');
+    assert.equal(s1.bodies, 0, 'no physics bodies for tempered dice');
+    const t0 = Date.now();
+    await clickPane(page, 0.5, 0.5, 'right');
+    const knockMs = Date.now() - t0;
+    const s2 = await state();
+    assert.equal(s2.fragments, 0, 'the pane is empty');
+    assert.equal(s2.debris, s0.fragments, 'every die falls');
+    assert.equal(s2.bodies, 0);
+    const gaps = [];
+    for (let i = 0; i < 5; i++) gaps.push(await nextFrameMs());
+    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const w0 = Date.now();
+    await sleep(3000);
+    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const ws = (Date.now() - w0) / 1000;
+    console.log(JSON.stringify({ temperedFall: { dice: s2.debris, knockOutMs: knockMs, frameGapsMs: gaps, loopFps: (r1[0] - r0[0]) / ws, renderFps: (r1[1] - r0[1]) / ws } }));
+    assert.ok(Math.max(...gaps.slice(1)) < 1000, `frames keep coming while the dice fall: ${gaps.join(', ')} ms`);
+    // A click where the glass was is a miss now.
+    await clickPane(page, 0.5, 0.5);
+    assert.equal((await state()).lastHit.hit, 'hole');
+    await page.keyboard.press('Space');
+    const s3 = await state();
+    assert.equal(s3.fragments, 1);
+    assert.equal(s3.debris, 0);
+    await hudHasNoNaN();
+    assert.deepEqual(problems, []);
+  });
+});
