@@ -114,6 +114,32 @@ pub(super) fn dice(
             dx.max(0.0).hypot(dy.max(0.0))
         }
     };
+    // Position along frame side `side` (counter-clockwise from its corner).
+    let along = |side: usize, x: Point| match side {
+        0 => x.x,
+        1 => x.y,
+        2 => w - x.x,
+        _ => h - x.y,
+    };
+    // A corner within two tolerances of the border moves onto it (it is a
+    // frame vertex then, and the sides it had beyond the frame vanish);
+    // near a pane corner, the bulk path gives up.
+    let place = |c: Point| -> Option<(Point, Option<usize>)> {
+        if to_border(c) > band {
+            return Some((c, None));
+        }
+        let gaps = [c.y.abs(), (c.x - w).abs(), (c.y - h).abs(), c.x.abs()];
+        let side = (0..4).min_by(|&i, &j| gaps[i].total_cmp(&gaps[j]))?;
+        let x = match side {
+            0 => Point::new(c.x, 0.0),
+            1 => Point::new(w, c.y),
+            2 => Point::new(c.x, h),
+            _ => Point::new(0.0, c.y),
+        };
+        let length = if side % 2 == 0 { w } else { h };
+        let a = along(side, x);
+        (a > band && a < length - band).then_some((x, Some(side)))
+    };
     for (e, pair) in groups.iter_mut().enumerate() {
         if pair[0] == NONE {
             continue;
@@ -128,44 +154,34 @@ pub(super) fn dice(
         if !near_pane(p, q) {
             continue;
         }
-        if to_border(p) <= band || to_border(q) <= band {
-            return None;
+        let ((p, sp), (q, sq)) = (place(p)?, place(q)?);
+        if sp.is_some() && sp == sq {
+            // Both ends on one side: the frame is already there.
+            continue;
         }
         let Some(((t0, s0), (t1, s1))) = clip(p, q, w, h) else {
             continue;
         };
-        let mut end = |t: f64, side: Option<usize>, group: u32, points: &mut Vec<Point>| {
+        let mut end = |t: f64, side: Option<usize>, group: u32, at: Point, snapped: Option<usize>| {
             let Some(side) = side else {
                 let v = &mut vertex_of[group as usize];
                 if *v == NONE {
                     *v = 4 + points.len() as u32;
-                    points.push(centre[group as usize]);
+                    points.push(at);
+                    if let Some(side) = snapped {
+                        crossings[side].push((along(side, at), *v));
+                    }
                 }
                 return Some(*v);
             };
             let mut x = p + (q - p) * t;
-            let along = match side {
-                0 => {
-                    x.y = 0.0;
-                    x.x = x.x.clamp(0.0, w);
-                    x.x
-                }
-                1 => {
-                    x.x = w;
-                    x.y = x.y.clamp(0.0, h);
-                    x.y
-                }
-                2 => {
-                    x.y = h;
-                    x.x = x.x.clamp(0.0, w);
-                    w - x.x
-                }
-                _ => {
-                    x.x = 0.0;
-                    x.y = x.y.clamp(0.0, h);
-                    h - x.y
-                }
-            };
+            match side {
+                0 => (x.x, x.y) = (x.x.clamp(0.0, w), 0.0),
+                1 => (x.x, x.y) = (w, x.y.clamp(0.0, h)),
+                2 => (x.x, x.y) = (x.x.clamp(0.0, w), h),
+                _ => (x.x, x.y) = (0.0, x.y.clamp(0.0, h)),
+            }
+            let along = along(side, x);
             let length = if side % 2 == 0 { w } else { h };
             if along <= band || along >= length - band {
                 return None;
@@ -175,10 +191,11 @@ pub(super) fn dice(
             crossings[side].push((along, v));
             Some(v)
         };
-        let u = end(t0, s0, lo, &mut points)?;
-        let v = end(t1, s1, hi, &mut points)?;
+        let u = end(t0, s0, lo, p, sp)?;
+        let v = end(t1, s1, hi, q, sq)?;
         let (pu, pv) = (points[u as usize - 4], points[v as usize - 4]);
-        if pu.distance(pv) <= band {
+        let on_frame = s0.or(s1).or(sp).or(sq).is_some();
+        if on_frame && pu.distance(pv) <= band {
             return None;
         }
         crack_of[e] = cracks.len() as u32;
@@ -228,12 +245,23 @@ pub(super) fn dice(
     let mut separated = true;
     for seed in delaunay.vertices() {
         pieces.clear();
-        let mut bounded = true;
         for d in seed.out_edges() {
             let e = d.as_undirected().fix().index();
             let k = crack_of[e];
             if k == NONE {
-                bounded &= groups[e][0] != NONE;
+                if groups[e][0] == NONE {
+                    // A hull edge: its Voronoi ray must miss the pane.
+                    let (edge, face) = match d.face().as_inner() {
+                        Some(f) => (d, f),
+                        None => (d.rev(), d.rev().face().as_inner()?),
+                    };
+                    let [a, b] = edge.positions();
+                    let out = Point::new(b.y - a.y, a.x - b.x);
+                    let start = centre[find(&mut parent, face.fix().index() as u32) as usize];
+                    if !ray_misses(start, out, w, h, band) {
+                        return None;
+                    }
+                }
                 continue;
             }
             let [u, v] = cracks[k as usize];
@@ -250,10 +278,6 @@ pub(super) fn dice(
         }
         if pieces.is_empty() {
             continue;
-        }
-        if !bounded {
-            // A hull seed's open cell reaching into the pane.
-            return None;
         }
         ring.clear();
         let n = pieces.len();
@@ -356,6 +380,15 @@ pub(super) fn dice(
     arrangement
         .insert_planar(&points, sides, &cracks, separated)
         .then_some(out)
+}
+
+/// True when the ray from `p` along `d` stays `margin` clear of the pane.
+fn ray_misses(p: Point, d: Point, w: f64, h: f64, margin: f64) -> bool {
+    let reach = 2.0 * (p.distance(Point::new(0.5 * w, 0.5 * h)) + w + h);
+    let far = p + d * (reach / d.length().max(f64::MIN_POSITIVE));
+    let grown = (w + 2.0 * margin, h + 2.0 * margin);
+    let shift = Point::new(margin, margin);
+    far.is_finite() && !d.length().eq(&0.0) && clip(p + shift, far + shift, grown.0, grown.1).is_none()
 }
 
 /// Liang–Barsky: the parameters where segment `p q` enters and leaves the
