@@ -55,7 +55,6 @@ pub(crate) fn dice(
     if let Some(pieces) = bulk::dice(arrangement, &delaunay) {
         return Some(pieces);
     }
-    if std::env::var_os("DICE_DEBUG").is_some() { eprintln!("fallback"); }
     dice_by_extend(arrangement, &delaunay);
     None
 }

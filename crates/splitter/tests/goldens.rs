@@ -14,7 +14,7 @@
 //! and paste the printed table over `GOLDENS` below, saying in the commit
 //! why the output changed.
 
-use splitter::{BroadPhase, Fracture, Hit, Model, Pane, Point, Strike};
+use splitter::{BroadPhase, Fracture, Glass, Hit, Model, Pane, Point, Strike};
 
 /// One pinned input: a name, the pane, the strike, and the expected
 /// fingerprint. The crack and fragment counts are pinned too: when only the
@@ -36,7 +36,9 @@ const DEFAULT: Pane = Pane::new(1.4, 1.4, 0.006);
 const WIDE: Pane = Pane::new(2.0, 1.0, 0.006);
 const CENTRE: Point = Point::new(0.7, 0.7);
 
-const GOLDENS: [Golden; 8] = [
+const TEMPERED: Pane = Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered);
+
+const GOLDENS: [Golden; 9] = [
     Golden {
         name: "centre_20",
         pane: DEFAULT,
@@ -116,6 +118,18 @@ const GOLDENS: [Golden; 8] = [
         fingerprint: 0x7a8f_b91a_608e_24cb,
         cracks: 1067,
         fragments: 8,
+    },
+    Golden {
+        name: "tempered_dice",
+        pane: TEMPERED,
+        hits: &[
+            (Point::new(0.15, 0.1), 100.0, 30),
+            (Point::new(0.3, 0.2), 5.0, 31),
+        ],
+        knock_out_after: None,
+        fingerprint: 0x30e3_814f_25a2_38c8,
+        cracks: 7294,
+        fragments: 2509,
     },
 ];
 

@@ -339,6 +339,34 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(config(6))]
+
+    /// Tempered panes of any size and thickness, struck anywhere hard
+    /// enough to break: the dice tile the pane, all loose, every edge
+    /// drawn exactly once. Small panes only in debug builds (each case
+    /// validates thousands of pieces).
+    #[test]
+    fn tempered_dicing_gives_a_valid_fracture(
+        pane in pane(),
+        spot in spot(),
+        seed in any::<u64>(),
+    ) {
+        let pane = if cfg!(debug_assertions) {
+            Pane::new(pane.width.min(0.6), pane.height.min(0.6), pane.thickness)
+        } else {
+            pane
+        }
+        .with_glass(splitter::Glass::Tempered);
+        let strike = Strike::new(place(&pane, spot), 150.0, seed);
+        let fracture = Fracture::of(&pane, &strike, &Model::default()).unwrap();
+        prop_assert!(fracture.strikes()[0].broke, "a 150 m/s strike did not break it");
+        check(&fracture)?;
+        prop_assert!(fracture.fragments().iter().all(|f| f.loose), "a piece is held");
+        prop_assert!(fracture.fragments().len() > 100);
+    }
+}
+
 /// One step of a sequence: a strike, or knocking the loose pieces out.
 #[derive(Clone, Copy, Debug)]
 enum Action {

@@ -162,35 +162,36 @@ pub(super) fn dice(
         let Some(((t0, s0), (t1, s1))) = clip(p, q, w, h) else {
             continue;
         };
-        let mut end = |t: f64, side: Option<usize>, group: u32, at: Point, snapped: Option<usize>| {
-            let Some(side) = side else {
-                let v = &mut vertex_of[group as usize];
-                if *v == NONE {
-                    *v = 4 + points.len() as u32;
-                    points.push(at);
-                    if let Some(side) = snapped {
-                        crossings[side].push((along(side, at), *v));
+        let mut end =
+            |t: f64, side: Option<usize>, group: u32, at: Point, snapped: Option<usize>| {
+                let Some(side) = side else {
+                    let v = &mut vertex_of[group as usize];
+                    if *v == NONE {
+                        *v = 4 + points.len() as u32;
+                        points.push(at);
+                        if let Some(side) = snapped {
+                            crossings[side].push((along(side, at), *v));
+                        }
                     }
+                    return Some(*v);
+                };
+                let mut x = p + (q - p) * t;
+                match side {
+                    0 => (x.x, x.y) = (x.x.clamp(0.0, w), 0.0),
+                    1 => (x.x, x.y) = (w, x.y.clamp(0.0, h)),
+                    2 => (x.x, x.y) = (x.x.clamp(0.0, w), h),
+                    _ => (x.x, x.y) = (0.0, x.y.clamp(0.0, h)),
                 }
-                return Some(*v);
+                let along = along(side, x);
+                let length = if side % 2 == 0 { w } else { h };
+                if along <= band || along >= length - band {
+                    return None;
+                }
+                let v = 4 + points.len() as u32;
+                points.push(x);
+                crossings[side].push((along, v));
+                Some(v)
             };
-            let mut x = p + (q - p) * t;
-            match side {
-                0 => (x.x, x.y) = (x.x.clamp(0.0, w), 0.0),
-                1 => (x.x, x.y) = (w, x.y.clamp(0.0, h)),
-                2 => (x.x, x.y) = (x.x.clamp(0.0, w), h),
-                _ => (x.x, x.y) = (0.0, x.y.clamp(0.0, h)),
-            }
-            let along = along(side, x);
-            let length = if side % 2 == 0 { w } else { h };
-            if along <= band || along >= length - band {
-                return None;
-            }
-            let v = 4 + points.len() as u32;
-            points.push(x);
-            crossings[side].push((along, v));
-            Some(v)
-        };
         let u = end(t0, s0, lo, p, sp)?;
         let v = end(t1, s1, hi, q, sq)?;
         let (pu, pv) = (points[u as usize - 4], points[v as usize - 4]);
@@ -388,14 +389,21 @@ fn ray_misses(p: Point, d: Point, w: f64, h: f64, margin: f64) -> bool {
     let far = p + d * (reach / d.length().max(f64::MIN_POSITIVE));
     let grown = (w + 2.0 * margin, h + 2.0 * margin);
     let shift = Point::new(margin, margin);
-    far.is_finite() && !d.length().eq(&0.0) && clip(p + shift, far + shift, grown.0, grown.1).is_none()
+    far.is_finite()
+        && !d.length().eq(&0.0)
+        && clip(p + shift, far + shift, grown.0, grown.1).is_none()
 }
 
 /// Liang–Barsky: the parameters where segment `p q` enters and leaves the
 /// pane `[0, w] × [0, h]`, each with the side it crosses there (`None`
 /// when that end is inside), or `None` when it misses.
 #[allow(clippy::type_complexity)]
-fn clip(p: Point, q: Point, w: f64, h: f64) -> Option<((f64, Option<usize>), (f64, Option<usize>))> {
+fn clip(
+    p: Point,
+    q: Point,
+    w: f64,
+    h: f64,
+) -> Option<((f64, Option<usize>), (f64, Option<usize>))> {
     let d = q - p;
     let (mut t0, mut s0) = (0.0f64, None);
     let (mut t1, mut s1) = (1.0f64, None);
