@@ -202,11 +202,6 @@ export class Stage {
     }
   }
 
-  /** Blocks until the GPU has drawn what was submitted (for timing only). */
-  finish(): void {
-    this.renderer.getContext().finish();
-  }
-
   dispose(): void {
     this.envTarget.dispose();
     this.renderer.dispose();
