@@ -4,20 +4,40 @@
 use rapier3d::prelude::{Pose, SharedShape, Vector};
 use splitter::{orient, Fragment, Point};
 
-/// A solid for a loose fragment: one convex prism when its outline is
-/// convex and it has no holes, else a compound of one prism per triangle.
-/// `None` when nothing solid is left (every triangle degenerate).
+/// How far a loose shard's collider is drawn in from its true outline,
+/// metres. Shards start exactly touching their neighbours and the held
+/// glass; without a gap the continuous collision detection sees those
+/// contacts as impacts at time zero and pins the shards in the pane. Its
+/// mass comes from the true outline ([`crate::mass`]).
+pub(crate) const INSET: f64 = 2e-4;
+
+/// A collider for a loose fragment, drawn in by [`INSET`]: one convex
+/// prism when its outline is convex and it has no holes, else a compound of
+/// one prism per triangle. `None` when nothing solid is left (every
+/// triangle degenerate).
 pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
     if fragment.holes.is_empty() && is_convex(&fragment.outer) {
-        if let Some(shape) = convex_prism(&fragment.outer, thickness) {
+        let ring = shrink(&fragment.outer, INSET);
+        if let Some(shape) = convex_prism(&ring, thickness) {
             return Some(shape);
         }
     }
-    compound(std::iter::once(fragment), thickness)
+    let parts: Vec<_> = fragment
+        .triangles
+        .iter()
+        .filter_map(|tri| {
+            let [a, b, c] = shrink(&tri, INSET)[..] else {
+                return None;
+            };
+            triangle_prism([a, b, c], thickness)
+        })
+        .map(|prism| (Pose::IDENTITY, prism))
+        .collect();
+    (!parts.is_empty()).then(|| SharedShape::compound(parts))
 }
 
 /// One compound of triangle prisms for every fragment given (the held
-/// glass); `None` when there is no triangle.
+/// glass, true to its outline); `None` when there is no triangle.
 pub(crate) fn compound<'a>(
     fragments: impl IntoIterator<Item = &'a Fragment>,
     thickness: f64,
@@ -38,6 +58,32 @@ pub(crate) fn compound<'a>(
 pub(crate) fn is_convex(ring: &[Point]) -> bool {
     let n = ring.len();
     n >= 3 && (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]) >= 0.0)
+}
+
+/// A convex counter-clockwise ring scaled towards its vertex average so
+/// that every edge moves in by at least `inset` (by at most half the
+/// distance to the centre on small pieces).
+fn shrink(ring: &[Point], inset: f64) -> Vec<Point> {
+    let n = ring.len() as f64;
+    let cx = ring.iter().map(|p| p.x).sum::<f64>() / n;
+    let cy = ring.iter().map(|p| p.y).sum::<f64>() / n;
+    let mut nearest = f64::INFINITY;
+    for (i, a) in ring.iter().enumerate() {
+        let b = ring[(i + 1) % ring.len()];
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len > 0.0 {
+            nearest = nearest.min(((cx - a.x) * dy - (cy - a.y) * dx).abs() / len);
+        }
+    }
+    let scale = if nearest.is_finite() && nearest > 0.0 {
+        (1.0 - inset / nearest).max(0.5)
+    } else {
+        1.0
+    };
+    ring.iter()
+        .map(|p| Point::new(cx + scale * (p.x - cx), cy + scale * (p.y - cy)))
+        .collect()
 }
 
 fn lift(p: Point, z: f64) -> Vector {
@@ -99,6 +145,15 @@ mod tests {
         // A reflex corner does not.
         assert!(!is_convex(&[p(0., 0.), p(1., 0.), p(0.3, 0.3), p(0., 1.)]));
         assert!(!is_convex(&[p(0., 0.), p(1., 0.)]));
+    }
+
+    #[test]
+    fn shrink_moves_every_edge_in_by_the_inset() {
+        let square = [p(0., 0.), p(1., 0.), p(1., 1.), p(0., 1.)];
+        let s = shrink(&square, 0.01);
+        assert!((s[0].x - 0.01).abs() < 1e-12 && (s[2].y - 0.99).abs() < 1e-12);
+        let tiny = shrink(&[p(0., 0.), p(1e-4, 0.), p(0., 1e-4)], 0.01);
+        assert!(is_convex(&tiny) && tiny[1].x > 0.0);
     }
 
     #[test]

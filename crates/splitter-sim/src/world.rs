@@ -4,10 +4,12 @@
 use std::collections::BTreeSet;
 
 use rapier3d::prelude::{
-    ColliderBuilder, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
+    ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
+    RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
 use splitter::{Error, Fracture, Fragment, Pane};
 
+use crate::mass::prism_mass;
 use crate::material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
     TIME_STEP,
@@ -15,12 +17,53 @@ use crate::material::{
 use crate::room::Room;
 use crate::shape;
 
-/// Rapier's length unit, metres: its slop, prediction distance and sleep
-/// threshold scale with it. A tenth of a metre keeps the allowed overlap
-/// (0.5 mm) well under the glass's thickness.
-const LENGTH_UNIT: f32 = 0.1;
+/// Rapier's length unit, metres: its prediction distance (2 %), sleep
+/// threshold (5 % per second) and largest corrective velocity (3 per
+/// second) scale with it. Half a metre measured best for 6 mm shards
+/// (1 m lets resting shards sink, 0.1 m makes landings explode).
+const LENGTH_UNIT: f32 = 0.5;
+/// Overlap the solver leaves alone, metres: well under the glass's
+/// thickness.
+const ALLOWED_OVERLAP: f32 = 5e-4;
+/// Angular damping of a falling shard, 1/s: tumbling glass loses energy to
+/// the air, and it lets piles settle.
+const ANGULAR_DAMPING: f32 = 1.0;
+/// A shard whose area is under this many thickness² is debris (a grain
+/// rather than a plate): it collides with the room and the held glass but
+/// not with other shards. Light grains under heavy plates are what rapier's
+/// solver handles worst, and they are most of the contacts.
+const DEBRIS_AREA: f64 = 4.0;
 /// Continuous collision detection for falling shards.
 const CCD: bool = false;
+
+/// The room's boxes.
+const ROOM: Group = Group::GROUP_1;
+/// Falling shards.
+const SHARD: Group = Group::GROUP_2;
+/// The glass held in the frame.
+const HELD: Group = Group::GROUP_3;
+/// A shard still leaving the pane: it started touching the held glass (and
+/// continuous collision detection would see that as an impact), so it
+/// ignores the held glass until it is clear of the pane's slab.
+const LEAVING: InteractionGroups =
+    InteractionGroups::new(SHARD, ROOM.union(SHARD), InteractionTestMode::And);
+/// How far beyond the pane's faces a leaving shard must be to count as
+/// clear, metres.
+const CLEARANCE: f64 = 1e-3;
+/// Debris (see [`DEBRIS_AREA`]).
+const DEBRIS: Group = Group::GROUP_4;
+/// Debris leaving the pane.
+const DEBRIS_LEAVING: InteractionGroups =
+    InteractionGroups::new(DEBRIS, ROOM, InteractionTestMode::And);
+/// Debris clear of the pane.
+const DEBRIS_CLEAR: InteractionGroups =
+    InteractionGroups::new(DEBRIS, ROOM.union(HELD), InteractionTestMode::And);
+/// A shard clear of the pane: it collides with everything.
+const CLEAR: InteractionGroups = InteractionGroups::new(
+    SHARD,
+    ROOM.union(SHARD).union(HELD),
+    InteractionTestMode::And,
+);
 
 /// One falling shard.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +74,7 @@ pub struct Body {
     /// Mass, kg (glass density × volume).
     pub mass: f64,
     handle: RigidBodyHandle,
+    collider: ColliderHandle,
 }
 
 /// Where a body is and how it moves, world frame.
@@ -96,6 +140,8 @@ pub struct World {
     held: Option<SharedShape>,
     held_body: Option<RigidBodyHandle>,
     bodies: Vec<Body>,
+    /// Indices of the bodies still leaving the pane (see [`LEAVING`]).
+    leaving: Vec<usize>,
     fallen: BTreeSet<FragmentKey>,
 }
 
@@ -111,6 +157,7 @@ impl World {
             held: None,
             held_body: None,
             bodies: Vec::new(),
+            leaving: Vec::new(),
             fallen: BTreeSet::new(),
         };
         world.rebuild();
@@ -162,7 +209,10 @@ impl World {
                 continue;
             };
             self.fallen.insert(key);
-            self.add_shard(fragment.id, shape, push);
+            let mass = prism_mass(&fragment.outer, &fragment.holes, thickness, GLASS_DENSITY);
+            let debris = fragment.area < DEBRIS_AREA * thickness * thickness;
+            let collider = glass(shape).mass_properties(mass);
+            self.add_shard(fragment.id, collider, debris, push);
             count += 1;
         }
         count
@@ -171,6 +221,29 @@ impl World {
     /// Advances the simulation by one fixed step of 1/60 s.
     pub fn step(&mut self) {
         self.physics.step();
+        self.clear_leaving();
+    }
+
+    /// Lets the shards that are clear of the pane's slab collide with the
+    /// held glass.
+    fn clear_leaving(&mut self) {
+        let z = self.room.pane_origin[2];
+        let half = 0.5 * self.pane.thickness + CLEARANCE;
+        let (lo, hi) = ((z - half) as f32, (z + half) as f32);
+        let colliders = &mut self.physics.colliders;
+        let bodies = &self.bodies;
+        self.leaving.retain(|&i| {
+            let Some(co) = colliders.get_mut(bodies[i].collider) else {
+                return false;
+            };
+            let aabb = co.compute_aabb();
+            let clear = aabb.maxs.z < lo || aabb.mins.z > hi;
+            if clear {
+                let debris = co.collision_groups().memberships == DEBRIS;
+                co.set_collision_groups(if debris { DEBRIS_CLEAR } else { CLEAR });
+            }
+            !clear
+        });
     }
 
     /// The falling shards, in the order they were knocked out.
@@ -229,17 +302,24 @@ impl World {
     /// A fresh rapier world with the room and the held glass.
     fn rebuild(&mut self) {
         self.bodies.clear();
+        self.leaving.clear();
         let mut physics = PhysicsWorld::new();
         let p = &mut physics.integration_parameters;
         p.dt = TIME_STEP as f32;
         p.length_unit = LENGTH_UNIT;
+        p.normalized_allowed_linear_error = ALLOWED_OVERLAP / LENGTH_UNIT;
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
         for b in &self.room.boxes {
             let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
             let collider = ColliderBuilder::cuboid(hx, hy, hz)
                 .translation(vec3(b.center))
                 .friction(ROOM_FRICTION as f32)
-                .restitution(ROOM_RESTITUTION as f32);
+                .restitution(ROOM_RESTITUTION as f32)
+                .collision_groups(InteractionGroups::new(
+                    ROOM,
+                    Group::ALL,
+                    InteractionTestMode::And,
+                ));
             physics.insert_collider(collider, Some(fixed));
         }
         self.physics = physics;
@@ -250,21 +330,38 @@ impl World {
     fn insert_held(&mut self) -> Option<RigidBodyHandle> {
         let held = self.held.clone()?;
         let body = RigidBodyBuilder::fixed().translation(vec3(self.room.pane_origin));
-        Some(self.physics.insert(body, glass(held)).0)
+        let groups = InteractionGroups::new(HELD, Group::ALL, InteractionTestMode::And);
+        Some(
+            self.physics
+                .insert(body, glass(held).collision_groups(groups))
+                .0,
+        )
     }
 
-    fn add_shard(&mut self, fragment_id: u32, shape: SharedShape, push: [f64; 3]) {
+    /// Adds a falling shard whose points lie within `reach` metres of its
+    /// centre of mass.
+    fn add_shard(
+        &mut self,
+        fragment_id: u32,
+        collider: ColliderBuilder,
+        debris: bool,
+        push: [f64; 3],
+    ) {
         let body = RigidBodyBuilder::dynamic()
             .translation(vec3(self.room.pane_origin))
             .linvel(vec3(push))
             .angvel(vec3(spin(fragment_id)))
-            .ccd_enabled(CCD);
-        let (handle, _) = self.physics.insert(body, glass(shape));
+            .ccd_enabled(CCD)
+            .angular_damping(ANGULAR_DAMPING);
+        let collider = collider.collision_groups(if debris { DEBRIS_LEAVING } else { LEAVING });
+        let (handle, collider) = self.physics.insert(body, collider);
+        self.leaving.push(self.bodies.len());
         let mass = self.physics.bodies[handle].mass() as f64;
         self.bodies.push(Body {
             fragment_id,
             mass,
             handle,
+            collider,
         });
     }
 }

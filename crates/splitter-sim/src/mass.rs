@@ -1,0 +1,146 @@
+//! Exact mass properties of a fragment's solid (its outline and holes
+//! extruded through the thickness), from the rings' polygon moments.
+
+use rapier3d::prelude::{MassProperties, Vector};
+use splitter::Point;
+
+/// Mass (kg), centre of mass and inertia of a fragment (its `outer` ring
+/// and `holes`) as a glass prism of
+/// `thickness` metres and `density` kg/m³, pane frame. Computed in f64
+/// from the rings, so the mass is exactly density × area × thickness and
+/// does not depend on how the collider is shaped.
+pub(crate) fn prism_mass(
+    outer: &[Point],
+    holes: &[Vec<Point>],
+    thickness: f64,
+    density: f64,
+) -> MassProperties {
+    // Moments about a reference point on the outline, for precision.
+    let origin = outer.first().copied().unwrap_or(Point::new(0.0, 0.0));
+    let mut m = Moments::default();
+    m.add_ring(outer, origin);
+    for hole in holes {
+        m.add_ring(hole, origin);
+    }
+    if m.area <= 0.0 {
+        return MassProperties::default();
+    }
+    let (cx, cy) = (m.x / m.area, m.y / m.area);
+    // Second moments about the centroid.
+    let sxx = m.xx - m.area * cx * cx;
+    let syy = m.yy - m.area * cy * cy;
+    let sxy = m.xy - m.area * cx * cy;
+    let rho_t = density * thickness;
+    let mass = rho_t * m.area;
+    let through = mass * thickness * thickness / 12.0;
+    let ixx = rho_t * syy + through;
+    let iyy = rho_t * sxx + through;
+    let izz = rho_t * (sxx + syy);
+    let ixy = -rho_t * sxy;
+    let inertia = rapier3d::math::Matrix::from_cols(
+        Vector::new(ixx as f32, ixy as f32, 0.0),
+        Vector::new(ixy as f32, iyy as f32, 0.0),
+        Vector::new(0.0, 0.0, izz as f32),
+    );
+    let com = Vector::new((origin.x + cx) as f32, (origin.y + cy) as f32, 0.0);
+    MassProperties::with_inertia_matrix(com, mass as f32, inertia)
+}
+
+/// Area and first and second moments of area, ∫1, ∫x, ∫y, ∫x², ∫y², ∫xy
+/// (a counter-clockwise ring adds, a clockwise one subtracts).
+#[derive(Default)]
+struct Moments {
+    area: f64,
+    x: f64,
+    y: f64,
+    xx: f64,
+    yy: f64,
+    xy: f64,
+}
+
+impl Moments {
+    fn add_ring(&mut self, ring: &[Point], origin: Point) {
+        let n = ring.len();
+        for i in 0..n {
+            let (a, b) = (ring[i], ring[(i + 1) % n]);
+            let (x0, y0, x1, y1) = (
+                a.x - origin.x,
+                a.y - origin.y,
+                b.x - origin.x,
+                b.y - origin.y,
+            );
+            let c = x0 * y1 - x1 * y0;
+            self.area += c / 2.0;
+            self.x += (x0 + x1) * c / 6.0;
+            self.y += (y0 + y1) * c / 6.0;
+            self.xx += (x0 * x0 + x0 * x1 + x1 * x1) * c / 12.0;
+            self.yy += (y0 * y0 + y0 * y1 + y1 * y1) * c / 12.0;
+            self.xy += (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) * c / 24.0;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rapier3d::prelude::SharedShape;
+
+    #[test]
+    fn a_slanted_triangle_matches_rapier() {
+        let p = Point::new;
+        let ring = [p(0.3, 0.2), p(0.33, 0.21), p(0.31, 0.225)];
+        let t = 0.006;
+        let ours = prism_mass(&ring, &[], t, 2500.0);
+        let points: Vec<Vector> = ring
+            .iter()
+            .flat_map(|q| {
+                [-0.5 * t, 0.5 * t].map(|z| Vector::new(q.x as f32, q.y as f32, z as f32))
+            })
+            .collect();
+        let theirs = SharedShape::convex_hull(&points)
+            .unwrap()
+            .mass_properties(2500.0);
+        assert!((ours.mass() - theirs.mass()).abs() < 1e-4 * theirs.mass());
+        assert!((ours.local_com - theirs.local_com).length() < 1e-6);
+        let (a, b) = (
+            ours.reconstruct_inertia_matrix(),
+            theirs.reconstruct_inertia_matrix(),
+        );
+        let scale = b.to_cols_array().iter().fold(0.0f32, |m, v| m.max(v.abs()));
+        for (u, v) in a.to_cols_array().iter().zip(b.to_cols_array()) {
+            assert!((u - v).abs() < 1e-3 * scale, "{a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
+    fn a_square_with_a_hole_matches_rapier_on_the_same_solid() {
+        let p = Point::new;
+        let outer = [p(1.0, 1.0), p(1.4, 1.0), p(1.4, 1.2), p(1.0, 1.2)];
+        let holes = [vec![p(1.1, 1.05), p(1.1, 1.1), p(1.2, 1.1), p(1.2, 1.05)]];
+        let t = 0.006;
+        let ours = prism_mass(&outer, &holes, t, 2500.0);
+        assert!((f64::from(ours.mass()) - 2500.0 * 0.075 * t).abs() < 1e-6);
+        // The same solid as a box minus a box, by rapier.
+        let cube = |x0: f32, y0: f32, x1: f32, y1: f32| {
+            let s = SharedShape::cuboid(0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * t as f32);
+            let pose = rapier3d::math::Pose::from_translation(Vector::new(
+                0.5 * (x0 + x1),
+                0.5 * (y0 + y1),
+                0.0,
+            ));
+            s.mass_properties(2500.0).transform_by(&pose)
+        };
+        let theirs = cube(1.0, 1.0, 1.4, 1.2) - cube(1.1, 1.05, 1.2, 1.1);
+        assert!((ours.local_com - theirs.local_com).length() < 1e-5);
+        let (a, b) = (
+            ours.reconstruct_inertia_matrix(),
+            theirs.reconstruct_inertia_matrix(),
+        );
+        for (u, v) in a.to_cols_array().iter().zip(b.to_cols_array()) {
+            assert!(
+                (u - v).abs() < 1e-3 * b.to_cols_array()[0].abs(),
+                "{a:?} vs {b:?}"
+            );
+        }
+    }
+}
