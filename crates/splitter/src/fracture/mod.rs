@@ -147,12 +147,16 @@ impl Fracture {
     /// them (they are also listed in [`Fracture::fallen`]).
     pub fn knock_out_loose(&mut self) -> Vec<Fragment> {
         let first = self.fallen.len();
-        let mut index = 0;
-        while index < self.fragments.len() {
-            if self.fragments[index].loose {
-                self.knock_out(index);
+        // One pass: the held pieces stay in order, the loose ones fall in
+        // order (a diced tempered pane has tens of thousands).
+        let fragments = std::mem::take(&mut self.fragments);
+        let keys = std::mem::take(&mut self.keys);
+        for (piece, key) in fragments.into_iter().zip(keys) {
+            if piece.loose {
+                self.fall(piece, key);
             } else {
-                index += 1;
+                self.fragments.push(piece);
+                self.keys.push(key);
             }
         }
         self.fallen[first..].to_vec()
@@ -217,8 +221,13 @@ impl Fracture {
 
     /// Moves piece `index` from the pane to [`Fracture::fallen`].
     fn knock_out(&mut self, index: usize) {
-        let mut piece = self.fragments.remove(index);
+        let piece = self.fragments.remove(index);
         let key = self.keys.remove(index);
+        self.fall(piece, key);
+    }
+
+    /// Records `piece` (face `key`), already out of `fragments`, as fallen.
+    fn fall(&mut self, mut piece: Fragment, key: FaceKey) {
         self.ids.knock_out(key);
         piece.loose = true;
         self.fallen_by_key.insert(key, self.fallen.len());
