@@ -241,7 +241,10 @@ pub(super) fn dice(
     let mut used = vec![0u8; edge_count];
     let mut pieces: Vec<(u32, u32, u32)> = Vec::with_capacity(16);
     let mut ring: Vec<(u32, u32)> = Vec::with_capacity(24);
-    let mut out: Vec<(FaceKey, Fragment)> = Vec::with_capacity(delaunay.num_vertices());
+    // Each cell's ring: (vertex, half-edge leaving it) in `rings`.
+    let mut cells: Vec<Cell> = Vec::with_capacity(delaunay.num_vertices());
+    let mut rings: Vec<(u32, u32)> = Vec::with_capacity(8 * delaunay.num_vertices());
+    let mut scratch: Vec<Point> = Vec::with_capacity(24);
     let mut total_area = 0.0;
     let mut separated = true;
     for seed in delaunay.vertices() {
@@ -338,34 +341,25 @@ pub(super) fn dice(
             *slot |= bit;
         }
         // The ring from the origin of its lowest half-edge, as the face
-        // walk would give it.
+        // walk would give it; kept as vertex ids until the cells are in
+        // key order.
         let start = (0..k).min_by_key(|&i| ring[i].1).unwrap_or(0);
         let key = ring[start].1;
-        let mut outer = Vec::with_capacity(k);
-        let mut frame_contact = 0.0;
+        let offset = rings.len() as u32;
+        scratch.clear();
         for j in 0..k {
             let (v, half) = ring[(start + j) % k];
-            let p = position(v);
-            outer.push(p);
-            if (half >> 1) < first_crack {
-                frame_contact += p.distance(position(ring[(start + j + 1) % k].0));
-            }
+            rings.push((v, half));
+            scratch.push(position(v));
         }
-        let area = ring_area(&outer);
+        let area = ring_area(&scratch);
         total_area += area;
-        out.push((
+        cells.push(Cell {
             key,
-            Fragment {
-                id: 0,
-                outer,
-                holes: Vec::new(),
-                cracks: Vec::new(),
-                area,
-                frame_contact,
-                loose: frame_contact == 0.0,
-                triangles: Triangles::default(),
-            },
-        ));
+            offset,
+            len: k as u32,
+            area,
+        });
     }
     // Frame pieces on one side (counter-clockwise), cracks on both.
     let frame_ok = used[..first_crack as usize].iter().all(|&u| u == 1);
@@ -373,14 +367,42 @@ pub(super) fn dice(
     if !frame_ok || !cracks_ok || (total_area - pane.area()).abs() > 1e-9 * pane.area() {
         return None;
     }
-    out.sort_unstable_by_key(|(key, _)| *key);
-    for (face, (_, fragment)) in out.iter_mut().enumerate() {
-        fragment.id = face as u32;
+    // Key order, as the face walk numbers faces.
+    cells.sort_unstable_by_key(|c| c.key);
+    let mut out = Vec::with_capacity(cells.len());
+    for (face, cell) in cells.iter().enumerate() {
+        let ring = &rings[cell.offset as usize..(cell.offset + cell.len) as usize];
+        let outer: Vec<Point> = ring.iter().map(|&(v, _)| position(v)).collect();
+        let mut frame_contact = 0.0;
+        for (j, &(_, half)) in ring.iter().enumerate() {
+            if (half >> 1) < first_crack {
+                frame_contact += outer[j].distance(outer[(j + 1) % outer.len()]);
+            }
+        }
+        let fragment = Fragment {
+            id: face as u32,
+            outer,
+            holes: Vec::new(),
+            cracks: Vec::new(),
+            area: cell.area,
+            frame_contact,
+            loose: frame_contact == 0.0,
+            triangles: Triangles::default(),
+        };
+        out.push((cell.key, fragment));
     }
     let sides = [&sides[0][..], &sides[1][..], &sides[2][..], &sides[3][..]];
     arrangement
         .insert_planar(&points, sides, &cracks, separated)
         .then_some(out)
+}
+
+/// A cell made: its face key, its ring in the shared buffer, its area.
+struct Cell {
+    key: FaceKey,
+    offset: u32,
+    len: u32,
+    area: f64,
 }
 
 /// True when the ray from `p` along `d` stays `margin` clear of the pane.

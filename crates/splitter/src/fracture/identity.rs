@@ -41,7 +41,9 @@ impl Ids {
     /// that were knocked out. `pane_area` in m².
     pub fn assign(&mut self, built: Vec<(FaceKey, Fragment)>, pane_area: f64) -> Assigned {
         let same = |a: f64, b: f64| (a - b).abs() <= SAME_AREA * pane_area;
-        let mut in_place = BTreeMap::new();
+        // Keys come in ascending order (faces are numbered by key): the map
+        // is built in one go from the sorted list.
+        let mut in_place = Vec::with_capacity(built.len());
         let mut fragments = Vec::with_capacity(built.len());
         let mut keys = Vec::with_capacity(built.len());
         let mut gone = Vec::new();
@@ -57,11 +59,11 @@ impl Ids {
                     self.next - 1
                 }
             };
-            in_place.insert(key, (fragment.id, fragment.area));
+            in_place.push((key, (fragment.id, fragment.area)));
             fragments.push(fragment);
             keys.push(key);
         }
-        self.in_place = in_place;
+        self.in_place = in_place.into_iter().collect();
         Assigned {
             fragments,
             keys,
