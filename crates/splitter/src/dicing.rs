@@ -67,8 +67,6 @@ fn dice_by_extend(arrangement: &mut Arrangement, delaunay: &DelaunayTriangulatio
     // and six sides, each shared by two.
     let cells = delaunay.num_vertices();
     arrangement.reserve(2 * cells, 3 * cells);
-    let (w, h) = (arrangement.pane().width, arrangement.pane().height);
-    let inside = |p: Point2<f64>| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
     // The Voronoi corner of each Delaunay triangle, and its vertex once made.
     let mut centres = vec![Point::default(); delaunay.num_all_faces()];
     for face in delaunay.inner_faces() {
@@ -77,11 +75,9 @@ fn dice_by_extend(arrangement: &mut Arrangement, delaunay: &DelaunayTriangulatio
     }
     let mut corner: Vec<Option<VertexId>> = vec![None; delaunay.num_all_faces()];
     for edge in delaunay.undirected_edges() {
+        // Two seeds off the pane can still part two cells on it: every
+        // edge is clipped (and most dropped) in `add_voronoi_edge`.
         let edge = edge.as_directed();
-        let [a, b] = edge.positions();
-        if !inside(a) && !inside(b) {
-            continue;
-        }
         let (left, right) = (edge.face(), edge.rev().face());
         if left.is_outer() || right.is_outer() {
             continue;
@@ -263,6 +259,26 @@ mod tests {
             }
         }
         assert!(bulk >= 7, "the bulk path ran only {bulk} times of 9");
+    }
+
+    /// The careful path (for panes the bulk path refuses) still dices into
+    /// a valid arrangement whose faces tile the pane.
+    #[test]
+    fn the_careful_path_dices_too() {
+        let model = Model::default();
+        let pane = Pane::new(0.3, 0.25, 0.006).with_glass(Glass::Tempered);
+        let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
+        let mut rng = Random::new(7);
+        let s = spacing(&model, &arrangement);
+        let seeds = seed_points(&arrangement, Point::new(0.1, 0.1), &model, s, &mut rng);
+        let delaunay = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds).unwrap();
+        arrangement.refine_grid(s);
+        dice_by_extend(&mut arrangement, &delaunay);
+        arrangement.validate().unwrap();
+        let faces = crate::fragments::build(&arrangement);
+        assert!(faces.len() > 500);
+        let area: f64 = faces.iter().map(|(_, f)| f.area).sum();
+        assert!((area - pane.area()).abs() <= 1e-9 * pane.area());
     }
 
     #[test]

@@ -230,8 +230,8 @@ impl Arrangement {
     /// Why this is safe without [`Arrangement::extend`]'s checks: the
     /// caller's graph is the dual of a Delaunay triangulation built with
     /// exact predicates, so its edges meet only at shared corners; corners
-    /// closer than the tolerance were merged into one, no corner lies
-    /// within two tolerances of the frame, and the caller has proven every
+    /// closer than the tolerance were merged into one, corners within two
+    /// tolerances of the frame moved onto it, and the caller has proven every
     /// cell a strictly convex counter-clockwise ring (exact `orient`),
     /// each crack a side of exactly two cells in opposite directions and
     /// each frame piece a side of one, with cell areas summing to the

@@ -11,16 +11,27 @@
 //! their seeds (spade lists a vertex's out-edges in that order), going
 //! along the frame between an exit and the next entry.
 //!
+//! A corner within two tolerances of the border is moved onto it (it is a
+//! frame vertex then, and its sides beyond the frame vanish). A hull
+//! edge's Voronoi ray is an edge to a point far off the pane, clipped like
+//! the others, so a hull seed's open cell may reach into the pane too.
+//!
 //! Nothing is committed unless every check passes, each exact or
-//! conservative:
-//! - no corner within two tolerances of the frame, no frame crossing within
-//!   two tolerances of a pane corner or of another crossing, no clipped
-//!   side two tolerances long or less (the one-tolerance rule then holds
-//!   without snapping);
+//! conservative (otherwise the caller dices by [`Arrangement::extend`]):
+//! - no corner within two tolerances of a pane corner, no frame crossing
+//!   within two tolerances of a pane corner or of another frame vertex, no
+//!   side touching the frame two tolerances long or less, and interior
+//!   sides longer than the tolerance (the merge): the one-tolerance rule
+//!   holds without further snapping;
 //! - every cell a strictly convex counter-clockwise ring (exact `orient`);
 //! - every crack a side of exactly two cells, once each way, and every
 //!   frame piece a side of exactly one;
 //! - the cells' areas summing to the pane's.
+//!
+//! Separation ([`Arrangement::is_well_separated`]) is claimed only when
+//! every ring vertex is a tolerance or more from the lines of the sides
+//! next to its neighbours (for a convex cell the nearest sides it is not
+//! on; a vertex near an edge is near a side of one of its own cells).
 //!
 //! The fragments are exactly those [`crate::fragments::build`] would find
 //! on the same arrangement: same rings from the same first vertex (the
@@ -34,6 +45,9 @@ use crate::triangulate::Triangles;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
 const NONE: u32 = u32::MAX;
+
+/// The group of the point at infinity a hull edge's Voronoi ray runs to.
+const FAR: u32 = u32::MAX - 1;
 
 type Delaunay = DelaunayTriangulation<Point2<f64>>;
 
@@ -78,8 +92,19 @@ pub(super) fn dice(
         let inner = |f: spade::handles::FaceHandle<'_, _, _, _, _, _>| {
             f.as_inner().map(|f| f.fix().index() as u32)
         };
-        let (Some(l), Some(r)) = (inner(d.face()), inner(d.rev().face())) else {
-            continue;
+        let (l, r) = match (inner(d.face()), inner(d.rev().face())) {
+            (Some(l), Some(r)) => (l, r),
+            // A hull edge: its Voronoi edge is a ray from the inner face's
+            // corner out to a point at infinity.
+            (Some(l), None) => {
+                groups[edge.fix().index()] = [l, FAR];
+                continue;
+            }
+            (None, Some(r)) => {
+                groups[edge.fix().index()] = [FAR, r];
+                continue;
+            }
+            (None, None) => continue,
         };
         groups[edge.fix().index()] = [l, r];
         if centre[l as usize].distance(centre[r as usize]) <= tol {
@@ -140,17 +165,38 @@ pub(super) fn dice(
         let a = along(side, x);
         (a > band && a < length - band).then_some((x, Some(side)))
     };
-    for (e, pair) in groups.iter_mut().enumerate() {
+    // Far enough out that a ray's far end is off the pane.
+    let reach = |p: Point| 2.0 * (p.distance(Point::new(0.5 * w, 0.5 * h)) + w + h);
+    for edge in delaunay.undirected_edges() {
+        let e = edge.fix().index();
+        let pair = &mut groups[e];
         if pair[0] == NONE {
             continue;
         }
-        let (a, b) = (find(&mut parent, pair[0]), find(&mut parent, pair[1]));
+        let root = |g: u32, parent: &mut [u32]| if g == FAR { FAR } else { find(parent, g) };
+        let (a, b) = (root(pair[0], &mut parent), root(pair[1], &mut parent));
         *pair = [a, b];
         if a == b {
             continue;
         }
+        // FAR is above every face index: a ray runs from its corner out.
         let (lo, hi) = (a.min(b), a.max(b));
-        let (p, q) = (centre[lo as usize], centre[hi as usize]);
+        let p = centre[lo as usize];
+        let q = if hi == FAR {
+            // Outwards: to the right of the hull edge with the inner face
+            // on its left.
+            let d = edge.as_directed();
+            let d = if a == FAR { d.rev() } else { d };
+            let [u, v] = d.positions();
+            let out = Point::new(v.y - u.y, u.x - v.x);
+            let length = out.length();
+            if length == 0.0 || !length.is_finite() {
+                return None;
+            }
+            p + out * (reach(p) / length)
+        } else {
+            centre[hi as usize]
+        };
         if !near_pane(p, q) {
             continue;
         }
@@ -253,19 +299,6 @@ pub(super) fn dice(
             let e = d.as_undirected().fix().index();
             let k = crack_of[e];
             if k == NONE {
-                if groups[e][0] == NONE {
-                    // A hull edge: its Voronoi ray must miss the pane.
-                    let (edge, face) = match d.face().as_inner() {
-                        Some(f) => (d, f),
-                        None => (d.rev(), d.rev().face().as_inner()?),
-                    };
-                    let [a, b] = edge.positions();
-                    let out = Point::new(b.y - a.y, a.x - b.x);
-                    let start = centre[find(&mut parent, face.fix().index() as u32) as usize];
-                    if !ray_misses(start, out, w, h, band) {
-                        return None;
-                    }
-                }
                 continue;
             }
             let [u, v] = cracks[k as usize];
@@ -403,17 +436,6 @@ struct Cell {
     offset: u32,
     len: u32,
     area: f64,
-}
-
-/// True when the ray from `p` along `d` stays `margin` clear of the pane.
-fn ray_misses(p: Point, d: Point, w: f64, h: f64, margin: f64) -> bool {
-    let reach = 2.0 * (p.distance(Point::new(0.5 * w, 0.5 * h)) + w + h);
-    let far = p + d * (reach / d.length().max(f64::MIN_POSITIVE));
-    let grown = (w + 2.0 * margin, h + 2.0 * margin);
-    let shift = Point::new(margin, margin);
-    far.is_finite()
-        && !d.length().eq(&0.0)
-        && clip(p + shift, far + shift, grown.0, grown.1).is_none()
 }
 
 /// Liang–Barsky: the parameters where segment `p q` enters and leaves the
