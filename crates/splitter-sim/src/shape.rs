@@ -11,16 +11,16 @@ use splitter::{orient, Fragment, Point};
 /// mass comes from the true outline ([`crate::mass`]).
 pub(crate) const INSET: f64 = 2e-4;
 
-/// A collider for a loose fragment, drawn in by [`INSET`]: one convex
-/// prism when its outline is convex and it has no holes, else a compound of
-/// one prism per triangle. `None` when nothing solid is left (every
-/// triangle degenerate).
+/// A collider for a loose fragment, drawn in by [`INSET`]: the convex hull
+/// of its outline extruded through the thickness (a concave shard or one
+/// with holes collides as its hull: one convex part is several times
+/// cheaper than a compound of triangle prisms, and shards are small), or,
+/// should the hull fail, a compound of one prism per triangle. `None` when
+/// nothing solid is left (every triangle degenerate).
 pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
-    if fragment.holes.is_empty() && is_convex(&fragment.outer) {
-        let ring = shrink(&fragment.outer, INSET);
-        if let Some(shape) = convex_prism(&ring, thickness) {
-            return Some(shape);
-        }
+    let ring = shrink(&fragment.outer, INSET);
+    if let Some(shape) = convex_prism(&ring, thickness) {
+        return Some(shape);
     }
     let parts: Vec<_> = fragment
         .triangles
@@ -54,7 +54,9 @@ pub(crate) fn compound<'a>(
 }
 
 /// True when the counter-clockwise ring never turns clockwise (collinear
-/// points allowed), by the exact orientation predicate.
+/// points allowed), by the exact orientation predicate. (Tests check the
+/// inset with it.)
+#[cfg(test)]
 pub(crate) fn is_convex(ring: &[Point]) -> bool {
     let n = ring.len();
     n >= 3 && (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]) >= 0.0)

@@ -28,11 +28,14 @@ const ALLOWED_OVERLAP: f32 = 5e-4;
 /// Angular damping of a falling shard, 1/s: tumbling glass loses energy to
 /// the air, and it lets piles settle.
 const ANGULAR_DAMPING: f32 = 1.0;
-/// A shard whose area is under this many thickness² is debris (a grain
-/// rather than a plate): it collides with the room and the held glass but
-/// not with other shards. Light grains under heavy plates are what rapier's
-/// solver handles worst, and they are most of the contacts.
-const DEBRIS_AREA: f64 = 4.0;
+/// A shard whose area is under this many thickness² is debris: it collides
+/// with the room and the held glass but not with other shards. Every shard
+/// is, for now (infinity): shard-on-shard contacts were most of a step's
+/// cost (300 shards: 4.4 → 0.85 ms a step in flight, 6.9 → 2.1 ms landing,
+/// natively) and the solver's worst case (light grains under heavy plates
+/// sank and spun). Shards landing on each other overlap on the floor
+/// instead of piling up. A finite value brings piles back.
+const DEBRIS_AREA: f64 = f64::INFINITY;
 /// Continuous collision detection for falling shards.
 const CCD: bool = false;
 
