@@ -7,7 +7,7 @@
 
 use crate::arrangement::{Arrangement, Step};
 use crate::fragments::Fragment;
-use crate::geometry::{point_in_ring, Point};
+use crate::geometry::{closest_on_segment, point_in_ring, Point};
 
 /// Sides of the punched polygon.
 const SIDES: usize = 16;
@@ -49,6 +49,24 @@ pub(crate) fn cut(arrangement: &mut Arrangement, ring: &[Point]) {
             }
         }
     }
+}
+
+/// True when a disc of `radius` metres around `centre` overlaps none of the
+/// pieces that already fell (`fallen`): only then is a punch cut. A disc
+/// reaching into an old hole would cut through air and split the hole's
+/// record; such a hit breaks the glass but punches nothing (a limitation).
+pub(crate) fn clear_of(fallen: &[Fragment], centre: Point, radius: f64) -> bool {
+    fallen.iter().all(|f| {
+        let rings = || std::iter::once(&f.outer).chain(&f.holes);
+        let inside =
+            point_in_ring(&f.outer, centre) && !f.holes.iter().any(|h| point_in_ring(h, centre));
+        let near = rings().any(|ring| {
+            (0..ring.len()).any(|i| {
+                closest_on_segment(ring[i], ring[(i + 1) % ring.len()], centre).1 <= radius
+            })
+        });
+        !inside && !near
+    })
 }
 
 /// True when `fragment` lies inside one of the punched `rings` (tested at

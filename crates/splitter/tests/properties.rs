@@ -19,7 +19,7 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
-use splitter::{EdgeKind, Fracture, Hit, Model, Pane, Point, Strike};
+use splitter::{EdgeKind, Fracture, Glass, Hit, Model, Pane, Point, Strike};
 use std::collections::HashMap;
 
 /// `cases` cases from a fixed seed, unless `PROPTEST_CASES` or
@@ -416,9 +416,19 @@ fn check_strike(
         Hit::Glass { fragment } => {
             prop_assert!(before.iter().any(|f| f.id == fragment && !f.loose));
             // Every other piece keeps its id and area, unless the strike
-            // point was within snapping reach of its outline.
+            // point was within snapping reach of its outline, or within a
+            // laminated punch's disc (the projectile goes through whatever
+            // lies under it).
+            let model = fracture.model();
+            let punched = fracture.pane().glass == Glass::Laminated
+                && outcome.strike.velocity >= model.punch_velocity;
+            let reach = if punched {
+                model.projectile_radius + 1e-6
+            } else {
+                1e-6
+            };
             for old in before.iter().filter(|f| f.id != fragment) {
-                if distance_to_outline(old, outcome.strike.at) < 1e-6 {
+                if distance_to_outline(old, outcome.strike.at) < reach {
                     continue;
                 }
                 let now = fracture.fragments().iter().find(|f| f.id == old.id);
@@ -450,10 +460,40 @@ proptest! {
     #[test]
     fn strike_sequences_keep_every_invariant(
         pane in pane(),
+        glass in prop_oneof![Just(Glass::Annealed), Just(Glass::Laminated)],
         actions in prop::collection::vec(action(), 1..=10),
     ) {
+        let pane = pane.with_glass(glass);
+        run_sequence(&pane, &actions)?;
+    }
+
+    /// The same for tempered glass, on small panes (a diced pane has
+    /// 18 000 pieces per square metre) and at velocities up to 120 m/s
+    /// (it is 4.5 times as strong).
+    #[test]
+    fn tempered_strike_sequences_keep_every_invariant(
+        (w, h, t) in (0.1f64..=0.35, 0.1f64..=0.35, 0.004f64..=0.012),
+        actions in prop::collection::vec(tempered_action(), 1..=6),
+    ) {
+        let pane = Pane::new(w, h, t).with_glass(Glass::Tempered);
+        run_sequence(&pane, &actions)?;
+    }
+}
+
+fn tempered_action() -> impl Strategy<Value = Action> {
+    prop_oneof![
+        6 => (spot(), 0.0f64..=120.0, any::<u64>()).prop_map(|(s, v, seed)| Action::Strike(s, v, seed)),
+        1 => Just(Action::KnockOut),
+    ]
+}
+
+/// Applies `actions` to a fresh `pane`, checking every invariant after
+/// each.
+fn run_sequence(pane: &Pane, actions: &[Action]) -> Result<(), TestCaseError> {
+    {
+        let pane = *pane;
         let mut fracture = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
-        for action in actions {
+        for &action in actions {
             match action {
                 Action::KnockOut => {
                     let fell = fracture.knock_out_loose();
@@ -463,11 +503,14 @@ proptest! {
                 Action::Strike(spot, v, seed) => {
                     let before = fracture.fragments().to_vec();
                     let fallen_before = fracture.fallen().len();
-                    fracture.strike(&Strike::new(place(&pane, spot), v, seed)).unwrap();
+                    fracture
+                        .strike(&Strike::new(place(&pane, spot), v, seed))
+                        .unwrap();
                     check_strike(&before, fallen_before, &fracture)?;
                 }
             }
             check(&fracture)?;
         }
     }
+    Ok(())
 }

@@ -624,3 +624,32 @@ fn a_piece_hanging_by_a_shred_is_loose_and_a_moderate_strike_knocks_it_out() {
 fn area([a, b, c]: &[Point; 3]) -> f64 {
     0.5 * (*b - *a).cross(*c - *a)
 }
+
+// Found by `PROPTEST_CASES=1500 cargo test --release --test properties
+// sequences`: two laminated punches at the frame leave a vertex 1.2e-7 m
+// (under half the tolerance) from an edge while the arrangement still
+// claims to be well separated. Open: the separation bookkeeping misses a
+// case in the punch's cut along the frame.
+#[test]
+#[ignore = "open bug: laminated punches at the frame break the well-separated claim"]
+fn two_laminated_punches_at_the_frame_keep_the_separation_claim() {
+    let pane = Pane::new(0.966842142101533, 2.978860545335279, 0.003)
+        .with_glass(splitter::Glass::Laminated);
+    let model = Model::splitter_2004();
+    let mut f = Fracture::new(&pane, &model).unwrap();
+    let first = Point::new(0.0, 0.5931472106388177 * pane.height);
+    f.strike(&Strike::new(first, 32.412209068786716, 270180912200602116))
+        .unwrap();
+    f.validate().unwrap();
+    let second = Point::new(
+        0.763615374057476 * pane.width,
+        pane.height - 0.0026644243041492608,
+    );
+    f.strike(&Strike::new(
+        second,
+        34.97255204338885,
+        12100385326390703546,
+    ))
+    .unwrap();
+    f.validate().unwrap();
+}
