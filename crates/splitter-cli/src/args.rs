@@ -150,7 +150,8 @@ fn parse_point(s: &str) -> Result<Point, String> {
 fn parse_strike(s: &str) -> Result<(Point, f64), String> {
     let usage = || format!("expected X,Y,V (metres, metres, m/s; e.g. 0.7,0.7,25), got '{s}'");
     let mut parts = s.split(',');
-    let (Some(x), Some(y), Some(v), None) = (parts.next(), parts.next(), parts.next(), parts.next())
+    let (Some(x), Some(y), Some(v), None) =
+        (parts.next(), parts.next(), parts.next(), parts.next())
     else {
         return Err(usage());
     };
