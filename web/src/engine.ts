@@ -79,16 +79,25 @@ export function loadEngine(): Promise<void> {
 }
 
 /**
- * One throwaway strike at load: the module's memory grows to a broken
- * pane's size here rather than in the first click's handler.
+ * One throwaway strike and fall at load: the module's memory grows to a
+ * broken pane's size, and the browser compiles the engine's and the
+ * physics' code paths, here rather than in the first click's handler or
+ * the first physics step (which otherwise takes 100+ ms while the wasm
+ * tier-up compiles rapier; later steps with 300 shards take 1–2 ms).
  */
 function warmUp(): void {
   const pane = new Pane(1.4, 1.4, 0.006);
+  const world = new World(pane);
   try {
     const report = pane.strike(0.7, 0.7, 40, 0);
     report.free();
     pane.crackSegments();
+    world.sync(pane);
+    world.knockOut(pane, 0, 0, -1.5);
+    for (let i = 0; i < 20; i++) world.step();
+    world.bodyTransforms();
   } finally {
+    world.free();
     pane.free();
   }
 }
