@@ -174,13 +174,15 @@ function nativeGoldens() {
   const source = readFileSync(path, 'utf8');
   const num = String.raw`-?[\d.]+(?:e-?\d+)?`;
   const panes = {};
-  // `Pane { width: .., height: .., thickness: .. }` or `Pane::new(w, h, t)`.
+  // `Pane { width: .., height: .., thickness: .. }` or `Pane::new(w, h, t)`,
+  // the latter maybe `.with_glass(Glass::Kind)`.
   const paneConst = new RegExp(
-    String.raw`const (\w+): Pane = Pane(?: \{\s*width: (${num}),\s*height: (${num}),\s*thickness: (${num}),?\s*\}|::new\((${num}), (${num}), (${num})\))`,
+    String.raw`const (\w+): Pane = Pane(?: \{\s*width: (${num}),\s*height: (${num}),\s*thickness: (${num}),?\s*\}|::new\((${num}), (${num}), (${num})\)(?:\.with_glass\(Glass::(\w+)\))?)`,
     'g',
   );
   for (const m of source.matchAll(paneConst)) {
-    panes[m[1]] = (m[2] === undefined ? [m[5], m[6], m[7]] : [m[2], m[3], m[4]]).map(Number);
+    const size = (m[2] === undefined ? [m[5], m[6], m[7]] : [m[2], m[3], m[4]]).map(Number);
+    panes[m[1]] = [...size, (m[8] ?? 'Annealed').toLowerCase()];
   }
   const points = {};
   for (const m of source.matchAll(new RegExp(String.raw`const (\w+): Point = Point::new\((${num}), (${num})\)`, 'g'))) {
