@@ -44,10 +44,8 @@ fn check(velocity: f64, seed: u64) {
             ));
         }
     }
-    // Allow a handful of stragglers out of hundreds (see the report).
-    let allowed = world.body_count() / 50;
     assert!(
-        bad.len() <= allowed,
+        bad.is_empty(),
         "{velocity} m/s seed {seed}: {} of {} bodies wrong after {} steps: {bad:#?}",
         bad.len(),
         world.body_count(),
