@@ -144,8 +144,8 @@ impl Fracture {
     }
 
     /// Knocks every loose piece still in place out of the pane; returns
-    /// them (they are also listed in [`Fracture::fallen`]).
-    pub fn knock_out_loose(&mut self) -> Vec<Fragment> {
+    /// them: the newest part of [`Fracture::fallen`].
+    pub fn knock_out_loose(&mut self) -> &[Fragment] {
         let first = self.fallen.len();
         // One pass: the held pieces stay in order, the loose ones fall in
         // order (a diced tempered pane has tens of thousands).
@@ -159,7 +159,7 @@ impl Fracture {
                 self.keys.push(key);
             }
         }
-        self.fallen[first..].to_vec()
+        &self.fallen[first..]
     }
 
     /// True once any strike has cracked the pane.
