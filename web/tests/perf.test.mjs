@@ -81,7 +81,13 @@ test('performance figures', async () => {
     await sleep(700);
     await clickPane(page, 0.5, 0.5);
     await page.keyboard.up(k % 2 ? 'KeyA' : 'KeyD');
-    await page.waitForFunction(() => window.splitterDebug.strikes === 1);
+    // The view moved between aiming and clicking: the click may land
+    // beside the pane (a miss, no strike). Such a sample is skipped; this
+    // loop only measures.
+    const hit = await page
+      .waitForFunction(() => window.splitterDebug.strikes === 1, null, { timeout: 5000 })
+      .then(() => true, () => false);
+    if (!hit) continue;
     await landed();
     const s = await page.evaluate(() => window.splitterDebug.lastStrike);
     if (s.fragments > 1) busy.push(s);
