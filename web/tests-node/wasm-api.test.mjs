@@ -364,6 +364,54 @@ test('a piece a strike knocked out falls at the next knockOut', () => {
   assert.ok(world.bodyFragmentIds().includes(report.fragment));
 });
 
+test('dropFallen drops only the piece a strike knocked out; knockOut adds the rest, none twice', () => {
+  const pane = new Pane(1.4, 1.4, 0.006);
+  pane.strike(0.7, 0.7, 40, 1);
+  const world = new World(pane);
+  world.sync(pane);
+  const loose = pane.looseCount();
+  const looseIds = new Set(pane.fragmentIds().filter((_, i) => pane.fragmentLoose()[i] === 1));
+  assert.ok(loose > 2, `${loose} loose pieces`);
+  assert.equal(world.dropFallen(pane, 0, 0, -1), 0, 'nothing has left the pane yet');
+  const areas = new Map([...pane.fragmentIds()].map((id, i) => [id, pane.fragmentAreas()[i]]));
+  const report = pane.strike(0.702, 0.701, 40, 2);
+  assert.equal(report.hit, 'loose');
+  assert.equal(world.dropFallen(pane, 0, 0, -1.5), 1, 'exactly the struck piece falls');
+  assert.equal(world.bodyCount(), 1);
+  assert.deepEqual([...world.bodyFragmentIds()], [report.fragment]);
+  assert.equal(pane.looseCount(), loose - 1, 'the other loose pieces stay in place');
+  // The body is that piece: its mass is the fallen piece's.
+  const mesh = pane.fallenMesh(0);
+  assert.equal(mesh.id, report.fragment);
+  assert.ok(Math.abs(mesh.area - areas.get(report.fragment)) < 1e-12);
+  const y0 = world.bodyTransforms()[1];
+  for (let s = 0; s < 30; s++) {
+    assert.equal(world.dropFallen(pane, 0, 0, -1.5), 0, 'no piece falls twice');
+    world.step();
+  }
+  assert.ok(world.bodyTransforms()[1] < y0 - 0.05, 'it falls');
+  assert.equal(world.bodyCount(), 1);
+  // The rest fall at a knock-out, after it, each once.
+  assert.equal(world.knockOut(pane, 0, 0, -1.5), loose - 1);
+  assert.equal(pane.looseCount(), 0);
+  const ids = [...world.bodyFragmentIds()];
+  assert.equal(ids.length, loose);
+  assert.equal(ids[0], report.fragment);
+  assert.deepEqual(new Set(ids), looseIds);
+  assert.deepEqual(ids, [...pane.fallenIds()], 'bodies in the order the pieces fell');
+  assert.equal(world.knockOut(pane, 0, 0, -1.5), 0);
+  assert.equal(world.dropFallen(pane, 0, 0, -1.5), 0);
+  // After a reset of both, the pane's new fallen pieces fall.
+  world.reset();
+  pane.reset();
+  pane.strike(0.7, 0.7, 40, 1);
+  world.sync(pane);
+  assert.equal(world.dropFallen(pane, 0, 0, -1), 0);
+  assert.equal(pane.strike(0.702, 0.701, 40, 2).hit, 'loose');
+  assert.equal(world.dropFallen(pane, 0, 0, -1), 1);
+  assert.equal(world.bodyCount(), 1);
+});
+
 test('World rejects bad inputs and stays usable', () => {
   const pane = new Pane(1.4, 1.4, 0.006);
   pane.strike(0.7, 0.7, 30, 1);
@@ -373,6 +421,9 @@ test('World rejects bad inputs and stays usable', () => {
   const other = new Pane(1, 1, 0.006);
   throwsError(() => world.sync(other), /world was made for a 1.4 × 1.4 × 0.006 m pane/);
   throwsError(() => world.knockOut(other, 0, 0, -1), /world was made for/);
+  throwsError(() => world.dropFallen(pane, 0, NaN, 0), /push y must be a finite number/);
+  throwsError(() => world.dropFallen(other, 0, 0, -1), /world was made for/);
+  throwsError(() => world.dropFallen(new Pane(1.4, 1.4, 0.006, 'tempered'), 0, 0, -1), /of tempered glass but the world was made for/);
   assert.equal(world.bodyCount(), 0);
   assert.ok(world.knockOut(pane, 0, 0, -1) > 0);
   world.step();

@@ -10,10 +10,10 @@ use splitter_sim::World;
 fn world_after(steps: usize) -> World {
     let pane = Pane::default();
     let strike = Strike::new(pane.center(), 30.0, 1);
-    let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004()).unwrap();
+    let mut fracture = Fracture::of(&pane, &strike, &Model::splitter_2004()).unwrap();
     let mut world = World::new(&pane).unwrap();
     world.sync(&fracture);
-    let n = world.knock_out(&fracture, [0.0, 0.0, -1.5]);
+    let n = world.knock_out(&mut fracture, [0.0, 0.0, -1.5]);
     assert!(n >= 300, "only {n} loose shards");
     for _ in 0..steps {
         world.step();

@@ -3,8 +3,11 @@
 //! A [`Room`] sized for the pane (floor, ceiling, walls, and a wall across
 //! it holding the framed window), and a [`World`] that simulates it: the
 //! glass still held by the frame is one fixed body, rebuilt after each
-//! strike ([`World::sync`]); loose fragments become falling shards
-//! ([`World::knock_out`]) stepped at a fixed 1/60 s ([`World::step`]).
+//! strike ([`World::sync`]); the pieces the engine has knocked out of the
+//! pane ([`splitter::Fracture::fallen`]) become falling shards
+//! ([`World::drop_fallen`]: only those, e.g. the one loose piece a strike
+//! hit; [`World::knock_out`]: every loose piece) stepped at a fixed 1/60 s
+//! ([`World::step`]).
 //!
 //! Frames: the pane frame (metres, x right and y up from the pane's
 //! lower-left corner, z through the thickness, +z towards the player) maps

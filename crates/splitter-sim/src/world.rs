@@ -1,13 +1,11 @@
 //! The simulation: the room, the held glass as one fixed body, and the
 //! loose shards as dynamic bodies, stepped at a fixed 1/60 s.
 
-use std::collections::BTreeSet;
-
 use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
     RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
-use splitter::{Error, Fracture, Fragment, Pane};
+use splitter::{Error, Fracture, Pane};
 
 use crate::mass::prism_mass;
 use crate::material::{
@@ -125,10 +123,10 @@ impl Motion {
 /// use splitter::{Fracture, Model, Pane, Strike};
 /// use splitter_sim::World;
 /// let pane = Pane::default();
-/// let fracture = Fracture::of(&pane, &Strike::new(pane.center(), 30.0, 1), &Model::splitter_2004()).unwrap();
+/// let mut fracture = Fracture::of(&pane, &Strike::new(pane.center(), 30.0, 1), &Model::splitter_2004()).unwrap();
 /// let mut world = World::new(&pane).unwrap();
 /// world.sync(&fracture);
-/// let falling = world.knock_out(&fracture, [0.0, 0.0, -1.5]);
+/// let falling = world.knock_out(&mut fracture, [0.0, 0.0, -1.5]);
 /// assert_eq!(falling, world.body_count());
 /// assert!(falling > 0);
 /// world.step();
@@ -145,7 +143,9 @@ pub struct World {
     bodies: Vec<Body>,
     /// Indices of the bodies still leaving the pane (see [`LEAVING`]).
     leaving: Vec<usize>,
-    fallen: BTreeSet<FragmentKey>,
+    /// How many pieces of the fracture's fallen list have been dropped
+    /// (see [`World::drop_fallen`]).
+    dropped: usize,
 }
 
 impl World {
@@ -161,7 +161,7 @@ impl World {
             held_body: None,
             bodies: Vec::new(),
             leaving: Vec::new(),
-            fallen: BTreeSet::new(),
+            dropped: 0,
         };
         world.rebuild();
         Ok(world)
@@ -189,11 +189,38 @@ impl World {
         self.held_body = self.insert_held();
     }
 
-    /// Makes every loose fragment of `fracture` that is not already falling
-    /// a dynamic body, starting at rest in the pane with linear velocity
-    /// `push` (m/s, world frame) and a small spin derived from its id.
-    /// Returns how many started to fall. A non-finite push counts as zero.
-    pub fn knock_out(&mut self, fracture: &Fracture, push: [f64; 3]) -> usize {
+    /// Knocks every loose piece still in place out of `fracture` (the
+    /// engine's [`Fracture::knock_out_loose`]) and drops everything that
+    /// has fallen out of it since the last drop ([`World::drop_fallen`]):
+    /// the pieces a strike knocked out (`Hit::Loose`) fall with them.
+    /// Returns how many started to fall.
+    pub fn knock_out(&mut self, fracture: &mut Fracture, push: [f64; 3]) -> usize {
+        fracture.knock_out_loose();
+        self.drop_fallen(fracture, push)
+    }
+
+    /// Makes a dynamic body of each piece of [`Fracture::fallen`] that this
+    /// world has not dropped yet (the fallen list only grows: the world
+    /// remembers how much of it it has taken), starting at rest in the
+    /// pane with linear velocity `push` (m/s, world frame; a non-finite
+    /// component counts as zero, each is clamped to ±100) and a small spin
+    /// derived from its id. Bodies are appended in the order the pieces
+    /// fell; the pieces still in place, loose or not, stay. Returns how
+    /// many started to fall.
+    ///
+    /// The fallen list is the engine's record of what left the pane, so a
+    /// strike on a loose piece (`Hit::Loose`) followed by `drop_fallen`
+    /// drops exactly that piece. `fracture` should be the one this world
+    /// has followed since [`World::new`] or [`World::reset`]; a fracture
+    /// with fewer fallen pieces than the world has taken (its pane was
+    /// reset) is taken from its first fallen piece.
+    pub fn drop_fallen(&mut self, fracture: &Fracture, push: [f64; 3]) -> usize {
+        let fallen = fracture.fallen();
+        if fallen.len() < self.dropped {
+            self.dropped = 0;
+        }
+        let new = &fallen[self.dropped..];
+        self.dropped = fallen.len();
         let push = push.map(|v| {
             if v.is_finite() {
                 v.clamp(-100.0, 100.0)
@@ -203,15 +230,10 @@ impl World {
         });
         let thickness = fracture.pane().thickness;
         let mut count = 0;
-        for fragment in fracture.fragments().iter().filter(|f| f.loose) {
-            let key = FragmentKey::of(fragment);
-            if self.fallen.contains(&key) {
-                continue;
-            }
+        for fragment in new {
             let Some(shape) = shape::loose_shape(fragment, thickness) else {
                 continue;
             };
-            self.fallen.insert(key);
             let mass = prism_mass(&fragment.outer, &fragment.holes, thickness, GLASS_DENSITY);
             let debris = fragment.area < DEBRIS_AREA * thickness * thickness;
             let collider = glass(shape).mass_properties(mass);
@@ -294,11 +316,13 @@ impl World {
             .count()
     }
 
-    /// Removes every falling body; the held glass stays. Fragments knocked
-    /// out before can be knocked out again.
+    /// Removes every falling body; the held glass stays. The world starts
+    /// over on the fallen list: the next [`World::drop_fallen`] drops
+    /// every fallen piece of the fracture it is given (none, after the
+    /// pane itself is reset).
     pub fn reset(&mut self) {
         self.bodies.clear();
-        self.fallen.clear();
+        self.dropped = 0;
         self.rebuild();
     }
 
@@ -390,24 +414,6 @@ fn spin(id: u32) -> [f64; 3] {
         let unit = ((z >> s) & 0x1F_FFFF) as f64 / 0x1F_FFFF as f64;
         (2.0 * unit - 1.0) * MAX_SPIN
     })
-}
-
-/// What identifies a fragment across strikes (ids are renumbered when the
-/// fragments are rebuilt): its area and its lowest-leftmost vertex, bit for
-/// bit.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-struct FragmentKey([u64; 3]);
-
-impl FragmentKey {
-    fn of(f: &Fragment) -> FragmentKey {
-        let lowest = f.outer.iter().min_by(|a, b| {
-            (a.y, a.x)
-                .partial_cmp(&(b.y, b.x))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-        let (x, y) = lowest.map_or((0.0, 0.0), |p| (p.x, p.y));
-        FragmentKey([f.area.to_bits(), x.to_bits(), y.to_bits()])
-    }
 }
 
 #[cfg(test)]

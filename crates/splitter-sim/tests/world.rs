@@ -1,10 +1,11 @@
-//! The World's contract: errors, transforms, mass, knock-out bookkeeping,
-//! determinism.
+//! The World's contract: errors, transforms, mass, knock-out bookkeeping
+//! (what falls is the engine's fallen list, each piece once), determinism.
 
 mod common;
 use common::*;
-use splitter::Pane;
+use splitter::{Fracture, Hit, Pane, Strike};
 use splitter_sim::{World, GLASS_DENSITY};
+use std::collections::BTreeSet;
 
 #[test]
 fn bad_panes_are_errors_not_panics() {
@@ -53,24 +54,115 @@ fn mass_is_density_times_volume() {
 
 #[test]
 fn knocking_out_twice_adds_nothing_and_reset_allows_again() {
-    let (pane, fracture) = broken(30.0, 1);
-    let mut world = knocked_out(&pane, &fracture, [0.0, 0.0, -1.5]);
-    let n = world.body_count();
+    let (pane, mut fracture) = broken(30.0, 1);
+    let mut world = World::new(&pane).unwrap();
+    world.sync(&fracture);
+    let n = world.knock_out(&mut fracture, [0.0, 0.0, -1.5]);
+    assert!(n > 0);
+    assert_eq!(fracture.fallen().len(), n);
+    assert!(fracture.fragments().iter().all(|f| !f.loose));
     for _ in 0..10 {
         world.step();
     }
-    assert_eq!(world.knock_out(&fracture, [0.0, 0.0, -1.5]), 0);
+    assert_eq!(world.knock_out(&mut fracture, [0.0, 0.0, -1.5]), 0);
+    assert_eq!(world.drop_fallen(&fracture, [0.0, 0.0, -1.5]), 0);
     assert_eq!(world.body_count(), n);
+    // After a reset the world takes the fallen list from its start again.
     world.reset();
     assert_eq!(world.body_count(), 0);
-    assert_eq!(world.knock_out(&fracture, [0.0, 0.0, -1.5]), n);
+    assert_eq!(world.knock_out(&mut fracture, [0.0, 0.0, -1.5]), n);
     // A non-finite push is no push, not a panic.
     world.reset();
     assert_eq!(
-        world.knock_out(&fracture, [f64::NAN, f64::INFINITY, 0.0]),
+        world.drop_fallen(&fracture, [f64::NAN, f64::INFINITY, 0.0]),
         n
     );
     world.step();
+}
+
+/// The loose fragments in place of `fracture`, by id.
+fn loose_ids(fracture: &Fracture) -> BTreeSet<u32> {
+    fracture
+        .fragments()
+        .iter()
+        .filter(|f| f.loose)
+        .map(|f| f.id)
+        .collect()
+}
+
+#[test]
+fn a_strike_on_a_loose_piece_drops_only_that_piece() {
+    let (pane, mut fracture) = broken(30.0, 1);
+    let mut world = World::new(&pane).unwrap();
+    world.sync(&fracture);
+    let loose = loose_ids(&fracture);
+    assert!(loose.len() > 2, "{} loose pieces", loose.len());
+    // Nothing has left the pane yet.
+    assert_eq!(world.drop_fallen(&fracture, [0.0, 0.0, -1.5]), 0);
+    let piece = fracture
+        .fragments()
+        .iter()
+        .find(|f| f.loose)
+        .unwrap()
+        .clone();
+    let outcome = fracture
+        .strike(&Strike::new(inside(&piece), 20.0, 2))
+        .unwrap();
+    assert_eq!(outcome.hit, Hit::Loose { fragment: piece.id });
+    assert_eq!(world.drop_fallen(&fracture, [0.0, 0.0, -1.5]), 1);
+    assert_eq!(world.body_count(), 1);
+    let body = world.bodies()[0];
+    assert_eq!(body.fragment_id, piece.id);
+    let expected = GLASS_DENSITY * piece.area * pane.thickness;
+    assert!(
+        (body.mass - expected).abs() <= 1e-5 * expected,
+        "{} vs {expected}",
+        body.mass
+    );
+    // The other loose pieces stay in place, with no body, however often
+    // the fallen are dropped; the struck one falls.
+    let rest = loose_ids(&fracture);
+    assert_eq!(rest.len(), loose.len() - 1);
+    assert!(!rest.contains(&piece.id));
+    let y0 = world.motion(0).unwrap().translation[1];
+    for _ in 0..30 {
+        assert_eq!(world.drop_fallen(&fracture, [0.0, 0.0, -1.5]), 0);
+        world.step();
+    }
+    assert_eq!(world.body_count(), 1);
+    assert!(world.motion(0).unwrap().translation[1] < y0 - 0.05);
+    // Knocking the rest out adds them, each once, after the first.
+    assert_eq!(
+        world.knock_out(&mut fracture, [0.0, 0.0, -1.5]),
+        loose.len() - 1
+    );
+    assert_eq!(world.body_count(), loose.len());
+    let ids: Vec<u32> = world.bodies().iter().map(|b| b.fragment_id).collect();
+    assert_eq!(ids[0], piece.id);
+    assert_eq!(ids.iter().copied().collect::<BTreeSet<_>>(), loose);
+    let fallen: Vec<u32> = fracture.fallen().iter().map(|f| f.id).collect();
+    assert_eq!(ids, fallen, "bodies in the order the pieces fell");
+    assert_eq!(world.knock_out(&mut fracture, [0.0, 0.0, -1.5]), 0);
+    assert_eq!(world.drop_fallen(&fracture, [0.0, 0.0, -1.5]), 0);
+    assert_eq!(world.body_count(), loose.len());
+}
+
+#[test]
+fn a_reset_pane_is_followed_from_its_first_fallen_piece() {
+    let (pane, mut fracture) = broken(30.0, 1);
+    let mut world = World::new(&pane).unwrap();
+    world.sync(&fracture);
+    let n = world.knock_out(&mut fracture, [0.0, 0.0, -1.5]);
+    assert!(n > 1);
+    // The same pane broken afresh (as after the app's reset, had it kept
+    // the world's bodies): its one fallen piece is new to the world.
+    let (_, mut again) = broken(30.0, 1);
+    world.sync(&again);
+    let piece = again.fragments().iter().find(|f| f.loose).unwrap().clone();
+    let outcome = again.strike(&Strike::new(inside(&piece), 20.0, 2)).unwrap();
+    assert_eq!(outcome.hit, Hit::Loose { fragment: piece.id });
+    assert_eq!(world.drop_fallen(&again, [0.0, 0.0, -1.5]), 1);
+    assert_eq!(world.bodies()[n].fragment_id, piece.id);
 }
 
 #[test]
@@ -95,7 +187,7 @@ fn the_same_inputs_give_bit_identical_transforms() {
         world.step();
     }
     world.reset();
-    world.knock_out(&fracture, [0.2, 0.0, -1.5]);
+    world.knock_out(&mut fracture.clone(), [0.2, 0.0, -1.5]);
     for _ in 0..120 {
         world.step();
     }

@@ -258,6 +258,11 @@ impl Pane {
     pub fn fracture(&self) -> &Fracture {
         &self.fracture
     }
+
+    /// The wrapped fracture, to knock pieces out of.
+    pub(crate) fn fracture_mut(&mut self) -> &mut Fracture {
+        &mut self.fracture
+    }
 }
 
 #[cfg(test)]

@@ -13,10 +13,6 @@ use wasm_bindgen::prelude::*;
 pub struct World {
     world: splitter_sim::World,
     pane: splitter::Pane,
-    /// The fracture as last seen by [`World::new`], [`World::sync`] or
-    /// [`World::knock_out`]: its loose pieces include those a strike has
-    /// since knocked out of the pane (see [`World::knock_out`]).
-    seen: splitter::Fracture,
     transforms: Vec<f32>,
 }
 
@@ -37,7 +33,6 @@ impl World {
         Ok(World {
             world,
             pane: *fracture.pane(),
-            seen: fracture.clone(),
             transforms: Vec::new(),
         })
     }
@@ -52,18 +47,15 @@ impl World {
     pub fn sync(&mut self, pane: &Pane) -> Result<(), JsValue> {
         self.check(pane)?;
         self.world.sync(pane.fracture());
-        self.seen = pane.fracture().clone();
         Ok(())
     }
 
-    /// Every loose piece of `pane` not yet falling becomes a dynamic body
-    /// (appended after the existing ones), starting in the pane with the
-    /// push (m/s, world frame, each component clamped to ±100) as its
-    /// velocity, and leaves the pane (as [`Pane::knock_out_loose`]), so that
-    /// the pane's fragments are the glass still in place. Pieces a strike
-    /// knocked out since the last `sync` fall now too. Returns how many
-    /// started to fall. Throws when a push is not finite or `pane` is not of
-    /// this world's size.
+    /// Knocks every loose piece still in place out of `pane` (as
+    /// [`Pane::knock_out_loose`]), so that the pane's fragments are the
+    /// glass still in place, and drops every fallen piece not yet falling
+    /// (as [`World::drop_fallen`]): pieces a strike knocked out fall now
+    /// too. Returns how many started to fall. Throws when a push is not
+    /// finite or `pane` is not of this world's size and glass.
     #[wasm_bindgen(js_name = knockOut)]
     pub fn knock_out(
         &mut self,
@@ -73,21 +65,30 @@ impl World {
         push_z: f64,
     ) -> Result<u32, JsValue> {
         self.check(pane)?;
-        let push = [
-            error::finite("push x", push_x).map_err(js_error)?,
-            error::finite("push y", push_y).map_err(js_error)?,
-            error::finite("push z", push_z).map_err(js_error)?,
-        ];
-        // `splitter_sim::World::knock_out` takes the loose pieces still in
-        // place; a piece a strike knocked out of the pane (`hit: "loose"`)
-        // is only among `seen`'s. Loose pieces never crack further, so the
-        // union of both is exactly what must fall; the sim skips pieces
-        // already falling.
-        let mut count = self.world.knock_out(&self.seen, push);
-        count += self.world.knock_out(pane.fracture(), push);
-        pane.knock_out_loose();
-        self.seen = pane.fracture().clone();
-        Ok(count as u32)
+        let push = push(push_x, push_y, push_z)?;
+        Ok(self.world.knock_out(pane.fracture_mut(), push) as u32)
+    }
+
+    /// Each piece of `pane`'s fallen list (`fallenIds`) that is not a body
+    /// yet becomes a dynamic body (appended after the existing ones, in
+    /// the order the pieces fell), starting in the pane with the push (m/s,
+    /// world frame, each component clamped to ±100) as its velocity. After
+    /// a strike on a loose piece (`hit: "loose"`) that is exactly the
+    /// struck piece; the loose pieces still in place stay. Returns how many
+    /// started to fall. Throws when a push is not finite or `pane` is not
+    /// of this world's size and glass. After `pane.reset()`, call
+    /// [`World::reset`] too.
+    #[wasm_bindgen(js_name = dropFallen)]
+    pub fn drop_fallen(
+        &mut self,
+        pane: &Pane,
+        push_x: f64,
+        push_y: f64,
+        push_z: f64,
+    ) -> Result<u32, JsValue> {
+        self.check(pane)?;
+        let push = push(push_x, push_y, push_z)?;
+        Ok(self.world.drop_fallen(pane.fracture(), push) as u32)
     }
 
     /// Advances the simulation by one fixed step of 1/60 s.
@@ -123,7 +124,9 @@ impl World {
         self.world.sleeping_count() as u32
     }
 
-    /// Removes every falling body; the held glass stays.
+    /// Removes every falling body; the held glass stays. The next
+    /// `dropFallen`/`knockOut` drops every fallen piece of the pane it is
+    /// given again (none once the pane is reset too).
     pub fn reset(&mut self) {
         self.world.reset();
     }
@@ -152,6 +155,15 @@ impl World {
         }
         Ok(())
     }
+}
+
+/// A push from JS numbers, each finite.
+fn push(x: f64, y: f64, z: f64) -> Result<[f64; 3], JsValue> {
+    Ok([
+        error::finite("push x", x).map_err(js_error)?,
+        error::finite("push y", y).map_err(js_error)?,
+        error::finite("push z", z).map_err(js_error)?,
+    ])
 }
 
 #[wasm_bindgen]
@@ -202,19 +214,24 @@ mod tests {
         let mut world = World::new(&pane).unwrap();
         world.sync(&pane).unwrap();
         let loose = pane.loose_count();
-        // A strike on a loose piece knocks it out of the pane; it falls
-        // with the others.
+        // A strike on a loose piece knocks it out of the pane.
         let piece = &pane
             .fracture()
             .fragments()
             .iter()
             .find(|f| f.loose)
             .unwrap();
+        let piece_id = piece.id;
         let inside = piece.triangles.iter().next().unwrap();
         let at = (inside[0] + inside[1] + inside[2]) * (1.0 / 3.0);
         let report = pane.strike(at.x, at.y, 20.0, 2.0).unwrap();
         assert_eq!(report.hit(), "loose");
-        let n = world.knock_out(&mut pane, 0.0, 0.0, -1.5).unwrap();
+        // Only it falls at a drop; the others stay in place.
+        assert_eq!(world.drop_fallen(&pane, 0.0, 0.0, -1.5).unwrap(), 1);
+        assert_eq!(world.body_fragment_ids(), vec![piece_id]);
+        assert_eq!(pane.loose_count(), loose - 1);
+        assert_eq!(world.drop_fallen(&pane, 0.0, 0.0, -1.5).unwrap(), 0);
+        let n = 1 + world.knock_out(&mut pane, 0.0, 0.0, -1.5).unwrap();
         assert_eq!(n, loose);
         assert_eq!(pane.loose_count(), 0);
         assert_eq!(pane.fallen_count(), loose);

@@ -1,7 +1,7 @@
 //! Shared scenes for the simulation tests.
 #![allow(dead_code)]
 
-use splitter::{Fracture, Fragment, Model, Pane, Strike};
+use splitter::{Fracture, Fragment, Model, Pane, Point, Strike};
 use splitter_sim::{Motion, World};
 
 /// Most steps a scene may take to come to rest: 30 simulated seconds.
@@ -16,19 +16,31 @@ pub fn broken(velocity: f64, seed: u64) -> (Pane, Fracture) {
 }
 
 /// A world with `fracture`'s held glass in the frame and its loose
-/// fragments knocked out with `push` m/s.
+/// fragments knocked out with `push` m/s (out of a copy of `fracture`:
+/// the pieces stay among `fracture`'s fragments, for [`fragment_of`]).
 pub fn knocked_out(pane: &Pane, fracture: &Fracture, push: [f64; 3]) -> World {
     let mut world = World::new(pane).unwrap();
     world.sync(fracture);
-    let n = world.knock_out(fracture, push);
+    let n = world.knock_out(&mut fracture.clone(), push);
     assert_eq!(n, fracture.fragments().iter().filter(|f| f.loose).count());
     world
 }
 
-/// The fragment body `index` was made from.
+/// The fragment body `index` was made from: in place or fallen.
 pub fn fragment_of<'a>(world: &World, fracture: &'a Fracture, index: usize) -> &'a Fragment {
     let id = world.bodies()[index].fragment_id;
-    fracture.fragments().iter().find(|f| f.id == id).unwrap()
+    fracture
+        .fragments()
+        .iter()
+        .chain(fracture.fallen())
+        .find(|f| f.id == id)
+        .unwrap()
+}
+
+/// A point inside `fragment`: the centroid of its first triangle.
+pub fn inside(fragment: &Fragment) -> Point {
+    let [a, b, c] = fragment.triangles.iter().next().unwrap();
+    Point::new((a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0)
 }
 
 /// The corners of a fragment's solid (outer ring at both faces), pane frame.
