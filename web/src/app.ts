@@ -223,6 +223,11 @@ export class App {
     return out;
   }
 
+  /** Fragment id of each physics body, in the order they started to fall. */
+  bodyIds(): number[] {
+    return [...this.engine.bodies().fragmentIds];
+  }
+
   /** World y of each body's centre of mass. */
   bodyHeights(): number[] {
     return this.shardsView.heights();
@@ -312,10 +317,12 @@ export class App {
       return { kind: 'hole' };
     }
     if (outcome.hit === 'loose') {
-      // The piece left the pane: make it fall now (with the physics this
-      // also takes every other loose piece still in place).
+      // The piece left the pane: it alone falls now (the other loose
+      // pieces stay until they are struck or knocked out).
       const falling = this.fall(false);
-      this.hud.say(falling > 1 ? `knocked out a loose piece (${falling} pieces fall)` : 'knocked out a loose piece');
+      const left = this.looseCount;
+      const rest = left > 0 ? ` (${left} loose ${left === 1 ? 'piece' : 'pieces'} still in place)` : '';
+      this.hud.say(`knocked out a loose piece: it falls${rest}`);
       return { kind: 'loose', fragment: outcome.fragment, falling };
     }
     if (!outcome.broke) {
@@ -359,10 +366,11 @@ export class App {
   }
 
   /**
-   * The pieces that left the pane or are loose in it fall. With the physics
-   * (annealed, laminated) they become bodies; tempered dice fall without it
-   * (tens of thousands of bodies would stall the page for many seconds):
-   * `all` knocks every loose die out, else only those a strike knocked out.
+   * The pieces that left the pane (the engine's fallen list) and are not
+   * falling yet fall; `all` first knocks every loose piece out of the pane,
+   * else only those a strike knocked out fall. With the physics (annealed,
+   * laminated) they become bodies; tempered dice fall without it (tens of
+   * thousands of bodies would stall the page for many seconds).
    */
   private fall(all: boolean): number {
     // The solids of the pieces about to fall, and the cracks on them.
@@ -383,7 +391,7 @@ export class App {
       this.debris.add(shards, push);
       n = shards.length;
     } else {
-      n = this.engine.knockOut(push);
+      n = all ? this.engine.knockOut(push) : this.engine.dropFallen(push);
       if (n > 0) {
         const bodies = this.engine.bodies();
         const fallen = this.fallenIndex();

@@ -57,6 +57,8 @@ export interface SplitterDebug {
   readonly camera: { position: [number, number, number]; yaw: number; pitch: number };
   /** Pane-frame centre (x, y) of every loose piece still in place. */
   looseCenters(): [number, number][];
+  /** Fragment id of each physics body, in the order they started to fall. */
+  bodyIds(): number[];
   bodyHeights(): number[];
   bodyBottoms(): number[];
   paneRegion(): { x: number; y: number; width: number; height: number };
@@ -195,6 +197,7 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       return { position: [p.x, p.y, p.z] as [number, number, number], yaw: app.controls.yaw, pitch: app.controls.pitch };
     },
     looseCenters: () => need().looseCenters(),
+    bodyIds: () => need().bodyIds(),
     bodyHeights: () => need().bodyHeights(),
     bodyBottoms: () => need().bodyBottoms(),
     paneRegion: () => need().paneRegion(),

@@ -156,10 +156,6 @@ export class Engine {
    * `syncWorld()` (cheap to defer, costly to do in the click handler).
    */
   strike(x: number, y: number, velocity: number, seed: number): StrikeOutcome {
-    // The world must have seen the glass as it was before this strike
-    // (a loose piece this strike knocks out falls at the next knockOut,
-    // which the engine only remembers until the next sync).
-    this.syncWorld();
     const t0 = performance.now();
     const report = this.pane.strike(x, y, velocity, seed);
     const outcome: StrikeOutcome = {
@@ -244,12 +240,23 @@ export class Engine {
   }
 
   /**
-   * Loose fragments not yet falling (and pieces a strike knocked out) become
-   * bodies with this velocity (m/s) and leave the pane.
+   * Every loose fragment in place leaves the pane, and every fallen piece
+   * not yet falling (those a strike knocked out too) becomes a body with
+   * this velocity (m/s); returns how many started to fall.
    */
   knockOut(push: Vec3): number {
     this.syncWorld();
     return this.world.knockOut(this.pane, push[0], push[1], push[2]);
+  }
+
+  /**
+   * Only the pieces that left the pane and are not falling yet (e.g. the
+   * loose piece a strike knocked out) become bodies with this velocity
+   * (m/s); the loose pieces in place stay. Returns how many started to fall.
+   */
+  dropFallen(push: Vec3): number {
+    this.syncWorld();
+    return this.world.dropFallen(this.pane, push[0], push[1], push[2]);
   }
 
   /** One fixed step of 1/60 s. */

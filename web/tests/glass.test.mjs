@@ -103,33 +103,45 @@ describe('repeated strikes and glass kinds', () => {
     assert.deepEqual(problems, []);
   });
 
-  test('a loose piece still in place, struck, falls at once', async () => {
-    const s0 = await state();
-    assert.ok(s0.loose > 0, 'the hits cut loose pieces');
-    assert.equal(s0.bodies, 0);
+  test('a loose piece still in place, struck, falls at once and alone', async () => {
+    const first = await state();
+    assert.ok(first.loose > 1, 'the hits cut loose pieces');
+    assert.equal(first.bodies, 0);
     const centers = await dbg(() => window.splitterDebug.looseCenters());
-    // The largest-looking target: the loose centre farthest from others is
-    // not needed; any loose piece whose centre lies in it will do, so try a few.
-    let hit = null;
+    // Any loose piece whose centre of mass lies in it will do, so try a
+    // few (a centre can lie outside its piece, on held glass or a hole).
+    let s0 = first;
+    let s1 = null;
     for (const [x, y] of centers.slice(0, 8)) {
+      s0 = await state();
       await clickAt(x, y);
-      hit = (await state()).lastHit;
-      if (hit.hit === 'loose') break;
+      s1 = await state();
+      if (s1.lastHit.hit === 'loose') break;
     }
-    assert.equal(hit?.hit, 'loose', `a click on a loose piece's centre: ${JSON.stringify(hit)}`);
-    const s1 = await state();
-    assert.ok(s1.bodies > 0, 'it falls (a physics body) at once, without a right click');
-    assert.ok(s1.fallen >= s1.bodies);
-    assert.ok(s1.fragments < s0.fragments, `pieces left the pane: ${s0.fragments} → ${s1.fragments}`);
-    assert.match(await page.textContent('#message'), /knocked out/);
+    assert.equal(s1?.lastHit.hit, 'loose', `a click on a loose piece's centre: ${JSON.stringify(s1?.lastHit)}`);
+    assert.equal(s1.bodies, s0.bodies + 1, 'it falls (one physics body) at once, without a right click');
+    assert.equal(s1.loose, s0.loose - 1, 'the other loose pieces stay in place');
+    assert.equal(s1.fragments, s0.fragments - 1);
+    assert.equal(s1.fallen, s0.fallen + 1);
+    const body = await dbg(() => window.splitterDebug.bodyIds());
+    assert.equal(body.at(-1), s1.lastHit.fragment, 'the body is the struck piece');
+    assert.match(await page.textContent('#message'), /knocked out a loose piece: it falls \(\d+ loose pieces? still in place\)/);
+    // It falls, and nothing else does.
+    await frames(page, 10);
+    const s2 = await state();
+    assert.equal(s2.bodies, s1.bodies);
+    assert.equal(s2.loose, s1.loose);
     await hudHasNoNaN();
   });
 
-  test('a click on a hole after the knock-out is a miss', async () => {
+  test('right click knocks every other loose piece out; a click on a hole after it is a miss', async () => {
+    const before = await state();
     await clickPane(page, 0.5, 0.5, 'right'); // whatever is still loose falls too
     await frames(page, 2);
     const s0 = await state();
     assert.equal(s0.loose, 0);
+    assert.equal(s0.bodies, before.bodies + before.loose, 'each loose piece falls once');
+    assert.equal(s0.fallen, before.fallen + before.loose);
     // The first impact point: its pieces were all loose, so it is a hole now.
     await clickPane(page, 0.5, 0.5);
     const s1 = await state();
