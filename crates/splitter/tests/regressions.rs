@@ -626,12 +626,14 @@ fn area([a, b, c]: &[Point; 3]) -> f64 {
 }
 
 // Found by `PROPTEST_CASES=1500 cargo test --release --test properties
-// sequences`: two laminated punches at the frame leave a vertex 1.2e-7 m
+// sequences`: two laminated punches at the frame left a vertex 1.2e-7 m
 // (under half the tolerance) from an edge while the arrangement still
-// claims to be well separated. Open: the separation bookkeeping misses a
-// case in the punch's cut along the frame.
+// claimed to be well separated. The second disc's side crossed a crack
+// 0.9 µm before its corner; the last bit, from the crossing to the corner,
+// ran at a small angle beside the crack it started from, and `extend`
+// never tests the edges at a segment's start. It now notes the clearance
+// to them too (`Arrangement::note_fan`).
 #[test]
-#[ignore = "open bug: laminated punches at the frame break the well-separated claim"]
 fn two_laminated_punches_at_the_frame_keep_the_separation_claim() {
     let pane = Pane::new(0.966842142101533, 2.978860545335279, 0.003)
         .with_glass(splitter::Glass::Laminated);

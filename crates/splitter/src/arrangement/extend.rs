@@ -122,6 +122,7 @@ impl Arrangement {
                 // Nothing crossed a → p and no vertex is near it: clear.
                 let w = self.push_vertex(p);
                 self.push_edge(from, w, EdgeKind::Crack);
+                self.note_fan(from, w);
                 Step::Open(w)
             }
             Some(Hit::Vertex(w)) => self.join_vertex(from, w),
@@ -150,6 +151,7 @@ impl Arrangement {
                 let m = self.split_edge(e, x);
                 self.push_edge(from, m, EdgeKind::Crack);
                 self.note_clearance(from, m);
+                self.note_fan(from, m);
                 Step::Joined(m)
             }
         }
@@ -201,24 +203,8 @@ impl Arrangement {
         }
         self.push_edge(from, w, EdgeKind::Crack);
         self.note_clearance(from, w);
+        self.note_fan(from, w);
         Step::Joined(w)
-    }
-
-    /// After a crack edge `from → to` was added that ends where
-    /// `self.close` was gathered: if a vertex of another edge there lies
-    /// within half the tolerance of it, the arrangement is no longer
-    /// [well separated](Arrangement::is_well_separated).
-    fn note_clearance(&mut self, from: VertexId, to: VertexId) {
-        let (a, q) = (self.position(from), self.position(to));
-        let limit = 0.5 * self.tolerance;
-        let close = self
-            .close
-            .iter()
-            .flat_map(|n| [(n.edge.a, n.u), (n.edge.b, n.v)]);
-        let crowded = close
-            .filter(|&(w, _)| w != from && w != to)
-            .any(|(_, wp)| closest_on_segment(a, q, wp).1 < limit);
-        self.separated &= !crowded;
     }
 
     /// True when the segment `a q` from vertex `from` would cross no

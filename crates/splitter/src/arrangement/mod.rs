@@ -9,6 +9,7 @@
 //! Geometry lives here; the face structure (half-edges, rings) is built from
 //! it afterwards by [`crate::fragments`].
 
+mod clearance;
 mod extend;
 mod grid;
 mod validate;
