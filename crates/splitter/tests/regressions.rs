@@ -655,3 +655,21 @@ fn two_laminated_punches_at_the_frame_keep_the_separation_claim() {
     .unwrap();
     f.validate().unwrap();
 }
+
+// The flag gates the triangulator's fast path, so noting clearance must
+// stay honest without being timid: the benchmark's strikes (the centre of
+// the default pane, 20 and 40 m/s, seeds 0..200) all keep the claim.
+#[test]
+fn ordinary_annealed_strikes_stay_well_separated() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    for v in [20.0, 40.0] {
+        for seed in 0..200 {
+            let f = Fracture::of(&pane, &Strike::new(pane.center(), v, seed), &model).unwrap();
+            assert!(
+                f.arrangement().is_well_separated(),
+                "{v} m/s, seed {seed}: not well separated"
+            );
+        }
+    }
+}

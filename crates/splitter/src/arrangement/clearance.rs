@@ -3,8 +3,41 @@
 //! come within half the tolerance of an edge are checked, and the claim is
 //! dropped when one has.
 
+use super::extend::SNAP_REACH;
 use super::{Arrangement, VertexId};
-use crate::geometry::closest_on_segment;
+use crate::geometry::{closest_on_segment, Point};
+
+/// How far (in tolerances) from the line a segment was aimed along the end
+/// it gets may lie: a split point moved by up to the tolerance onto the
+/// edge it ends beside, then snapped to a vertex up to `SNAP_REACH` away,
+/// and a little to spare. A vertex farther than this from the line is
+/// never within half the tolerance of the new edge.
+pub(super) const FAN_REACH: f64 = SNAP_REACH + 2.0;
+
+/// How near (in tolerances) the line of an edge at a segment's start the
+/// aimed end may lie before [`fan_crowds`] suspects it: half, and a little
+/// for rounding.
+pub(super) const FAN_END: f64 = 0.51;
+
+/// True when the edge from a segment's start `a` to `a + d` may crowd the
+/// new edge aimed from `a` at `a + e`, where `o` is
+/// `orient(a, a + e, a + d)` and `tol` the tolerance: its far end
+/// lies within `FAN_REACH` tolerances of the line the segment was aimed
+/// along, or the aimed end within `FAN_END` tolerances of the edge's line,
+/// and the edge does not point away behind `a`. (An edge behind `a` is
+/// its length from anything on a new edge that goes forward, or that
+/// ends, snapped, at most about `FAN_REACH` tolerances from `a`; three
+/// times that leaves room.) Only then can [`Arrangement::note_fan`] find
+/// it crowded. Rarely called, so out of line.
+#[cold]
+#[inline(never)]
+pub(super) fn fan_crowds(d: Point, e: Point, o: f64, tol: f64) -> bool {
+    let (o2, dd, ee) = (o * o, d.dot(d), e.dot(e));
+    let (reach, end) = (FAN_REACH * tol, FAN_END * tol);
+    let near_line = o2 <= reach * reach * ee || o2 <= end * end * dd;
+    let behind = 3.0 * reach;
+    near_line && (d.dot(e) > 0.0 || dd <= behind * behind)
+}
 
 impl Arrangement {
     /// After a crack edge `from → to` was added that ends where
@@ -24,12 +57,22 @@ impl Arrangement {
         self.separated &= !crowded;
     }
 
-    /// After a crack edge `from → to` was added, where `self.near` was
-    /// gathered around it: the edges already at `from` are the ones
-    /// [`Arrangement::extend`] never tests for hits, so one of them at a
-    /// small angle to the new edge can have its far end within half the
-    /// tolerance of the new edge, or the new edge's end `to` within half
-    /// the tolerance of it. Either drops the claim.
+    /// After a crack edge `from → to` was added: the edges already at
+    /// `from` are the ones [`Arrangement::extend`] never tests for hits, so
+    /// one of them at a small angle to the new edge can have its far end
+    /// within half the tolerance of the new edge, or the new edge's end
+    /// `to`, when it is a new free vertex, within half the tolerance of it.
+    /// Either drops the claim. Measures every edge at `from` in
+    /// `self.near`.
+    ///
+    /// `extend` calls this only when one of those edges is suspect: its far
+    /// end within `FAN_REACH` tolerances of the line the segment was aimed
+    /// along, or the aimed end within about half the tolerance of the
+    /// edge's line. Otherwise no far end can come near the new edge, and
+    /// `to` is the aimed end, clear of them, or it is a point that was
+    /// already clear: an existing vertex (when the claim holds), or a split
+    /// point `extend` has kept a tolerance from every edge but the one it
+    /// splits.
     pub(super) fn note_fan(&mut self, from: VertexId, to: VertexId) {
         if !self.separated {
             return;
@@ -37,13 +80,13 @@ impl Arrangement {
         let (a, q) = (self.position(from), self.position(to));
         let limit = 0.5 * self.tolerance;
         let crowded = self.near.iter().any(|n| {
-            let other = match (n.edge.a == from, n.edge.b == from) {
+            let (w, o) = match (n.edge.a == from, n.edge.b == from) {
                 (true, _) => (n.edge.b, n.v),
                 (_, true) => (n.edge.a, n.u),
                 _ => return false,
             };
-            other.0 != to
-                && (closest_on_segment(a, q, other.1).1 < limit
+            w != to
+                && (closest_on_segment(a, q, o).1 < limit
                     || closest_on_segment(n.u, n.v, q).1 < limit)
         });
         self.separated &= !crowded;

@@ -1,10 +1,11 @@
 //! Growing a crack by one straight segment.
 
+use super::clearance::{fan_crowds, FAN_END, FAN_REACH};
 use super::{Arrangement, EdgeId, EdgeKind, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
 
 /// How far (in tolerances) a crowded split point may move to a vertex.
-const SNAP_REACH: f64 = 8.0;
+pub(super) const SNAP_REACH: f64 = 8.0;
 
 /// The result of [`Arrangement::extend`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,12 +68,22 @@ impl Arrangement {
             }
         };
         let mut runs_along = false;
+        // Whether an edge at `from` may crowd the new edge (see
+        // `fan_crowds`); most are ruled out by a bound on |o| alone, as the
+        // edge's length is at most `w + h`.
+        let mut fan_close = false;
+        let span = self.pane.width + self.pane.height;
+        let fan_bound = (FAN_REACH * tol * len).max(FAN_END * tol * span);
         for &Near { id, edge, u, v } in &self.near {
             let e = EdgeId(id);
             if edge.a == from || edge.b == from {
                 // An edge at `from` can only be met by running along it.
                 let other = if edge.a == from { v } else { u };
-                runs_along |= orient(a, p, other) == 0.0 && (other - a).dot(p - a) > 0.0;
+                let o = orient(a, p, other);
+                if o.abs() <= fan_bound {
+                    runs_along |= o == 0.0 && (other - a).dot(p - a) > 0.0;
+                    fan_close |= fan_crowds(other - a, p - a, o, tol);
+                }
                 continue;
             }
             // Signed distances (times `len`) of the edge's ends from the
@@ -122,16 +133,18 @@ impl Arrangement {
                 // Nothing crossed a → p and no vertex is near it: clear.
                 let w = self.push_vertex(p);
                 self.push_edge(from, w, EdgeKind::Crack);
-                self.note_fan(from, w);
+                if fan_close {
+                    self.note_fan(from, w);
+                }
                 Step::Open(w)
             }
-            Some(Hit::Vertex(w)) => self.join_vertex(from, w),
+            Some(Hit::Vertex(w)) => self.join_vertex(from, w, fan_close),
             Some(Hit::Edge(e, x)) => {
                 self.gather_close(x);
                 let edge = self.edges[e.0 as usize];
                 for w in [edge.a, edge.b] {
                     if self.position(w).distance(x) <= tol {
-                        return self.join_vertex(from, w);
+                        return self.join_vertex(from, w, fan_close);
                     }
                 }
                 // A split point that would sit within the tolerance of a
@@ -141,7 +154,7 @@ impl Arrangement {
                 // it is not on.
                 if let Some(w) = self.crowding(e, x) {
                     return match w {
-                        Some(w) => self.join_vertex(from, w),
+                        Some(w) => self.join_vertex(from, w, fan_close),
                         None => Step::Blocked,
                     };
                 }
@@ -151,7 +164,9 @@ impl Arrangement {
                 let m = self.split_edge(e, x);
                 self.push_edge(from, m, EdgeKind::Crack);
                 self.note_clearance(from, m);
-                self.note_fan(from, m);
+                if fan_close {
+                    self.note_fan(from, m);
+                }
                 Step::Joined(m)
             }
         }
@@ -191,7 +206,9 @@ impl Arrangement {
 
     /// Joins `from` to the existing vertex `w` with a new crack edge, unless
     /// they are already joined or the edge would cross something.
-    fn join_vertex(&mut self, from: VertexId, w: VertexId) -> Step {
+    /// `fan_close`: an edge at `from` may crowd the new edge (see
+    /// [`Arrangement::note_fan`]).
+    fn join_vertex(&mut self, from: VertexId, w: VertexId, fan_close: bool) -> Step {
         let (a, q) = (self.position(from), self.position(w));
         self.gather_close(q);
         let already = self.close.iter().any(|n| {
@@ -203,7 +220,9 @@ impl Arrangement {
         }
         self.push_edge(from, w, EdgeKind::Crack);
         self.note_clearance(from, w);
-        self.note_fan(from, w);
+        if fan_close {
+            self.note_fan(from, w);
+        }
         Step::Joined(w)
     }
 
