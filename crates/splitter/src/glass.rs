@@ -16,7 +16,8 @@ pub enum Glass {
     Tempered,
     /// Two plies bonded by a plastic interlayer: radial and concentric
     /// cracks, but the interlayer holds every piece, except that a hard hit
-    /// punches a hole about the projectile's size.
+    /// punches a hole about the projectile's size (beside an old hole, it
+    /// enlarges that one).
     Laminated,
 }
 

@@ -3,11 +3,15 @@
 //!
 //! The disc is a regular polygon inscribed in the projectile's circle (kept
 //! on the pane), cut into the arrangement as cracks; the pieces inside it
-//! are the only ones laminated glass lets fall.
+//! are the only ones laminated glass lets fall. Where the disc reaches into
+//! an old hole, only the part of its outline over glass is cut (there is
+//! nothing to tear in the hole), so a second punch beside the first
+//! enlarges the hole: the glass pieces inside the new disc fall, and the
+//! pieces that already fell keep their records.
 
-use crate::arrangement::{Arrangement, Step};
+use crate::arrangement::{Arrangement, Step, VertexId};
 use crate::fragments::Fragment;
-use crate::geometry::{closest_on_segment, point_in_ring, Point};
+use crate::geometry::{on_segment, orient, point_in_ring, Point};
 
 /// Sides of the punched polygon.
 const SIDES: usize = 16;
@@ -25,48 +29,142 @@ pub(crate) fn polygon(arrangement: &Arrangement, centre: Point, radius: f64) -> 
         .collect()
 }
 
-/// Cuts `ring` into the arrangement: each side runs from corner to corner,
-/// going on from wherever it meets an existing crack.
-pub(crate) fn cut(arrangement: &mut Arrangement, ring: &[Point]) {
-    let Some(mut from) = arrangement.insert_point(ring[0]) else {
-        return;
-    };
+/// Cuts `ring` into the arrangement where it runs over glass: each side
+/// runs from corner to corner, going on from wherever it meets an existing
+/// crack, except across the pieces that already fell (`fallen`): the parts
+/// of a side inside an old hole cut nothing (there is no glass there), so
+/// the disc's outline there is the hole's own, and the hole's record stays
+/// one face. A disc reaching into an old hole thus enlarges it.
+pub(crate) fn cut(arrangement: &mut Arrangement, ring: &[Point], fallen: &[Fragment]) {
     let reach = 2.0 * arrangement.tolerance();
-    for k in 1..=ring.len() {
-        let target = ring[k % ring.len()];
-        // Each crack met on the way splits the side; a side along an
-        // existing crack adds nothing and jumps to the next corner.
-        for _ in 0..256 {
-            if arrangement.position(from).distance(target) <= reach {
-                break;
+    // The vertex the cut has reached at the end of the last side, when it
+    // ran over glass up to that corner.
+    let mut reached: Option<VertexId> = None;
+    for k in 0..ring.len() {
+        let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+        let mut at_corner = reached.take();
+        for (t0, t1) in glass_spans(fallen, a, b) {
+            let (start, target) = (a + (b - a) * t0, a + (b - a) * t1);
+            if t0 > 0.0 && t1 < 1.0 && start.distance(target) <= reach {
+                continue; // A sliver between two holes: nothing to cut.
             }
-            match arrangement.extend(from, target) {
-                Step::Open(v) | Step::Joined(v) if v != from => from = v,
-                _ => match arrangement.insert_point(target) {
-                    Some(v) => from = v,
-                    None => return,
+            // A span that starts on a hole's outline starts afresh there.
+            let from = match at_corner.take() {
+                Some(v) if t0 == 0.0 => v,
+                _ => match arrangement.insert_point(start) {
+                    Some(v) => v,
+                    None => continue,
                 },
+            };
+            let end = run(arrangement, from, target, reach);
+            if t1 == 1.0 {
+                reached = end;
             }
         }
     }
 }
 
-/// True when a disc of `radius` metres around `centre` overlaps none of the
-/// pieces that already fell (`fallen`): only then is a punch cut. A disc
-/// reaching into an old hole would cut through air and split the hole's
-/// record; such a hit breaks the glass but punches nothing (a limitation).
-pub(crate) fn clear_of(fallen: &[Fragment], centre: Point, radius: f64) -> bool {
-    fallen.iter().all(|f| {
-        let rings = || std::iter::once(&f.outer).chain(&f.holes);
-        let inside =
-            point_in_ring(&f.outer, centre) && !f.holes.iter().any(|h| point_in_ring(h, centre));
-        let near = rings().any(|ring| {
-            (0..ring.len()).any(|i| {
-                closest_on_segment(ring[i], ring[(i + 1) % ring.len()], centre).1 <= radius
-            })
+/// Cuts from vertex `from` towards `target`, going on from each crack met
+/// on the way, until within `reach` metres of it; returns the vertex
+/// reached, or `None` when the target cannot be put in.
+fn run(
+    arrangement: &mut Arrangement,
+    mut from: VertexId,
+    target: Point,
+    reach: f64,
+) -> Option<VertexId> {
+    // Each crack met on the way splits the side; a side along an existing
+    // crack adds nothing and jumps to the target.
+    for _ in 0..256 {
+        if arrangement.position(from).distance(target) <= reach {
+            break;
+        }
+        match arrangement.extend(from, target) {
+            Step::Open(v) | Step::Joined(v) if v != from => from = v,
+            _ => from = arrangement.insert_point(target)?,
+        }
+    }
+    Some(from)
+}
+
+/// The parts of the side `a b` that lie over glass, outside every piece in
+/// `fallen`, as parameter intervals `(t0, t1)` of `[0, 1]` along it, in
+/// order. The whole side, `[(0, 1)]`, when it passes no fallen piece.
+fn glass_spans(fallen: &[Fragment], a: Point, b: Point) -> Vec<(f64, f64)> {
+    if a == b {
+        return vec![(0.0, 1.0)];
+    }
+    let side = Bounds::of(&[a, b]);
+    let near: Vec<&Fragment> = fallen
+        .iter()
+        .filter(|f| Bounds::of(&f.outer).overlaps(&side))
+        .collect();
+    let mut cuts = vec![0.0, 1.0];
+    for f in &near {
+        for ring in std::iter::once(&f.outer).chain(&f.holes) {
+            for i in 0..ring.len() {
+                crossings(a, b, ring[i], ring[(i + 1) % ring.len()], &mut cuts);
+            }
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let mut spans: Vec<(f64, f64)> = Vec::new();
+    for w in cuts.windows(2) {
+        let mid = a + (b - a) * (0.5 * (w[0] + w[1]));
+        let fell = near.iter().any(|f| {
+            point_in_ring(&f.outer, mid) && !f.holes.iter().any(|h| point_in_ring(h, mid))
         });
-        !inside && !near
-    })
+        match spans.last_mut() {
+            _ if fell => {}
+            Some(last) if last.1 == w[0] => last.1 = w[1],
+            _ => spans.push((w[0], w[1])),
+        }
+    }
+    spans
+}
+
+/// Pushes onto `cuts` the parameters along `a b` where the segment `r s`
+/// crosses or touches it (exact signs; the parameter itself is rounded).
+fn crossings(a: Point, b: Point, r: Point, s: Point, cuts: &mut Vec<f64>) {
+    let (o1, o2) = (orient(a, b, r), orient(a, b, s));
+    let along = |p: Point| {
+        let ab = b - a;
+        ((p - a).dot(ab) / ab.dot(ab)).clamp(0.0, 1.0)
+    };
+    if (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0) {
+        let (o3, o4) = (orient(r, s, a), orient(r, s, b));
+        if (o3 >= 0.0 && o4 <= 0.0) || (o3 <= 0.0 && o4 >= 0.0) {
+            cuts.push((o3 / (o3 - o4)).clamp(0.0, 1.0));
+        }
+    }
+    for (p, o) in [(r, o1), (s, o2)] {
+        if o == 0.0 && on_segment(a, b, p) {
+            cuts.push(along(p));
+        }
+    }
+}
+
+/// An axis-aligned box.
+struct Bounds([f64; 4]);
+
+impl Bounds {
+    fn of(points: &[Point]) -> Self {
+        let init = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        Bounds(points.iter().fold(init, |[x0, y0, x1, y1], p| {
+            [x0.min(p.x), y0.min(p.y), x1.max(p.x), y1.max(p.y)]
+        }))
+    }
+
+    fn overlaps(&self, o: &Bounds) -> bool {
+        let ([x0, y0, x1, y1], [u0, v0, u1, v1]) = (self.0, o.0);
+        x0 <= u1 && u0 <= x1 && y0 <= v1 && v0 <= y1
+    }
 }
 
 /// True when `fragment` lies inside one of the punched `rings` (tested at

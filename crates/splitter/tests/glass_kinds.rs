@@ -224,3 +224,110 @@ fn laminated_rings_are_denser_than_annealed() {
         "laminated {laminated_cracks} pieces vs annealed {annealed}"
     );
 }
+
+/// True when `p` is inside the ring (crossing count; `p` never on it here).
+fn inside(ring: &[Point], p: Point) -> bool {
+    let mut odd = false;
+    for i in 0..ring.len() {
+        let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
+/// The punched 16-gon around `at` (away from the frame).
+fn disc(at: Point, r: f64) -> Vec<Point> {
+    (0..16)
+        .map(|k| at + Point::from_angle(2.0 * std::f64::consts::PI * k as f64 / 16.0) * r)
+        .collect()
+}
+
+#[test]
+fn a_second_punch_beside_an_old_hole_enlarges_it() {
+    let model = Model::default();
+    let r = model.projectile_radius;
+    let first = Point::new(0.6, 0.8);
+    // Just outside the first 16-gon (its inradius is r·cos(π/16) ≈ 0.98 r),
+    // so the second disc covers about half of the old hole.
+    let second = Point::new(0.6 + 1.2 * r, 0.8 + 0.3 * r);
+    for seed in 0..6 {
+        let mut f = Fracture::new(&laminated(), &model).unwrap();
+        f.strike(&Strike::new(first, 35.0, seed)).unwrap();
+        f.knock_out_loose();
+        f.validate().unwrap();
+        let old_hole: f64 = f.fallen().iter().map(|p| p.area).sum();
+        let before = f.fragments().to_vec();
+
+        let outcome = f.strike(&Strike::new(second, 35.0, seed + 100)).unwrap();
+        let Hit::Glass { fragment: struck } = outcome.hit else {
+            panic!("seed {seed}: {:?}", outcome.hit)
+        };
+        assert!(outcome.broke, "seed {seed}");
+        f.validate().unwrap();
+        // Pieces away from the second hit keep their ids and areas.
+        for old in before.iter().filter(|p| p.id != struck) {
+            let mut outline = old.outer.iter().chain(old.holes.iter().flatten());
+            if outline.all(|p| p.distance(second) > r + 1e-3) {
+                let now = f.fragments().iter().find(|n| n.id == old.id);
+                assert!(now.is_some_and(|n| (n.area - old.area).abs() < 1e-12));
+            }
+        }
+        f.knock_out_loose();
+        f.validate().unwrap();
+        let hole: f64 = f.fallen().iter().map(|p| p.area).sum();
+        assert!(hole > 1.3 * old_hole, "seed {seed}: {old_hole} → {hole} m²");
+        assert!(hole < 2.0 * old_hole, "seed {seed}: {old_hole} → {hole} m²");
+
+        // The hole is the union of the two 16-gons: sample a grid around
+        // them (points within 0.1 mm of an outline skipped).
+        let (one, two) = (disc(first, r), disc(second, r));
+        let on_outline = |p: Point| {
+            [&one, &two].iter().any(|ring| {
+                (0..16).any(|i| {
+                    let (a, b) = (ring[i], ring[(i + 1) % 16]);
+                    let ab = b - a;
+                    let t = ((p - a).dot(ab) / ab.dot(ab)).clamp(0.0, 1.0);
+                    (a + ab * t).distance(p) < 1e-4
+                })
+            })
+        };
+        for i in 0..60 {
+            for j in 0..50 {
+                let p = Point::new(
+                    first.x - 1.2 * r + i as f64 * 0.0021,
+                    first.y - 1.2 * r + j as f64 * 0.0021,
+                );
+                if on_outline(p) {
+                    continue;
+                }
+                let expected = inside(&one, p) || inside(&two, p);
+                let fell = f
+                    .fallen()
+                    .iter()
+                    .any(|x| inside(&x.outer, p) && !x.holes.iter().any(|h| inside(h, p)));
+                assert_eq!(fell, expected, "seed {seed}: {p:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_punch_inside_an_old_hole_is_a_miss() {
+    let model = Model::default();
+    let at = Point::new(0.6, 0.8);
+    let mut f = Fracture::new(&laminated(), &model).unwrap();
+    f.strike(&Strike::new(at, 35.0, 3)).unwrap();
+    f.knock_out_loose();
+    let (fragments, fallen) = (f.fragments().to_vec(), f.fallen().len());
+    for (k, dx) in [0.0, 0.01, -0.02].into_iter().enumerate() {
+        let strike = Strike::new(Point::new(at.x + dx, at.y), 40.0, k as u64);
+        let outcome = f.strike(&strike).unwrap();
+        assert_eq!(outcome.hit, Hit::Hole);
+        assert!(!outcome.broke);
+        assert_eq!(f.fragments(), &fragments[..]);
+        assert_eq!(f.fallen().len(), fallen);
+        f.validate().unwrap();
+    }
+}

@@ -514,3 +514,41 @@ fn run_sequence(pane: &Pane, actions: &[Action]) -> Result<(), TestCaseError> {
     }
     Ok(())
 }
+
+proptest! {
+    #![proptest_config(config(64))]
+
+    /// Laminated glass punched again and again close to one spot (within
+    /// 6 cm, so discs of 3.5 cm overlap old holes, often at the frame),
+    /// with knock-outs between: a punch beside an old hole enlarges it, and
+    /// every invariant holds after each step.
+    #[test]
+    fn laminated_punches_beside_old_holes_keep_every_invariant(
+        pane in pane(),
+        centre in spot(),
+        hits in prop::collection::vec(
+            ((-0.06f64..=0.06, -0.06f64..=0.06), 30.0f64..=40.0, any::<u64>(), any::<bool>()),
+            1..=6,
+        ),
+    ) {
+        let pane = pane.with_glass(Glass::Laminated);
+        let mut fracture = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
+        let c = place(&pane, centre);
+        for ((dx, dy), v, seed, knock) in hits {
+            let at = Point::new((c.x + dx).clamp(0.0, pane.width), (c.y + dy).clamp(0.0, pane.height));
+            let before = fracture.fragments().to_vec();
+            let fallen_before = fracture.fallen().len();
+            let fallen_area: f64 = fracture.fallen().iter().map(|f| f.area).sum();
+            fracture.strike(&Strike::new(at, v, seed)).unwrap();
+            check_strike(&before, fallen_before, &fracture)?;
+            check(&fracture)?;
+            // What fell stays fallen, with its area.
+            let now: f64 = fracture.fallen().iter().take(fallen_before).map(|f| f.area).sum();
+            prop_assert!((now - fallen_area).abs() <= 1e-9 * pane.area());
+            if knock {
+                fracture.knock_out_loose();
+                check(&fracture)?;
+            }
+        }
+    }
+}

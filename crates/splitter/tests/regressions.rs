@@ -673,3 +673,40 @@ fn ordinary_annealed_strikes_stay_well_separated() {
         }
     }
 }
+
+// Found by `PROPTEST_CASES=3000 cargo test --release --test properties
+// laminated_punches` while making a punch beside an old hole enlarge it:
+// the second disc's outline runs along the frame, then two sides lie wholly
+// in the first hole (at the corner). The cut carried the vertex it had
+// reached over those two sides and went on from it straight across the
+// hole, splitting fallen pieces: the pieces in place and those that fell
+// overlapped by 0.94 cm².
+#[test]
+fn a_punch_whose_outline_crosses_an_old_hole_does_not_cut_across_it() {
+    let pane = Pane::new(0.3, 0.3, 0.003).with_glass(splitter::Glass::Laminated);
+    let mut f = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
+    let first = Point::new(0.001, 0.0020806141450844203);
+    f.strike(&Strike::new(first, 30.0, 0)).unwrap();
+    f.knock_out_loose();
+    let (fallen, old_hole) = (f.fallen().to_vec(), fallen_area(&f));
+    let second = first + Point::new(0.024365081329873906, 0.030140821325021327);
+    f.strike(&Strike::new(second, 30.0, 0)).unwrap();
+    f.validate().unwrap();
+    // They may gain vertices where the new cut ends on them, no more.
+    assert_eq!(f.fallen().len(), fallen.len());
+    for (now, old) in f.fallen().iter().zip(&fallen) {
+        assert_eq!(now.id, old.id);
+        assert!(
+            (now.area - old.area).abs() < 1e-15,
+            "fallen piece {} changed",
+            old.id
+        );
+    }
+    f.knock_out_loose();
+    f.validate().unwrap();
+    assert!(fallen_area(&f) > 1.5 * old_hole);
+}
+
+fn fallen_area(f: &Fracture) -> f64 {
+    f.fallen().iter().map(|p| p.area).sum()
+}

@@ -207,13 +207,9 @@ impl Fracture {
                 self.arrangement.refine_grid(plan.grid_cell(&model) * unit);
                 growth::grow(&mut self.arrangement, origin, &plan, &model, unit, &mut rng);
                 let radius = model.projectile_radius;
-                if pane.glass == Glass::Laminated
-                    && strike.velocity >= model.punch_velocity
-                    && punch::clear_of(&self.fallen, strike.at, radius)
-                {
-                    let ring =
-                        punch::polygon(&self.arrangement, strike.at, model.projectile_radius);
-                    punch::cut(&mut self.arrangement, &ring);
+                if pane.glass == Glass::Laminated && strike.velocity >= model.punch_velocity {
+                    let ring = punch::polygon(&self.arrangement, strike.at, radius);
+                    punch::cut(&mut self.arrangement, &ring, &self.fallen);
                     self.punched.push(ring);
                 }
             }
