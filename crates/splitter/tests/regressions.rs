@@ -626,12 +626,14 @@ fn area([a, b, c]: &[Point; 3]) -> f64 {
 }
 
 // Found by `PROPTEST_CASES=1500 cargo test --release --test properties
-// sequences`: two laminated punches at the frame leave a vertex 1.2e-7 m
+// sequences`: two laminated punches at the frame left a vertex 1.2e-7 m
 // (under half the tolerance) from an edge while the arrangement still
-// claims to be well separated. Open: the separation bookkeeping misses a
-// case in the punch's cut along the frame.
+// claimed to be well separated. The second disc's side crossed a crack
+// 0.9 µm before its corner; the last bit, from the crossing to the corner,
+// ran at a small angle beside the crack it started from, and `extend`
+// never tests the edges at a segment's start. It now notes the clearance
+// to them too (`Arrangement::note_fan`).
 #[test]
-#[ignore = "open bug: laminated punches at the frame break the well-separated claim"]
 fn two_laminated_punches_at_the_frame_keep_the_separation_claim() {
     let pane = Pane::new(0.966842142101533, 2.978860545335279, 0.003)
         .with_glass(splitter::Glass::Laminated);
@@ -652,4 +654,59 @@ fn two_laminated_punches_at_the_frame_keep_the_separation_claim() {
     ))
     .unwrap();
     f.validate().unwrap();
+}
+
+// The flag gates the triangulator's fast path, so noting clearance must
+// stay honest without being timid: the benchmark's strikes (the centre of
+// the default pane, 20 and 40 m/s, seeds 0..200) all keep the claim.
+#[test]
+fn ordinary_annealed_strikes_stay_well_separated() {
+    let pane = Pane::default();
+    let model = Model::splitter_2004();
+    for v in [20.0, 40.0] {
+        for seed in 0..200 {
+            let f = Fracture::of(&pane, &Strike::new(pane.center(), v, seed), &model).unwrap();
+            assert!(
+                f.arrangement().is_well_separated(),
+                "{v} m/s, seed {seed}: not well separated"
+            );
+        }
+    }
+}
+
+// Found by `PROPTEST_CASES=3000 cargo test --release --test properties
+// laminated_punches` while making a punch beside an old hole enlarge it:
+// the second disc's outline runs along the frame, then two sides lie wholly
+// in the first hole (at the corner). The cut carried the vertex it had
+// reached over those two sides and went on from it straight across the
+// hole, splitting fallen pieces: the pieces in place and those that fell
+// overlapped by 0.94 cm².
+#[test]
+fn a_punch_whose_outline_crosses_an_old_hole_does_not_cut_across_it() {
+    let pane = Pane::new(0.3, 0.3, 0.003).with_glass(splitter::Glass::Laminated);
+    let mut f = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
+    let first = Point::new(0.001, 0.0020806141450844203);
+    f.strike(&Strike::new(first, 30.0, 0)).unwrap();
+    f.knock_out_loose();
+    let (fallen, old_hole) = (f.fallen().to_vec(), fallen_area(&f));
+    let second = first + Point::new(0.024365081329873906, 0.030140821325021327);
+    f.strike(&Strike::new(second, 30.0, 0)).unwrap();
+    f.validate().unwrap();
+    // They may gain vertices where the new cut ends on them, no more.
+    assert_eq!(f.fallen().len(), fallen.len());
+    for (now, old) in f.fallen().iter().zip(&fallen) {
+        assert_eq!(now.id, old.id);
+        assert!(
+            (now.area - old.area).abs() < 1e-15,
+            "fallen piece {} changed",
+            old.id
+        );
+    }
+    f.knock_out_loose();
+    f.validate().unwrap();
+    assert!(fallen_area(&f) > 1.5 * old_hole);
+}
+
+fn fallen_area(f: &Fracture) -> f64 {
+    f.fallen().iter().map(|p| p.area).sum()
 }
