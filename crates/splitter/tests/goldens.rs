@@ -37,8 +37,9 @@ const WIDE: Pane = Pane::new(2.0, 1.0, 0.006);
 const CENTRE: Point = Point::new(0.7, 0.7);
 
 const TEMPERED: Pane = Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered);
+const LAMINATED: Pane = Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated);
 
-const GOLDENS: [Golden; 9] = [
+const GOLDENS: [Golden; 11] = [
     Golden {
         name: "centre_20",
         pane: DEFAULT,
@@ -131,6 +132,30 @@ const GOLDENS: [Golden; 9] = [
         cracks: 7294,
         fragments: 2509,
     },
+    Golden {
+        name: "laminated_punch",
+        pane: LAMINATED,
+        hits: &[
+            (Point::new(0.5, 0.6), 45.0, 40),
+            (Point::new(0.2, 0.25), 18.0, 41),
+        ],
+        knock_out_after: None,
+        fingerprint: 0xd29d_64d7_10fd_d140,
+        cracks: 2088,
+        fragments: 621,
+    },
+    Golden {
+        name: "laminated_two_punches",
+        pane: LAMINATED,
+        hits: &[
+            (Point::new(0.5, 0.6), 45.0, 42),
+            (Point::new(0.53, 0.62), 50.0, 43),
+        ],
+        knock_out_after: Some(1),
+        fingerprint: 0x11ee_717f_5c33_1176,
+        cracks: 1541,
+        fragments: 193,
+    },
 ];
 
 fn fracture(g: &Golden, broad_phase: BroadPhase) -> Fracture {
@@ -202,6 +227,23 @@ fn the_goldens_break_the_pane_as_intended() {
                     "the second strike no longer finds the hole"
                 );
                 assert!(strikes[2].broke, "the third strike no longer breaks");
+            }
+            "laminated_punch" => {
+                assert!(
+                    f.fragments().iter().any(|fr| fr.loose),
+                    "the first strike no longer punches a hole"
+                );
+                assert!(strikes[1].broke, "the second strike no longer cracks");
+            }
+            "laminated_two_punches" => {
+                assert!(
+                    matches!(strikes[1].hit, Hit::Glass { .. }) && strikes[1].broke,
+                    "the second strike no longer lands on glass beside the hole: {strikes:?}"
+                );
+                assert!(
+                    f.fragments().iter().any(|fr| fr.loose),
+                    "the second punch no longer enlarges the hole"
+                );
             }
             _ => {}
         }
