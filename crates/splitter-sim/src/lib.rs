@@ -17,6 +17,7 @@
 //! (rapier's `enhanced-determinism`; no clock, threads or randomness).
 #![warn(missing_docs)]
 
+mod floor;
 mod mass;
 mod material;
 mod room;

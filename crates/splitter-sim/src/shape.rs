@@ -11,14 +11,20 @@ use splitter::{orient, Fragment, Point};
 /// mass comes from the true outline ([`crate::mass`]).
 pub(crate) const INSET: f64 = 2e-4;
 
-/// A collider for a loose fragment, drawn in by [`INSET`]: the convex hull
+/// How far [`INSET`] may move a corner of a collider, metres: a sliver
+/// scaled until its long edges are [`INSET`] in would lose millimetres at
+/// its ends, which then dip into the floor the collider rests on.
+pub(crate) const REACH: f64 = 5e-4;
+
+/// A collider for a loose fragment, drawn in by [`INSET`] (less on slivers:
+/// see [`REACH`]): the convex hull
 /// of its outline extruded through the thickness (a concave shard or one
 /// with holes collides as its hull: one convex part is several times
 /// cheaper than a compound of triangle prisms, and shards are small), or,
 /// should the hull fail, a compound of one prism per triangle. `None` when
 /// nothing solid is left (every triangle degenerate).
 pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
-    let ring = shrink(&fragment.outer, INSET);
+    let ring = shrink(&fragment.outer, INSET, REACH);
     if let Some(shape) = convex_prism(&ring, thickness) {
         return Some(shape);
     }
@@ -26,7 +32,7 @@ pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64) -> Option<SharedS
         .triangles
         .iter()
         .filter_map(|tri| {
-            let [a, b, c] = shrink(&tri, INSET)[..] else {
+            let [a, b, c] = shrink(&tri, INSET, REACH)[..] else {
                 return None;
             };
             triangle_prism([a, b, c], thickness)
@@ -63,9 +69,11 @@ pub(crate) fn is_convex(ring: &[Point]) -> bool {
 }
 
 /// A convex counter-clockwise ring scaled towards its vertex average so
-/// that every edge moves in by at least `inset` (by at most half the
-/// distance to the centre on small pieces).
-fn shrink(ring: &[Point], inset: f64) -> Vec<Point> {
+/// that every edge moves in by `inset`, unless that would move a vertex by
+/// more than `reach` (a sliver's ends: it is then scaled less, and its long
+/// edges move in by less), and by at most half the distance to the centre
+/// on small pieces.
+fn shrink(ring: &[Point], inset: f64, reach: f64) -> Vec<Point> {
     let n = ring.len() as f64;
     let cx = ring.iter().map(|p| p.x).sum::<f64>() / n;
     let cy = ring.iter().map(|p| p.y).sum::<f64>() / n;
@@ -78,8 +86,12 @@ fn shrink(ring: &[Point], inset: f64) -> Vec<Point> {
             nearest = nearest.min(((cx - a.x) * dy - (cy - a.y) * dx).abs() / len);
         }
     }
+    let farthest = ring
+        .iter()
+        .map(|p| ((p.x - cx).powi(2) + (p.y - cy).powi(2)).sqrt())
+        .fold(0.0, f64::max);
     let scale = if nearest.is_finite() && nearest > 0.0 {
-        (1.0 - inset / nearest).max(0.5)
+        (1.0 - inset / nearest).max(1.0 - reach / farthest).max(0.5)
     } else {
         1.0
     };
@@ -152,10 +164,25 @@ mod tests {
     #[test]
     fn shrink_moves_every_edge_in_by_the_inset() {
         let square = [p(0., 0.), p(1., 0.), p(1., 1.), p(0., 1.)];
-        let s = shrink(&square, 0.01);
+        let s = shrink(&square, 0.01, 1.0);
         assert!((s[0].x - 0.01).abs() < 1e-12 && (s[2].y - 0.99).abs() < 1e-12);
-        let tiny = shrink(&[p(0., 0.), p(1e-4, 0.), p(0., 1e-4)], 0.01);
+        let tiny = shrink(&[p(0., 0.), p(1e-4, 0.), p(0., 1e-4)], 0.01, 1.0);
         assert!(is_convex(&tiny) && tiny[1].x > 0.0);
+    }
+
+    #[test]
+    fn shrink_moves_no_corner_further_than_the_reach() {
+        // A sliver 0.6 mm wide and 16 mm long: scaled until its long edges
+        // are the inset in, its ends would move in by millimetres.
+        let sliver = [p(0., 0.), p(0.016, 0.), p(0.016, 6e-4), p(0., 6e-4)];
+        let s = shrink(&sliver, INSET, REACH);
+        for (a, b) in sliver.iter().zip(&s) {
+            let moved = ((a.x - b.x).powi(2) + (a.y - b.y).powi(2)).sqrt();
+            assert!(moved <= REACH * (1.0 + 1e-9), "{moved}");
+        }
+        // Still strictly inside, edges moved in.
+        assert!(s[0].x > 0.0 && s[0].y > 0.0 && s[2].x < 0.016 && s[2].y < 6e-4);
+        assert!(is_convex(&s));
     }
 
     #[test]

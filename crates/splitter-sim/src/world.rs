@@ -5,10 +5,11 @@ use std::collections::BTreeSet;
 
 use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
-    RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
+    Pose, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
 use splitter::{Error, Fracture, Fragment, Pane};
 
+use crate::floor;
 use crate::mass::prism_mass;
 use crate::material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
@@ -36,7 +37,10 @@ const ANGULAR_DAMPING: f32 = 1.0;
 /// sank and spun). Shards landing on each other overlap on the floor
 /// instead of piling up. A finite value brings piles back.
 const DEBRIS_AREA: f64 = f64::INFINITY;
-/// Continuous collision detection for falling shards.
+/// Full ("bullet") continuous collision detection for falling shards:
+/// sweeps against the other shards too. Off: rapier sweeps every fast body
+/// against the fixed room anyway, and [`crate::floor`] covers what that
+/// misses at the floor.
 const CCD: bool = false;
 
 /// The room's boxes.
@@ -146,6 +150,10 @@ pub struct World {
     /// Indices of the bodies still leaving the pane (see [`LEAVING`]).
     leaving: Vec<usize>,
     fallen: BTreeSet<FragmentKey>,
+    /// Scratch for [`World::step`]: every body's pose before the step.
+    before: Vec<Pose>,
+    /// Scratch for [`World::step`]: one collider's corners.
+    corners: Vec<Vector>,
 }
 
 impl World {
@@ -162,6 +170,8 @@ impl World {
             bodies: Vec::new(),
             leaving: Vec::new(),
             fallen: BTreeSet::new(),
+            before: Vec::new(),
+            corners: Vec::new(),
         };
         world.rebuild();
         Ok(world)
@@ -221,10 +231,40 @@ impl World {
         count
     }
 
-    /// Advances the simulation by one fixed step of 1/60 s.
+    /// Advances the simulation by one fixed step of 1/60 s. A shard that
+    /// fell or swung more than a millimetre through the floor during the
+    /// step is moved back along its path to where it touches it.
     pub fn step(&mut self) {
+        let bodies = &self.physics.bodies;
+        self.before.clear();
+        self.before
+            .extend(self.bodies.iter().map(|b| *bodies[b.handle].position()));
         self.physics.step();
         self.clear_leaving();
+        self.keep_above_floor();
+    }
+
+    /// Moves the awake shards that went through the floor during the step
+    /// back along their path (see [`crate::floor`]).
+    fn keep_above_floor(&mut self) {
+        let floor = self.room.inner_min[1] as f32;
+        let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
+        for (body, before) in self.bodies.iter().zip(&self.before) {
+            let rb = &mut bodies[body.handle];
+            if rb.is_sleeping() {
+                continue;
+            }
+            let shape = colliders[body.collider].shape();
+            let corners = match shape.as_convex_polyhedron() {
+                Some(poly) => poly.points(),
+                None => {
+                    self.corners.clear();
+                    floor::compound_corners(shape, &mut self.corners);
+                    &self.corners
+                }
+            };
+            floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
+        }
     }
 
     /// Lets the shards that are clear of the pane's slab collide with the

@@ -1,0 +1,144 @@
+//! Continuous collision of a shard with the floor plane, for what rapier's
+//! own continuous collision detection leaves out.
+//!
+//! A thin shard that lands on a corner spins up (about 1.5 v / L rad/s
+//! for a plate of length L landing at v m/s: 50 rad/s and more at 5.5 m/s)
+//! and its far end swings down through the floor within the same 1/60 s
+//! step. Rapier's contact manifold holds only the points of one face
+//! within the prediction distance (1 cm here), so the solver never sees
+//! the far corner, and its continuous pass gives up on a body that starts
+//! the step touching the floor (a time of impact of zero). Measured: dips
+//! of 2–9 cm for a step before the solver pushes the shard back out.
+//!
+//! [`keep_above`] fixes that after each step, for the floor plane only: if
+//! a corner of a shard's collider ended the step more than [`DEPTH`] under
+//! the floor, the shard is moved back along its path (its centre of mass
+//! interpolated linearly, its rotation normalised-linearly) to the latest
+//! pose where no corner is deeper than that, as rapier's own continuous
+//! pass clamps a pose, and the corners still under the floor lose their
+//! downward speed (an inelastic impulse at each, like a contact's). Only
+//! `+`, `×` and square roots: deterministic per platform.
+
+use rapier3d::prelude::{Pose, RigidBody, Shape, Vector};
+
+/// How deep under the floor a corner may go before the guard steps in,
+/// metres: twice the overlap the solver leaves alone, so that resting
+/// shards are left to the solver.
+pub(crate) const DEPTH: f32 = 1e-3;
+/// Evenly spaced poses tried along the step before bisecting.
+const SAMPLES: u32 = 8;
+/// Bisection steps after the first sample that is too deep.
+const BISECTIONS: u32 = 10;
+/// Sequential-impulse passes over the corners under the floor.
+const PASSES: u32 = 8;
+
+/// Appends the vertices of every convex part of a compound collider, in
+/// the collider's frame, to `out` (a convex collider's are its points).
+pub(crate) fn compound_corners(shape: &dyn Shape, out: &mut Vec<Vector>) {
+    if let Some(compound) = shape.as_compound() {
+        for (pose, part) in compound.shapes() {
+            if let Some(poly) = part.as_convex_polyhedron() {
+                out.extend(poly.points().iter().map(|&p| pose.transform_point(p)));
+            }
+        }
+    }
+}
+
+/// Keeps the corners of `rb` (`corners`, in the body's frame) from ending
+/// the step that moved the body from `before` to its current pose more
+/// than [`DEPTH`] under the floor top at `floor` (world y), or, for a
+/// corner that began the step deeper than half that, more than half
+/// [`DEPTH`] under where it began: a slow sinking, such as a resting
+/// shard's, is left to the solver. Returns true when it moved the body.
+pub(crate) fn keep_above(
+    rb: &mut RigidBody,
+    corners: &[Vector],
+    before: &Pose,
+    floor: f32,
+    dt: f32,
+) -> bool {
+    let after = *rb.position();
+    if corners
+        .iter()
+        .all(|&c| after.transform_point(c).y >= floor - DEPTH)
+    {
+        return false;
+    }
+    let limits: Vec<f32> = corners
+        .iter()
+        .map(|&c| f32::min(floor - DEPTH, before.transform_point(c).y - 0.5 * DEPTH))
+        .collect();
+    let clear = |pose: &Pose| {
+        corners
+            .iter()
+            .zip(&limits)
+            .all(|(&c, &limit)| pose.transform_point(c).y >= limit)
+    };
+    if clear(&after) {
+        return false;
+    }
+    let com = rb.local_center_of_mass();
+    let (c0, c1) = (before.transform_point(com), after.transform_point(com));
+    let pose_at = |s: f32| {
+        let rotation = before.rotation.lerp(after.rotation, s);
+        let centre = c0.lerp(c1, s);
+        Pose::from_parts(centre - rotation * com, rotation)
+    };
+    // The first sample too deep, then bisection: `lo` stays clear.
+    let mut hi = 1.0;
+    let mut lo = 0.0;
+    for k in 1..=SAMPLES {
+        let s = k as f32 / SAMPLES as f32;
+        if !clear(&pose_at(s)) {
+            hi = s;
+            break;
+        }
+        lo = s;
+    }
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if clear(&pose_at(mid)) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let pose = pose_at(lo);
+    rb.set_position(pose, false);
+    stop_sinking(rb, corners, &pose, floor, dt);
+    true
+}
+
+/// Speculative contacts with the floor at every corner, solved by a few
+/// projected Gauss–Seidel passes of impulses along +y: a corner may
+/// approach the floor by no more than its height above it in the next
+/// step, and one under the floor rises back to it.
+fn stop_sinking(rb: &mut RigidBody, corners: &[Vector], pose: &Pose, floor: f32, dt: f32) {
+    let points: Vec<Vector> = corners.iter().map(|&c| pose.transform_point(c)).collect();
+    let mut total = vec![0.0f32; points.len()];
+    for _ in 0..PASSES {
+        let mut pushed = false;
+        for (&p, total) in points.iter().zip(&mut total) {
+            let slowest = (floor - p.y) / dt;
+            let vy = rb.velocity_at_point(p).y;
+            let mprops = rb.mass_properties();
+            let r = p - mprops.world_com;
+            let arm = r.cross(Vector::Y);
+            let k =
+                mprops.effective_inv_mass.y + (mprops.effective_world_inv_inertia * arm).cross(r).y;
+            if k <= 0.0 {
+                continue;
+            }
+            let next = f32::max(*total + (slowest - vy) / k, 0.0);
+            let delta = next - *total;
+            if delta != 0.0 {
+                rb.apply_impulse_at_point(Vector::Y * delta, p, false);
+                *total = next;
+                pushed = true;
+            }
+        }
+        if !pushed {
+            break;
+        }
+    }
+}
