@@ -46,10 +46,12 @@ pub(crate) fn compound_corners(shape: &dyn Shape, out: &mut Vec<Vector>) {
 
 /// Keeps the corners of `rb` (`corners`, in the body's frame) from ending
 /// the step that moved the body from `before` to its current pose more
-/// than [`DEPTH`] under the floor top at `floor` (world y), or, for a
-/// corner that began the step deeper than half that, more than half
-/// [`DEPTH`] under where it began: a slow sinking, such as a resting
-/// shard's, is left to the solver. Returns true when it moved the body.
+/// than [`DEPTH`] under the floor top at `floor` (world y); a corner that
+/// began the step deeper than half that may sink by half [`DEPTH`] more,
+/// slowly, as resting shards do in the solver's soft contacts, but never
+/// below twice [`DEPTH`] (or below where it began, if that is lower): a
+/// corner the solver's manifold leaves out would sink on. Returns true
+/// when it moved the body.
 pub(crate) fn keep_above(
     rb: &mut RigidBody,
     corners: &[Vector],
@@ -66,7 +68,12 @@ pub(crate) fn keep_above(
     }
     let limits: Vec<f32> = corners
         .iter()
-        .map(|&c| f32::min(floor - DEPTH, before.transform_point(c).y - 0.5 * DEPTH))
+        .map(|&c| {
+            let y = before.transform_point(c).y;
+            let fall = f32::min(floor - DEPTH, y - 0.5 * DEPTH);
+            let floor_limit = f32::min(y, floor - 2.0 * DEPTH);
+            fall.max(floor_limit)
+        })
         .collect();
     let clear = |pose: &Pose| {
         corners

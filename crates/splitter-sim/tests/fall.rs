@@ -101,14 +101,15 @@ fn no_shard_ever_dips_under_the_floor() {
 /// The same bound on breaks where a few shards lying flat keep rocking
 /// after 30 s instead of falling asleep (rapier's contact with the floor
 /// holds four corners of a face only, and the deepest point): those must
-/// still be nearly still, except on 30 m/s seed 4, where one shard still
-/// rocks at about 5 cm/s and 2.5 rad/s (an open problem).
+/// still be nearly still, except on 30 m/s seed 4 and 25 m/s seed 2, where
+/// one shard still rocks at up to 5 cm/s or 4 rad/s (an open problem).
 #[test]
 fn no_shard_dips_under_the_floor_where_some_keep_rocking() {
     for (v, seed, still) in [
         (25.0, 11, true),
         (20.0, 7, true),
         (35.0, 6, true),
+        (25.0, 2, false),
         (30.0, 4, false),
     ] {
         let (pane, fracture) = broken(v, seed);
