@@ -44,6 +44,21 @@ pub(crate) fn compound_corners(shape: &dyn Shape, out: &mut Vec<Vector>) {
     }
 }
 
+/// How far the farthest of a collider's corners lies from `centre` (the
+/// body's centre of mass, collider frame), metres: with it a shard high
+/// above the floor is skipped without looking at its corners.
+pub(crate) fn reach(shape: &dyn Shape, centre: Vector) -> f32 {
+    let mut corners = Vec::new();
+    match shape.as_convex_polyhedron() {
+        Some(poly) => corners.extend_from_slice(poly.points()),
+        None => compound_corners(shape, &mut corners),
+    }
+    corners
+        .iter()
+        .map(|&c| (c - centre).length())
+        .fold(0.0, f32::max)
+}
+
 /// Keeps the corners of `rb` (`corners`, in the body's frame) from ending
 /// the step that moved the body from `before` to its current pose more
 /// than [`DEPTH`] under the floor top at `floor` (world y); a corner that

@@ -35,7 +35,11 @@ const ANGULAR_DAMPING: f32 = 1.0;
 /// cost (300 shards: 4.4 → 0.85 ms a step in flight, 6.9 → 2.1 ms landing,
 /// natively) and the solver's worst case (light grains under heavy plates
 /// sank and spun). Shards landing on each other overlap on the floor
-/// instead of piling up. A finite value brings piles back.
+/// instead of piling up. A finite value brings piles back: 100 makes the
+/// big pieces of light breaks collide (all 27 of 20 m/s seed 2, none of
+/// the 300 of the bench) at no cost to the 300-shard step, but their piles
+/// never fall asleep (15 m/s seed 1: 2 of 40 asleep after 30 s; 20 m/s
+/// seed 3: 5 of 24), and 30 or 400 break the floor tests.
 const DEBRIS_AREA: f64 = f64::INFINITY;
 /// Full ("bullet") continuous collision detection for falling shards:
 /// sweeps against the other shards too. Off: rapier sweeps every fast body
@@ -251,7 +255,9 @@ impl World {
         let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
         for (body, before) in self.bodies.iter().zip(&self.before) {
             let rb = &mut bodies[body.handle];
-            if rb.is_sleeping() {
+            // `user_data`: the shard's reach (see `add_shard`).
+            let reach = f32::from_bits(rb.user_data as u32);
+            if rb.is_sleeping() || rb.center_of_mass().y - reach > floor + floor::DEPTH {
                 continue;
             }
             let shape = colliders[body.collider].shape();
@@ -398,6 +404,12 @@ impl World {
             .angular_damping(ANGULAR_DAMPING);
         let collider = collider.collision_groups(if debris { DEBRIS_LEAVING } else { LEAVING });
         let (handle, collider) = self.physics.insert(body, collider);
+        let rb = &mut self.physics.bodies[handle];
+        let reach = floor::reach(
+            self.physics.colliders[collider].shape(),
+            rb.local_center_of_mass(),
+        );
+        rb.user_data = u128::from(reach.to_bits());
         self.leaving.push(self.bodies.len());
         let mass = self.physics.bodies[handle].mass() as f64;
         self.bodies.push(Body {
