@@ -3,10 +3,11 @@
 
 use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
-    RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
+    Pose, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
 use splitter::{Error, Fracture, Pane};
 
+use crate::floor;
 use crate::mass::prism_mass;
 use crate::material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
@@ -32,9 +33,16 @@ const ANGULAR_DAMPING: f32 = 1.0;
 /// cost (300 shards: 4.4 → 0.85 ms a step in flight, 6.9 → 2.1 ms landing,
 /// natively) and the solver's worst case (light grains under heavy plates
 /// sank and spun). Shards landing on each other overlap on the floor
-/// instead of piling up. A finite value brings piles back.
+/// instead of piling up. A finite value brings piles back: 100 makes the
+/// big pieces of light breaks collide (all 27 of 20 m/s seed 2, none of
+/// the 300 of the bench) at no cost to the 300-shard step, but their piles
+/// never fall asleep (15 m/s seed 1: 2 of 40 asleep after 30 s; 20 m/s
+/// seed 3: 5 of 24), and 30 or 400 break the floor tests.
 const DEBRIS_AREA: f64 = f64::INFINITY;
-/// Continuous collision detection for falling shards.
+/// Full ("bullet") continuous collision detection for falling shards:
+/// sweeps against the other shards too. Off: rapier sweeps every fast body
+/// against the fixed room anyway, and [`crate::floor`] covers what that
+/// misses at the floor.
 const CCD: bool = false;
 
 /// The room's boxes.
@@ -146,6 +154,10 @@ pub struct World {
     /// How many pieces of the fracture's fallen list have been dropped
     /// (see [`World::drop_fallen`]).
     dropped: usize,
+    /// Scratch for [`World::step`]: every body's pose before the step.
+    before: Vec<Pose>,
+    /// Scratch for [`World::step`]: one collider's corners.
+    corners: Vec<Vector>,
 }
 
 impl World {
@@ -162,6 +174,8 @@ impl World {
             bodies: Vec::new(),
             leaving: Vec::new(),
             dropped: 0,
+            before: Vec::new(),
+            corners: Vec::new(),
         };
         world.rebuild();
         Ok(world)
@@ -243,10 +257,42 @@ impl World {
         count
     }
 
-    /// Advances the simulation by one fixed step of 1/60 s.
+    /// Advances the simulation by one fixed step of 1/60 s. A shard that
+    /// fell or swung more than a millimetre through the floor during the
+    /// step is moved back along its path to where it touches it.
     pub fn step(&mut self) {
+        let bodies = &self.physics.bodies;
+        self.before.clear();
+        self.before
+            .extend(self.bodies.iter().map(|b| *bodies[b.handle].position()));
         self.physics.step();
         self.clear_leaving();
+        self.keep_above_floor();
+    }
+
+    /// Moves the awake shards that went through the floor during the step
+    /// back along their path (see [`crate::floor`]).
+    fn keep_above_floor(&mut self) {
+        let floor = self.room.inner_min[1] as f32;
+        let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
+        for (body, before) in self.bodies.iter().zip(&self.before) {
+            let rb = &mut bodies[body.handle];
+            // `user_data`: the shard's reach (see `add_shard`).
+            let reach = f32::from_bits(rb.user_data as u32);
+            if rb.is_sleeping() || rb.center_of_mass().y - reach > floor + floor::DEPTH {
+                continue;
+            }
+            let shape = colliders[body.collider].shape();
+            let corners = match shape.as_convex_polyhedron() {
+                Some(poly) => poly.points(),
+                None => {
+                    self.corners.clear();
+                    floor::compound_corners(shape, &mut self.corners);
+                    &self.corners
+                }
+            };
+            floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
+        }
     }
 
     /// Lets the shards that are clear of the pane's slab collide with the
@@ -382,6 +428,12 @@ impl World {
             .angular_damping(ANGULAR_DAMPING);
         let collider = collider.collision_groups(if debris { DEBRIS_LEAVING } else { LEAVING });
         let (handle, collider) = self.physics.insert(body, collider);
+        let rb = &mut self.physics.bodies[handle];
+        let reach = floor::reach(
+            self.physics.colliders[collider].shape(),
+            rb.local_center_of_mass(),
+        );
+        rb.user_data = u128::from(reach.to_bits());
         self.leaving.push(self.bodies.len());
         let mass = self.physics.bodies[handle].mass() as f64;
         self.bodies.push(Body {
