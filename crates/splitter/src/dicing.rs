@@ -14,6 +14,7 @@
 //! [`Arrangement::extend`] instead, like any crack.
 
 mod bulk;
+mod cells;
 
 use crate::arrangement::{Arrangement, Step, VertexId};
 use crate::fragments::{FaceKey, Fragment};
@@ -259,6 +260,27 @@ mod tests {
             }
         }
         assert!(bulk >= 7, "the bulk path ran only {bulk} times of 9");
+    }
+
+    /// The bulk path lists its edges in the grid only on first use: a crack
+    /// grown afterwards still stops at the first cell side it meets.
+    #[test]
+    fn cracks_after_bulk_dicing_meet_the_cells() {
+        let model = Model::default();
+        let pane = Pane::new(0.3, 0.2, 0.006).with_glass(Glass::Tempered);
+        let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
+        let mut rng = Random::new(3);
+        let pieces = dice(&mut arrangement, Point::new(0.1, 0.1), &model, &mut rng);
+        assert!(pieces.is_some(), "the bulk path refused this pane");
+        let s = spacing(&model, &arrangement);
+        let from = arrangement.insert_point(Point::new(0.2, 0.15)).unwrap();
+        let end = match arrangement.extend(from, Point::new(0.29, 0.01)) {
+            Step::Joined(v) => v,
+            other => panic!("the crack did not join a cell side: {other:?}"),
+        };
+        let start = arrangement.position(from);
+        assert!(arrangement.position(end).distance(start) < 2.0 * s);
+        arrangement.validate().unwrap();
     }
 
     /// The careful path (for panes the bulk path refuses) still dices into

@@ -59,6 +59,10 @@ pub struct Arrangement {
     vertices: Vec<Point>,
     edges: Vec<Edge>,
     grid: Grid,
+    /// The first edge not yet listed in the grid, if any: edges from a bulk
+    /// insertion ([`Arrangement::insert_planar`]) are listed on the first
+    /// grid query or insertion after it, in order, as if listed at once.
+    unlisted: Option<u32>,
     /// Per-edge visit stamps that deduplicate grid candidates.
     stamps: Vec<u32>,
     stamp: u32,
@@ -108,6 +112,7 @@ impl Arrangement {
             vertices: Vec::new(),
             edges: Vec::new(),
             grid: Grid::new(pane.width, pane.height, cell),
+            unlisted: None,
             stamps: Vec::new(),
             stamp: 0,
             segs: Vec::new(),
@@ -185,13 +190,36 @@ impl Arrangement {
     }
 
     fn push_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
+        self.list_unlisted();
+        let id = self.push_unlisted_edge(a, b, kind);
+        self.index_edge(id.0);
+        id
+    }
+
+    /// Adds an edge without listing it in the grid (the caller lists it,
+    /// or leaves it to [`Arrangement::list_unlisted`]).
+    fn push_unlisted_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
         let id = self.edges.len() as u32;
         self.edges.push(Edge { a, b, kind });
         self.cracks += (kind == EdgeKind::Crack) as usize;
         self.segs.push([self.position(a), self.position(b)]);
         self.stamps.push(0);
-        self.index_edge(id);
         EdgeId(id)
+    }
+
+    /// Lists the edges a bulk insertion left out of the grid, in order.
+    /// Every grid query and grid insertion calls this first, so the grid
+    /// holds exactly what listing each edge as it came would have put in
+    /// it (nothing moves an edge before the next query).
+    fn list_unlisted(&mut self) {
+        let Some(first) = self.unlisted.take() else {
+            return;
+        };
+        let count = self.edges.len() - first as usize;
+        self.grid.reserve(3 * count);
+        for id in first..self.edges.len() as u32 {
+            self.index_edge(id);
+        }
     }
 
     /// Moves the second endpoint of edge `e` to vertex `m`.
@@ -207,6 +235,7 @@ impl Arrangement {
         if self.broad_phase == BroadPhase::AllPairs || cell >= self.grid.cell_size() {
             return;
         }
+        self.unlisted = None;
         self.grid = Grid::new(self.pane.width, self.pane.height, cell);
         for id in 0..self.edges.len() as u32 {
             self.index_edge(id);
@@ -249,8 +278,15 @@ impl Arrangement {
             return false;
         }
         let frame: usize = sides.iter().map(|s| s.len()).sum();
-        self.reserve(points.len(), frame + cracks.len());
+        let edges = frame + cracks.len();
+        self.vertices.reserve(points.len());
+        self.edges.reserve(edges);
+        self.segs.reserve(edges);
+        self.stamps.reserve(edges);
         self.vertices.extend_from_slice(points);
+        // Listed in the grid on first use: a diced tempered pane is
+        // usually never queried again (every piece is loose).
+        let first = self.edges.len() as u32;
         for (i, side) in sides.iter().enumerate() {
             let Some(&first) = side.first() else {
                 continue;
@@ -259,12 +295,13 @@ impl Arrangement {
             let end = VertexId(((i + 1) % 4) as u32);
             let chain = side.iter().map(|&v| VertexId(v)).chain([end]);
             for (a, b) in side.iter().map(|&v| VertexId(v)).zip(chain.skip(1)) {
-                self.push_edge(a, b, EdgeKind::Frame);
+                self.push_unlisted_edge(a, b, EdgeKind::Frame);
             }
         }
         for &[a, b] in cracks {
-            self.push_edge(VertexId(a), VertexId(b), EdgeKind::Crack);
+            self.push_unlisted_edge(VertexId(a), VertexId(b), EdgeKind::Crack);
         }
+        self.unlisted = Some(first);
         self.separated &= separated;
         true
     }
@@ -350,6 +387,7 @@ impl Arrangement {
     /// [`CANDIDATE_REACH`] tolerances of the segment `a b`'s bounding box,
     /// once each, with its endpoints.
     fn gather_near(&mut self, a: Point, b: Point) {
+        self.list_unlisted();
         let mut near = std::mem::take(&mut self.near);
         near.clear();
         let reach = CANDIDATE_REACH * self.tolerance;

@@ -7,9 +7,10 @@
 //! gives the position), and the Voronoi edges between them vanish. Each
 //! remaining Voronoi edge is clipped to the pane once, from its endpoints
 //! in a canonical order (lower group first), so both cells it parts see the
-//! same frame crossing. The cells are then walked counter-clockwise around
-//! their seeds (spade lists a vertex's out-edges in that order), going
-//! along the frame between an exit and the next entry.
+//! same frame crossing. Each crack is recorded as a side of the two seeds'
+//! cells it parts, and the cells are chained from their sides (see
+//! [`super::cells`]), going along the frame between an exit and the next
+//! entry.
 //!
 //! A corner within two tolerances of the border is moved onto it (it is a
 //! frame vertex then, and its sides beyond the frame vanish). A hull
@@ -38,10 +39,10 @@
 //! origin of the ring's lowest half-edge, which is also the face key), same
 //! area and frame contact bits, in key order (a unit test compares them).
 
+use super::cells::{self, Frame, Side, Sides};
 use crate::arrangement::Arrangement;
 use crate::fragments::{FaceKey, Fragment};
-use crate::geometry::{orient, ring_area, Point};
-use crate::triangulate::Triangles;
+use crate::geometry::Point;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
 const NONE: u32 = u32::MAX;
@@ -120,10 +121,10 @@ pub(super) fn dice(
     // Frame crossings per side: (position along the side, vertex id).
     let mut crossings: [Vec<(f64, u32)>; 4] = Default::default();
     let mut cracks: Vec<[u32; 2]> = Vec::with_capacity(3 * delaunay.num_vertices());
-    // Per undirected Delaunay edge: its crack, or NONE.
-    let mut crack_of = vec![NONE; edges];
-    // The lower group of each crack (its first endpoint's side).
-    let mut crack_lo: Vec<u32> = Vec::with_capacity(cracks.capacity());
+    // Per crack: the seed whose cell has it as a side forwards, and the one
+    // that has it backwards.
+    let mut parted: Vec<[u32; 2]> = Vec::with_capacity(cracks.capacity());
+    let mut sides = Sides::new(delaunay.num_vertices());
     let near_pane = |p: Point, q: Point| {
         p.x.max(q.x) >= -band
             && p.x.min(q.x) <= w + band
@@ -245,16 +246,26 @@ pub(super) fn dice(
         if on_frame && pu.distance(pv) <= band {
             return None;
         }
-        crack_of[e] = cracks.len() as u32;
         cracks.push([u, v]);
-        crack_lo.push(lo);
+        // A cell's side runs from the right face's corner to the left
+        // face's: forwards (u to v, from the lower group) for the seed
+        // whose right face is the lower group.
+        let d = edge.as_directed();
+        let (from, to) = (d.from().fix().index(), d.to().fix().index());
+        parted.push(if b == lo {
+            [from as u32, to as u32]
+        } else {
+            [to as u32, from as u32]
+        });
+        sides.count(from);
+        sides.count(to);
     }
 
     // The frame: corner i, the crossings on side i in order, corner i + 1.
     // `frame_next[v]` = (next vertex counter-clockwise, frame edge id).
     let total = 4 + points.len();
     let mut frame_next = vec![(NONE, NONE); total];
-    let mut sides: [Vec<u32>; 4] = Default::default();
+    let mut sides_of: [Vec<u32>; 4] = Default::default();
     let mut next_edge = 4u32;
     for i in 0..4 {
         let list = &mut crossings[i];
@@ -262,10 +273,10 @@ pub(super) fn dice(
         if list.windows(2).any(|p| p[1].0 - p[0].0 <= band) {
             return None;
         }
-        sides[i] = list.iter().map(|&(_, v)| v).collect();
+        sides_of[i] = list.iter().map(|&(_, v)| v).collect();
         let mut from = i as u32;
         let mut id = i as u32;
-        for &v in sides[i].iter().chain([&(((i + 1) % 4) as u32)]) {
+        for &v in sides_of[i].iter().chain([&(((i + 1) % 4) as u32)]) {
             frame_next[from as usize] = (v, id);
             from = v;
             id = next_edge;
@@ -276,7 +287,25 @@ pub(super) fn dice(
     let first_crack = next_edge;
     let edge_count = first_crack as usize + cracks.len();
 
-    // The cells.
+    // The cells: each crack a side of the two cells it parts.
+    sides.finish_counting();
+    let mut fill = vec![0u32; sides.seeds()];
+    for (k, &[forwards, backwards]) in parted.iter().enumerate() {
+        let [u, v] = cracks[k];
+        let half = 2 * k as u32;
+        let forwards_side = Side {
+            from: u,
+            to: v,
+            half,
+        };
+        let backwards_side = Side {
+            from: v,
+            to: u,
+            half: half + 1,
+        };
+        sides.place(forwards as usize, forwards_side, &mut fill);
+        sides.place(backwards as usize, backwards_side, &mut fill);
+    }
     let position = |v: u32| {
         if v < 4 {
             pane.corners()[v as usize]
@@ -284,158 +313,25 @@ pub(super) fn dice(
             points[v as usize - 4]
         }
     };
-    let mut used = vec![0u8; edge_count];
-    let mut pieces: Vec<(u32, u32, u32)> = Vec::with_capacity(16);
-    let mut ring: Vec<(u32, u32)> = Vec::with_capacity(24);
-    // Each cell's ring: (vertex, half-edge leaving it) in `rings`.
-    let mut cells: Vec<Cell> = Vec::with_capacity(delaunay.num_vertices());
-    let mut rings: Vec<(u32, u32)> = Vec::with_capacity(8 * delaunay.num_vertices());
-    let mut scratch: Vec<Point> = Vec::with_capacity(24);
-    let mut total_area = 0.0;
-    let mut separated = true;
-    for seed in delaunay.vertices() {
-        pieces.clear();
-        for d in seed.out_edges() {
-            let e = d.as_undirected().fix().index();
-            let k = crack_of[e];
-            if k == NONE {
-                continue;
-            }
-            let [u, v] = cracks[k as usize];
-            let id = first_crack + k;
-            // This cell's side runs from the right face's corner to the
-            // left face's.
-            let canonical = d.fix() == d.as_undirected().as_directed().fix();
-            let right = groups[e][usize::from(canonical)];
-            if right == crack_lo[k as usize] {
-                pieces.push((u, v, 2 * id));
-            } else {
-                pieces.push((v, u, 2 * id + 1));
-            }
-        }
-        if pieces.is_empty() {
-            continue;
-        }
-        ring.clear();
-        let n = pieces.len();
-        for i in 0..n {
-            let (from, to, half) = pieces[i];
-            ring.push((from, half));
-            let next = pieces[(i + 1) % n].0;
-            if to == next {
-                continue;
-            }
-            // `to` left the pane: follow the frame to where the next side
-            // comes back in.
-            let mut at = to;
-            for _ in 0..6 {
-                let (v, id) = frame_next[at as usize];
-                if v == NONE {
-                    return None;
-                }
-                ring.push((at, 2 * id));
-                at = v;
-                if at == next {
-                    break;
-                }
-            }
-            if at != next {
-                return None;
-            }
-        }
-        let k = ring.len();
-        if k < 3 {
-            return None;
-        }
-        // Strictly convex, counter-clockwise; each half-edge once.
-        for i in 0..k {
-            let (a, b, c) = (
-                position(ring[i].0),
-                position(ring[(i + 1) % k].0),
-                position(ring[(i + 2) % k].0),
-            );
-            if orient(a, b, c) <= 0.0 {
-                return None;
-            }
-            // Conservative separation: `c`'s distance to the line of the
-            // side before it, and `a`'s to the side after it (for a convex
-            // ring the nearest sides a vertex is not on).
-            let ab = b - a;
-            let bc = c - b;
-            let cross = ab.cross(c - a);
-            if cross < tol * ab.length() || cross < tol * bc.length() {
-                separated = false;
-            }
-            let (half, bit) = (ring[i].1, 1u8 << (ring[i].1 & 1));
-            let slot = &mut used[(half >> 1) as usize];
-            if *slot & bit != 0 {
-                return None;
-            }
-            *slot |= bit;
-        }
-        // The ring from the origin of its lowest half-edge, as the face
-        // walk would give it; kept as vertex ids until the cells are in
-        // key order.
-        let start = (0..k).min_by_key(|&i| ring[i].1).unwrap_or(0);
-        let key = ring[start].1;
-        let offset = rings.len() as u32;
-        scratch.clear();
-        for j in 0..k {
-            let (v, half) = ring[(start + j) % k];
-            rings.push((v, half));
-            scratch.push(position(v));
-        }
-        let area = ring_area(&scratch);
-        total_area += area;
-        cells.push(Cell {
-            key,
-            offset,
-            len: k as u32,
-            area,
-        });
-    }
-    // Frame pieces on one side (counter-clockwise), cracks on both.
-    let frame_ok = used[..first_crack as usize].iter().all(|&u| u == 1);
-    let cracks_ok = used[first_crack as usize..].iter().all(|&u| u == 3);
-    if !frame_ok || !cracks_ok || (total_area - pane.area()).abs() > 1e-9 * pane.area() {
+    let frame = Frame {
+        next: &frame_next,
+        first_crack,
+        edge_count,
+    };
+    let cells = cells::build(&sides, &frame, position, tol)?;
+    if (cells.area - pane.area()).abs() > 1e-9 * pane.area() {
         return None;
     }
-    // Key order, as the face walk numbers faces.
-    cells.sort_unstable_by_key(|c| c.key);
-    let mut out = Vec::with_capacity(cells.len());
-    for (face, cell) in cells.iter().enumerate() {
-        let ring = &rings[cell.offset as usize..(cell.offset + cell.len) as usize];
-        let outer: Vec<Point> = ring.iter().map(|&(v, _)| position(v)).collect();
-        let mut frame_contact = 0.0;
-        for (j, &(_, half)) in ring.iter().enumerate() {
-            if (half >> 1) < first_crack {
-                frame_contact += outer[j].distance(outer[(j + 1) % outer.len()]);
-            }
-        }
-        let fragment = Fragment {
-            id: face as u32,
-            outer,
-            holes: Vec::new(),
-            cracks: Vec::new(),
-            area: cell.area,
-            frame_contact,
-            loose: frame_contact == 0.0,
-            triangles: Triangles::default(),
-        };
-        out.push((cell.key, fragment));
-    }
-    let sides = [&sides[0][..], &sides[1][..], &sides[2][..], &sides[3][..]];
+    let out = cells.fragments(position);
+    let sides = [
+        &sides_of[0][..],
+        &sides_of[1][..],
+        &sides_of[2][..],
+        &sides_of[3][..],
+    ];
     arrangement
-        .insert_planar(&points, sides, &cracks, separated)
+        .insert_planar(&points, sides, &cracks, cells.separated)
         .then_some(out)
-}
-
-/// A cell made: its face key, its ring in the shared buffer, its area.
-struct Cell {
-    key: FaceKey,
-    offset: u32,
-    len: u32,
-    area: f64,
 }
 
 /// Liang–Barsky: the parameters where segment `p q` enters and leaves the
