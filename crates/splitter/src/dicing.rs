@@ -17,7 +17,7 @@ mod bulk;
 mod cells;
 
 use crate::arrangement::{Arrangement, Step, VertexId};
-use crate::fragments::{FaceKey, Fragment};
+use crate::fragments::Faces;
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::rng::Random;
@@ -46,7 +46,7 @@ pub(crate) fn dice(
     origin: Point,
     model: &Model,
     rng: &mut Random,
-) -> Option<Vec<(FaceKey, Fragment)>> {
+) -> Option<Faces> {
     let s = spacing(model, arrangement);
     let seeds = seed_points(arrangement, origin, model, s, rng);
     let Ok(delaunay) = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds) else {
@@ -298,8 +298,8 @@ mod tests {
         dice_by_extend(&mut arrangement, &delaunay);
         arrangement.validate().unwrap();
         let faces = crate::fragments::build(&arrangement);
-        assert!(faces.len() > 500);
-        let area: f64 = faces.iter().map(|(_, f)| f.area).sum();
+        assert!(faces.fragments.len() > 500);
+        let area: f64 = faces.fragments.iter().map(|f| f.area).sum();
         assert!((area - pane.area()).abs() <= 1e-9 * pane.area());
     }
 

@@ -41,7 +41,7 @@
 
 use super::cells::{self, Frame, Side, Sides};
 use crate::arrangement::Arrangement;
-use crate::fragments::{FaceKey, Fragment};
+use crate::fragments::Faces;
 use crate::geometry::Point;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
@@ -65,10 +65,7 @@ fn find(parent: &mut [u32], mut f: u32) -> u32 {
 /// Dices the intact `arrangement` along `delaunay`'s Voronoi cells, or
 /// returns `None` (changing nothing) when a check fails or the
 /// arrangement is not intact.
-pub(super) fn dice(
-    arrangement: &mut Arrangement,
-    delaunay: &Delaunay,
-) -> Option<Vec<(FaceKey, Fragment)>> {
+pub(super) fn dice(arrangement: &mut Arrangement, delaunay: &Delaunay) -> Option<Faces> {
     if arrangement.vertices().len() != 4 || arrangement.edges().len() != 4 {
         return None;
     }
@@ -206,7 +203,15 @@ pub(super) fn dice(
             // Both ends on one side: the frame is already there.
             continue;
         }
-        let Some(((t0, s0), (t1, s1))) = clip(p, q, w, h) else {
+        // Both ends more than two tolerances inside: nothing to clip (the
+        // clip would give exactly this).
+        let inside = |c: Point| c.x > 0.0 && c.x < w && c.y > 0.0 && c.y < h;
+        let clipped = if sp.is_none() && sq.is_none() && inside(p) && inside(q) {
+            Some(((0.0, None), (1.0, None)))
+        } else {
+            clip(p, q, w, h)
+        };
+        let Some(((t0, s0), (t1, s1))) = clipped else {
             continue;
         };
         let mut end =

@@ -11,7 +11,7 @@
 //! started at its lowest half-edge, as the face walk of
 //! [`crate::fragments::build`] would give it.
 
-use crate::fragments::{FaceKey, Fragment};
+use crate::fragments::{FaceKey, Faces, Fragment};
 use crate::geometry::{orient, ring_area, Point};
 use crate::triangulate::Triangles;
 
@@ -244,7 +244,7 @@ fn chain(
 impl Cells {
     /// The fragments, in key order (as the face walk numbers faces), each
     /// with its ring as points; `position` gives a vertex id's point.
-    pub fn fragments(&self, position: impl Fn(u32) -> Point) -> Vec<(FaceKey, Fragment)> {
+    pub fn fragments(&self, position: impl Fn(u32) -> Point) -> Faces {
         // Keys are distinct half-edges: each cell goes straight to its
         // place in key order.
         let mut by_key = vec![NONE; 2 * self.edge_count];
@@ -252,7 +252,8 @@ impl Cells {
             by_key[cell.key as usize] = i as u32;
         }
         let frame_halves = 2 * self.first_crack;
-        let mut out = Vec::with_capacity(self.cells.len());
+        let mut keys = Vec::with_capacity(self.cells.len());
+        let mut fragments = Vec::with_capacity(self.cells.len());
         for &i in by_key.iter().filter(|&&i| i != NONE) {
             let cell = &self.cells[i as usize];
             let ring = &self.rings[cell.offset as usize..(cell.offset + cell.len) as usize];
@@ -264,7 +265,7 @@ impl Cells {
                 }
             }
             let fragment = Fragment {
-                id: out.len() as u32,
+                id: fragments.len() as u32,
                 outer,
                 holes: Vec::new(),
                 cracks: Vec::new(),
@@ -273,8 +274,9 @@ impl Cells {
                 loose: frame_contact == 0.0,
                 triangles: Triangles::default(),
             };
-            out.push((cell.key, fragment));
+            keys.push(cell.key);
+            fragments.push(fragment);
         }
-        out
+        Faces { keys, fragments }
     }
 }

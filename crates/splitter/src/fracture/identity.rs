@@ -7,7 +7,7 @@
 //! face is new and takes the next free id. Faces whose key was knocked out
 //! stay out.
 
-use crate::fragments::{FaceKey, Fragment};
+use crate::fragments::{FaceKey, Faces, Fragment};
 use std::collections::BTreeMap;
 
 /// The ids handed out so far, by face key.
@@ -39,31 +39,46 @@ const SAME_AREA: f64 = 1e-9;
 impl Ids {
     /// Gives every freshly built face its id, and sets apart the faces
     /// that were knocked out. `pane_area` in m².
-    pub fn assign(&mut self, built: Vec<(FaceKey, Fragment)>, pane_area: f64) -> Assigned {
+    pub fn assign(&mut self, built: Faces, pane_area: f64) -> Assigned {
         let same = |a: f64, b: f64| (a - b).abs() <= SAME_AREA * pane_area;
-        // Keys come in ascending order (faces are numbered by key): the map
-        // is built in one go from the sorted list.
-        let mut in_place = Vec::with_capacity(built.len());
-        let mut fragments = Vec::with_capacity(built.len());
-        let mut keys = Vec::with_capacity(built.len());
+        let Faces {
+            mut keys,
+            mut fragments,
+        } = built;
+        // Set apart the faces of pieces knocked out; the rest stay in order
+        // and in place (a diced pane has tens of thousands).
         let mut gone = Vec::new();
-        for (key, mut fragment) in built {
-            if self.gone.get(&key).is_some_and(|&a| same(a, fragment.area)) {
-                gone.push((key, fragment));
-                continue;
+        if !self.gone.is_empty() {
+            let is_gone =
+                |key: &FaceKey, f: &Fragment| self.gone.get(key).is_some_and(|&a| same(a, f.area));
+            let mut kept = (Vec::with_capacity(keys.len()), Vec::new());
+            kept.1.reserve(fragments.len());
+            for (key, fragment) in keys.into_iter().zip(fragments) {
+                if is_gone(&key, &fragment) {
+                    gone.push((key, fragment));
+                } else {
+                    kept.0.push(key);
+                    kept.1.push(fragment);
+                }
             }
-            fragment.id = match self.in_place.get(&key) {
+            (keys, fragments) = kept;
+        }
+        for (key, fragment) in keys.iter().zip(&mut fragments) {
+            fragment.id = match self.in_place.get(key) {
                 Some(&(id, area)) if same(area, fragment.area) => id,
                 _ => {
                     self.next += 1;
                     self.next - 1
                 }
             };
-            in_place.push((key, (fragment.id, fragment.area)));
-            fragments.push(fragment);
-            keys.push(key);
         }
-        self.in_place = in_place.into_iter().collect();
+        // Keys come in ascending order (faces are numbered by key): the map
+        // is built in one go from the sorted list.
+        self.in_place = keys
+            .iter()
+            .zip(&fragments)
+            .map(|(&key, f)| (key, (f.id, f.area)))
+            .collect();
         Assigned {
             fragments,
             keys,

@@ -9,7 +9,7 @@ pub use outcome::{Hit, StrikeOutcome};
 
 use crate::arrangement::{Arrangement, BroadPhase, EdgeKind};
 use crate::error::Error;
-use crate::fragments::{self, FaceKey, Fragment};
+use crate::fragments::{self, FaceKey, Faces, Fragment};
 use crate::geometry::{Point, Segment};
 use crate::glass::Glass;
 use crate::invalid::{ensure, Invalid};
@@ -176,7 +176,7 @@ impl Fracture {
         &mut self,
         strike: &Strike,
         cracked: Option<f64>,
-    ) -> Result<(BreakDecision, usize, bool, Option<Vec<(FaceKey, Fragment)>>), Error> {
+    ) -> Result<(BreakDecision, usize, bool, Option<Faces>), Error> {
         let pane = *self.arrangement.pane();
         let model = &self.model;
         let mut rng = Random::new(strike.seed);
@@ -241,7 +241,7 @@ impl Fracture {
     /// Rebuilds the pieces from the arrangement, or takes `built` (faces
     /// made together with the cracks, identical to what
     /// [`fragments::build`] finds).
-    fn rebuild_fragments(&mut self, built: Option<Vec<(FaceKey, Fragment)>>) {
+    fn rebuild_fragments(&mut self, built: Option<Faces>) {
         let pane = *self.arrangement.pane();
         let built = built.unwrap_or_else(|| fragments::build(&self.arrangement));
         let assigned = self.ids.assign(built, pane.area());

@@ -49,16 +49,27 @@ pub struct Fragment {
 /// its key.
 pub(crate) type FaceKey = u32;
 
+/// Every face of an arrangement: its fragment and its key, side by side,
+/// in key order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Faces {
+    /// The key of each face.
+    pub keys: Vec<FaceKey>,
+    /// The fragment of each face.
+    pub fragments: Vec<Fragment>,
+}
+
 /// Builds every fragment of `arrangement` (triangles not yet filled; `id`
 /// is the face's index, `loose` means "off the frame") and its key.
-pub(crate) fn build(arrangement: &Arrangement) -> Vec<(FaceKey, Fragment)> {
+pub(crate) fn build(arrangement: &Arrangement) -> Faces {
     let halves = halfedges::HalfEdges::new(arrangement);
     let faces = faces::Faces::new(arrangement, &halves);
     let mut scratch = rings::Scratch::default();
-    (0..faces.count() as u32)
+    let (keys, fragments) = (0..faces.count() as u32)
         .map(|face| {
             let fragment = rings::fragment(arrangement, &halves, &faces, face, &mut scratch);
             (faces.outer[face as usize], fragment)
         })
-        .collect()
+        .unzip();
+    Faces { keys, fragments }
 }
