@@ -15,6 +15,7 @@
 
 mod bulk;
 mod cells;
+mod sweep;
 
 use crate::arrangement::{Arrangement, Step, VertexId};
 use crate::fragments::Faces;
@@ -48,7 +49,7 @@ pub(crate) fn dice(
     rng: &mut Random,
 ) -> Option<Faces> {
     let s = spacing(model, arrangement);
-    let seeds = seed_points(arrangement, origin, model, s, rng);
+    let seeds = sweep::order(seed_points(arrangement, origin, model, s, rng));
     let Ok(delaunay) = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds) else {
         return None;
     };
@@ -301,6 +302,27 @@ mod tests {
         assert!(faces.fragments.len() > 500);
         let area: f64 = faces.fragments.iter().map(|f| f.area).sum();
         assert!((area - pane.area()).abs() <= 1e-9 * pane.area());
+    }
+
+    /// Spade numbers the pre-sorted seeds exactly as it numbers them
+    /// unsorted.
+    #[test]
+    fn sweep_order_is_spades_order() {
+        let model = Model::default();
+        let positions = |seeds: Vec<Point2<f64>>| -> Vec<Point2<f64>> {
+            let d = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds).unwrap();
+            d.vertices().map(|v| v.position()).collect()
+        };
+        for seed in 0..4u64 {
+            let pane = Pane::new(0.3, 0.2 + 0.05 * seed as f64, 0.006);
+            let arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
+            let s = spacing(&model, &arrangement);
+            let mut rng = Random::new(seed);
+            let origin = Point::new(0.1, 0.05 + 0.03 * seed as f64);
+            let seeds = seed_points(&arrangement, origin, &model, s, &mut rng);
+            let sorted = sweep::order(seeds.clone());
+            assert_eq!(positions(sorted), positions(seeds));
+        }
     }
 
     #[test]
