@@ -327,7 +327,8 @@ pub(super) fn dice(arrangement: &mut Arrangement, delaunay: &Delaunay) -> Option
     if (cells.area - pane.area()).abs() > 1e-9 * pane.area() {
         return None;
     }
-    let out = cells.fragments(position);
+    let separated = cells.separated;
+    let out = cells.fragments();
     let sides = [
         &sides_of[0][..],
         &sides_of[1][..],
@@ -335,7 +336,7 @@ pub(super) fn dice(arrangement: &mut Arrangement, delaunay: &Delaunay) -> Option
         &sides_of[3][..],
     ];
     arrangement
-        .insert_planar(&points, sides, &cracks, cells.separated)
+        .insert_planar(&points, sides, &cracks, separated)
         .then_some(out)
 }
 

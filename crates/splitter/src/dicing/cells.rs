@@ -90,28 +90,26 @@ pub(super) struct Frame<'a> {
     pub edge_count: usize,
 }
 
-/// The cells, checked: rings in a shared buffer, the total area, and
-/// whether the rings prove separation.
+/// The cells, checked, in seed order; the total area, and whether the
+/// rings prove separation.
 pub(super) struct Cells {
     cells: Vec<Cell>,
-    /// (vertex, half-edge leaving it) of every ring, each from its lowest
-    /// half-edge.
-    rings: Vec<(u32, u32)>,
     /// Sum of the cells' areas, m².
     pub area: f64,
     /// Every ring vertex is a tolerance or more from the lines of the sides
     /// next to its neighbours (see [`super::bulk`]).
     pub separated: bool,
-    first_crack: u32,
     edge_count: usize,
 }
 
-/// A cell made: its face key, its ring in the shared buffer, its area.
+/// A cell made: its face key, its ring (from the origin of its lowest
+/// half-edge, metres), its area (m²) and the length of it on the frame
+/// (metres).
 struct Cell {
     key: FaceKey,
-    offset: u32,
-    len: u32,
+    outer: Vec<Point>,
     area: f64,
+    frame_contact: f64,
 }
 
 /// Builds and checks every cell's ring; `None` when a ring does not close,
@@ -128,12 +126,11 @@ pub(super) fn build(
     let mut used = vec![0u8; frame.edge_count];
     let mut ring: Vec<(u32, u32)> = Vec::with_capacity(24);
     let mut cells: Vec<Cell> = Vec::with_capacity(seeds);
-    let mut rings: Vec<(u32, u32)> = Vec::with_capacity(7 * seeds);
-    let mut scratch: Vec<Point> = Vec::with_capacity(24);
     let mut corners: Vec<Point> = Vec::with_capacity(24);
     let mut total_area = 0.0;
     let mut separated = true;
     let crack_half = 2 * frame.first_crack;
+    let frame_halves = crack_half;
     for seed in 0..seeds {
         let list = sides.of(seed);
         if list.is_empty() {
@@ -169,24 +166,25 @@ pub(super) fn build(
             *slot |= bit;
         }
         // The ring from the origin of its lowest half-edge, as the face
-        // walk would give it; kept as vertex ids until the cells are in
-        // key order.
+        // walk would give it.
         let start = (0..k).min_by_key(|&i| ring[i].1).unwrap_or(0);
         let key = ring[start].1;
-        let offset = rings.len() as u32;
-        scratch.clear();
+        let mut outer = Vec::with_capacity(k);
+        outer.extend_from_slice(&corners[start..]);
+        outer.extend_from_slice(&corners[..start]);
+        let mut frame_contact = 0.0;
         for j in 0..k {
-            let i = (start + j) % k;
-            rings.push(ring[i]);
-            scratch.push(corners[i]);
+            if ring[(start + j) % k].1 < frame_halves {
+                frame_contact += outer[j].distance(outer[(j + 1) % k]);
+            }
         }
-        let area = ring_area(&scratch);
+        let area = ring_area(&outer);
         total_area += area;
         cells.push(Cell {
             key,
-            offset,
-            len: k as u32,
+            outer,
             area,
+            frame_contact,
         });
     }
     // Frame pieces on one side (counter-clockwise), cracks on both.
@@ -195,10 +193,8 @@ pub(super) fn build(
     let cracks_ok = used[first_crack..].iter().all(|&u| u == 3);
     (frame_ok && cracks_ok).then_some(Cells {
         cells,
-        rings,
         area: total_area,
         separated,
-        first_crack: frame.first_crack,
         edge_count: frame.edge_count,
     })
 }
@@ -242,36 +238,26 @@ fn chain(
 }
 
 impl Cells {
-    /// The fragments, in key order (as the face walk numbers faces), each
-    /// with its ring as points; `position` gives a vertex id's point.
-    pub fn fragments(&self, position: impl Fn(u32) -> Point) -> Faces {
+    /// The fragments, in key order (as the face walk numbers faces).
+    pub fn fragments(mut self) -> Faces {
         // Keys are distinct half-edges: each cell goes straight to its
         // place in key order.
         let mut by_key = vec![NONE; 2 * self.edge_count];
         for (i, cell) in self.cells.iter().enumerate() {
             by_key[cell.key as usize] = i as u32;
         }
-        let frame_halves = 2 * self.first_crack;
         let mut keys = Vec::with_capacity(self.cells.len());
         let mut fragments = Vec::with_capacity(self.cells.len());
         for &i in by_key.iter().filter(|&&i| i != NONE) {
-            let cell = &self.cells[i as usize];
-            let ring = &self.rings[cell.offset as usize..(cell.offset + cell.len) as usize];
-            let outer: Vec<Point> = ring.iter().map(|&(v, _)| position(v)).collect();
-            let mut frame_contact = 0.0;
-            for (j, &(_, half)) in ring.iter().enumerate() {
-                if half < frame_halves {
-                    frame_contact += outer[j].distance(outer[(j + 1) % outer.len()]);
-                }
-            }
+            let cell = &mut self.cells[i as usize];
             let fragment = Fragment {
                 id: fragments.len() as u32,
-                outer,
+                outer: std::mem::take(&mut cell.outer),
                 holes: Vec::new(),
                 cracks: Vec::new(),
                 area: cell.area,
-                frame_contact,
-                loose: frame_contact == 0.0,
+                frame_contact: cell.frame_contact,
+                loose: cell.frame_contact == 0.0,
                 triangles: Triangles::default(),
             };
             keys.push(cell.key);

@@ -14,8 +14,10 @@ use std::collections::BTreeMap;
 #[derive(Clone, Debug, Default)]
 pub(super) struct Ids {
     next: u32,
-    /// Key → (id, area m²) of every piece in place.
-    in_place: BTreeMap<FaceKey, (u32, f64)>,
+    /// (key, (id, area m²)) of every piece in place, by key; a piece
+    /// knocked out since the last rebuild keeps its slot, emptied. (A sorted
+    /// vector: a diced pane puts 40 000 pieces in at once.)
+    in_place: Vec<(FaceKey, Option<(u32, f64)>)>,
     /// Key → area m² of every piece knocked out.
     gone: BTreeMap<FaceKey, f64>,
 }
@@ -64,21 +66,23 @@ impl Ids {
             (keys, fragments) = kept;
         }
         for (key, fragment) in keys.iter().zip(&mut fragments) {
-            fragment.id = match self.in_place.get(key) {
-                Some(&(id, area)) if same(area, fragment.area) => id,
+            fragment.id = match self.placed(*key) {
+                Some((id, area)) if same(area, fragment.area) => id,
                 _ => {
                     self.next += 1;
                     self.next - 1
                 }
             };
         }
-        // Keys come in ascending order (faces are numbered by key): the map
-        // is built in one go from the sorted list.
+        // Keys come in ascending order (faces are numbered by key).
         self.in_place = keys
             .iter()
             .zip(&fragments)
-            .map(|(&key, f)| (key, (f.id, f.area)))
+            .map(|(&key, f)| (key, Some((f.id, f.area))))
             .collect();
+        if !self.in_place.is_sorted_by_key(|e| e.0) {
+            self.in_place.sort_by_key(|e| e.0);
+        }
         Assigned {
             fragments,
             keys,
@@ -88,8 +92,17 @@ impl Ids {
 
     /// Records that the piece of face `key` fell out of the pane.
     pub fn knock_out(&mut self, key: FaceKey) {
-        if let Some((_, area)) = self.in_place.remove(&key) {
+        let Ok(i) = self.in_place.binary_search_by_key(&key, |e| e.0) else {
+            return;
+        };
+        if let Some((_, area)) = self.in_place[i].1.take() {
             self.gone.insert(key, area);
         }
+    }
+
+    /// The id and area (m²) of the piece in place with face `key`.
+    fn placed(&self, key: FaceKey) -> Option<(u32, f64)> {
+        let i = self.in_place.binary_search_by_key(&key, |e| e.0).ok()?;
+        self.in_place[i].1
     }
 }
