@@ -105,7 +105,8 @@ pub(super) fn dice(arrangement: &mut Arrangement, delaunay: &Delaunay) -> Option
             (None, None) => continue,
         };
         groups[edge.fix().index()] = [l, r];
-        if centre[l as usize].distance(centre[r as usize]) <= tol {
+        let gap = centre[l as usize] - centre[r as usize];
+        if gap.dot(gap) <= tol * tol {
             let (a, b) = (find(&mut parent, l), find(&mut parent, r));
             let (lo, hi) = (a.min(b), a.max(b));
             parent[hi as usize] = lo;

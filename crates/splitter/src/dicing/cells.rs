@@ -129,6 +129,7 @@ pub(super) fn build(
     let mut corners: Vec<Point> = Vec::with_capacity(24);
     let mut total_area = 0.0;
     let mut separated = true;
+    let tol2 = tol * tol;
     let crack_half = 2 * frame.first_crack;
     let frame_halves = crack_half;
     for seed in 0..seeds {
@@ -152,10 +153,12 @@ pub(super) fn build(
             // Conservative separation: `c`'s distance to the line of the
             // side before it, and `a`'s to the side after it (for a convex
             // ring the nearest sides a vertex is not on).
+            // Squared, to spare the square roots: cross < tol·|side|.
             let ab = b - a;
             let bc = c - b;
             let cross = ab.cross(c - a);
-            if cross < tol * ab.length() || cross < tol * bc.length() {
+            let side2 = ab.dot(ab).max(bc.dot(bc));
+            if cross <= 0.0 || cross * cross < tol2 * side2 {
                 separated = false;
             }
             let (half, bit) = (ring[i].1, 1u8 << (ring[i].1 & 1));
