@@ -298,9 +298,17 @@ impl Arrangement {
                 self.push_unlisted_edge(a, b, EdgeKind::Frame);
             }
         }
-        for &[a, b] in cracks {
-            self.push_unlisted_edge(VertexId(a), VertexId(b), EdgeKind::Crack);
-        }
+        // The cracks in one go (as many `push_unlisted_edge` calls would).
+        let (vertices, edges) = (&self.vertices, &mut self.edges);
+        edges.extend(cracks.iter().map(|&[a, b]| Edge {
+            a: VertexId(a),
+            b: VertexId(b),
+            kind: EdgeKind::Crack,
+        }));
+        let ends = |&[a, b]: &[u32; 2]| [vertices[a as usize], vertices[b as usize]];
+        self.segs.extend(cracks.iter().map(ends));
+        self.stamps.resize(self.edges.len(), 0);
+        self.cracks += cracks.len();
         self.unlisted = Some(first);
         self.separated &= separated;
         true
