@@ -62,6 +62,7 @@ pub struct Arrangement {
     /// The first edge not yet listed in the grid, if any: edges from a bulk
     /// insertion ([`Arrangement::insert_planar`]) are listed on the first
     /// grid query or insertion after it, in order, as if listed at once.
+    /// Its cracks get their `segs` and `stamps` entries then too.
     unlisted: Option<u32>,
     /// Per-edge visit stamps that deduplicate grid candidates.
     stamps: Vec<u32>,
@@ -212,6 +213,7 @@ impl Arrangement {
     /// holds exactly what listing each edge as it came would have put in
     /// it (nothing moves an edge before the next query).
     fn list_unlisted(&mut self) {
+        self.cache_ends();
         let Some(first) = self.unlisted.take() else {
             return;
         };
@@ -220,6 +222,15 @@ impl Arrangement {
         for id in first..self.edges.len() as u32 {
             self.index_edge(id);
         }
+    }
+
+    /// Gives the edges a bulk insertion left without them their cached
+    /// endpoints and visit stamps.
+    fn cache_ends(&mut self) {
+        let (vertices, edges) = (&self.vertices, &self.edges);
+        let ends = |e: &Edge| [vertices[e.a.0 as usize], vertices[e.b.0 as usize]];
+        self.segs.extend(edges[self.segs.len()..].iter().map(ends));
+        self.stamps.resize(edges.len(), 0);
     }
 
     /// Moves the second endpoint of edge `e` to vertex `m`.
@@ -235,6 +246,7 @@ impl Arrangement {
         if self.broad_phase == BroadPhase::AllPairs || cell >= self.grid.cell_size() {
             return;
         }
+        self.cache_ends();
         self.unlisted = None;
         self.grid = Grid::new(self.pane.width, self.pane.height, cell);
         for id in 0..self.edges.len() as u32 {
@@ -278,11 +290,10 @@ impl Arrangement {
             return false;
         }
         let frame: usize = sides.iter().map(|s| s.len()).sum();
-        let edges = frame + cracks.len();
         self.vertices.reserve(points.len());
-        self.edges.reserve(edges);
-        self.segs.reserve(edges);
-        self.stamps.reserve(edges);
+        self.edges.reserve(frame + cracks.len());
+        self.segs.reserve(frame);
+        self.stamps.reserve(frame);
         self.vertices.extend_from_slice(points);
         // Listed in the grid on first use: a diced tempered pane is
         // usually never queried again (every piece is loose).
@@ -298,16 +309,13 @@ impl Arrangement {
                 self.push_unlisted_edge(a, b, EdgeKind::Frame);
             }
         }
-        // The cracks in one go (as many `push_unlisted_edge` calls would).
-        let (vertices, edges) = (&self.vertices, &mut self.edges);
-        edges.extend(cracks.iter().map(|&[a, b]| Edge {
+        // The cracks in one go; their cached endpoints and stamps wait for
+        // the first query ([`Arrangement::cache_ends`]).
+        self.edges.extend(cracks.iter().map(|&[a, b]| Edge {
             a: VertexId(a),
             b: VertexId(b),
             kind: EdgeKind::Crack,
         }));
-        let ends = |&[a, b]: &[u32; 2]| [vertices[a as usize], vertices[b as usize]];
-        self.segs.extend(cracks.iter().map(ends));
-        self.stamps.resize(self.edges.len(), 0);
         self.cracks += cracks.len();
         self.unlisted = Some(first);
         self.separated &= separated;

@@ -29,14 +29,22 @@ impl Arrangement {
                 "vertex {i} at {p:?} is off the pane"
             );
         }
+        ensure!(
+            self.segs.len() == self.edges.len()
+                || (self.unlisted.is_some() && self.segs.len() < self.edges.len()),
+            "{} cached endpoint pairs for {} edges",
+            self.segs.len(),
+            self.edges.len()
+        );
         let mut pairs = Vec::with_capacity(self.edges.len());
         for (i, e) in self.edges.iter().enumerate() {
             ensure!(e.a.0 < n && e.b.0 < n, "edge {i} has a bad endpoint");
             ensure!(e.a != e.b, "edge {i} is a loop");
             let [p, q] = self.segment(super::EdgeId(i as u32));
             ensure!(p != q, "edge {i} has zero length");
+            // A bulk insertion's cracks get theirs on first use.
             ensure!(
-                self.segs[i] == [p, q],
+                self.segs.get(i).is_none_or(|s| *s == [p, q]),
                 "edge {i}'s cached endpoints are stale"
             );
             if e.kind == EdgeKind::Frame {
