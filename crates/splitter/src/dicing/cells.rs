@@ -114,7 +114,8 @@ struct Cell {
 
 /// Builds and checks every cell's ring; `None` when a ring does not close,
 /// is not strictly convex and counter-clockwise, or uses a half-edge a
-/// second time. `position` gives a vertex id's point; `tol` is the
+/// second time, or when a frame piece is not a side of exactly one cell
+/// and a crack of exactly two. `position` gives a vertex id's point; `tol` is the
 /// arrangement's tolerance, metres.
 pub(super) fn build(
     sides: &Sides,
