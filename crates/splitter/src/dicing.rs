@@ -14,9 +14,11 @@
 //! [`Arrangement::extend`] instead, like any crack.
 
 mod bulk;
+mod cells;
+mod sweep;
 
 use crate::arrangement::{Arrangement, Step, VertexId};
-use crate::fragments::{FaceKey, Fragment};
+use crate::fragments::Faces;
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::rng::Random;
@@ -45,9 +47,9 @@ pub(crate) fn dice(
     origin: Point,
     model: &Model,
     rng: &mut Random,
-) -> Option<Vec<(FaceKey, Fragment)>> {
+) -> Option<Faces> {
     let s = spacing(model, arrangement);
-    let seeds = seed_points(arrangement, origin, model, s, rng);
+    let seeds = sweep::order(seed_points(arrangement, origin, model, s, rng));
     let Ok(delaunay) = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds) else {
         return None;
     };
@@ -261,6 +263,27 @@ mod tests {
         assert!(bulk >= 7, "the bulk path ran only {bulk} times of 9");
     }
 
+    /// The bulk path lists its edges in the grid only on first use: a crack
+    /// grown afterwards still stops at the first cell side it meets.
+    #[test]
+    fn cracks_after_bulk_dicing_meet_the_cells() {
+        let model = Model::default();
+        let pane = Pane::new(0.3, 0.2, 0.006).with_glass(Glass::Tempered);
+        let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
+        let mut rng = Random::new(3);
+        let pieces = dice(&mut arrangement, Point::new(0.1, 0.1), &model, &mut rng);
+        assert!(pieces.is_some(), "the bulk path refused this pane");
+        let s = spacing(&model, &arrangement);
+        let from = arrangement.insert_point(Point::new(0.2, 0.15)).unwrap();
+        let end = match arrangement.extend(from, Point::new(0.29, 0.01)) {
+            Step::Joined(v) => v,
+            other => panic!("the crack did not join a cell side: {other:?}"),
+        };
+        let start = arrangement.position(from);
+        assert!(arrangement.position(end).distance(start) < 2.0 * s);
+        arrangement.validate().unwrap();
+    }
+
     /// The careful path (for panes the bulk path refuses) still dices into
     /// a valid arrangement whose faces tile the pane.
     #[test]
@@ -276,9 +299,30 @@ mod tests {
         dice_by_extend(&mut arrangement, &delaunay);
         arrangement.validate().unwrap();
         let faces = crate::fragments::build(&arrangement);
-        assert!(faces.len() > 500);
-        let area: f64 = faces.iter().map(|(_, f)| f.area).sum();
+        assert!(faces.fragments.len() > 500);
+        let area: f64 = faces.fragments.iter().map(|f| f.area).sum();
         assert!((area - pane.area()).abs() <= 1e-9 * pane.area());
+    }
+
+    /// Spade numbers the pre-sorted seeds exactly as it numbers them
+    /// unsorted.
+    #[test]
+    fn sweep_order_is_spades_order() {
+        let model = Model::default();
+        let positions = |seeds: Vec<Point2<f64>>| -> Vec<Point2<f64>> {
+            let d = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds).unwrap();
+            d.vertices().map(|v| v.position()).collect()
+        };
+        for seed in 0..4u64 {
+            let pane = Pane::new(0.3, 0.2 + 0.05 * seed as f64, 0.006);
+            let arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
+            let s = spacing(&model, &arrangement);
+            let mut rng = Random::new(seed);
+            let origin = Point::new(0.1, 0.05 + 0.03 * seed as f64);
+            let seeds = seed_points(&arrangement, origin, &model, s, &mut rng);
+            let sorted = sweep::order(seeds.clone());
+            assert_eq!(positions(sorted), positions(seeds));
+        }
     }
 
     #[test]

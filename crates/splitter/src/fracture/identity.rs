@@ -7,15 +7,17 @@
 //! face is new and takes the next free id. Faces whose key was knocked out
 //! stay out.
 
-use crate::fragments::{FaceKey, Fragment};
+use crate::fragments::{FaceKey, Faces, Fragment};
 use std::collections::BTreeMap;
 
 /// The ids handed out so far, by face key.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Ids {
     next: u32,
-    /// Key → (id, area m²) of every piece in place.
-    in_place: BTreeMap<FaceKey, (u32, f64)>,
+    /// (key, (id, area m²)) of every piece in place, by key; a piece
+    /// knocked out since the last rebuild keeps its slot, emptied. (A sorted
+    /// vector: a diced pane puts 40 000 pieces in at once.)
+    in_place: Vec<(FaceKey, Option<(u32, f64)>)>,
     /// Key → area m² of every piece knocked out.
     gone: BTreeMap<FaceKey, f64>,
 }
@@ -39,31 +41,48 @@ const SAME_AREA: f64 = 1e-9;
 impl Ids {
     /// Gives every freshly built face its id, and sets apart the faces
     /// that were knocked out. `pane_area` in m².
-    pub fn assign(&mut self, built: Vec<(FaceKey, Fragment)>, pane_area: f64) -> Assigned {
+    pub fn assign(&mut self, built: Faces, pane_area: f64) -> Assigned {
         let same = |a: f64, b: f64| (a - b).abs() <= SAME_AREA * pane_area;
-        // Keys come in ascending order (faces are numbered by key): the map
-        // is built in one go from the sorted list.
-        let mut in_place = Vec::with_capacity(built.len());
-        let mut fragments = Vec::with_capacity(built.len());
-        let mut keys = Vec::with_capacity(built.len());
+        let Faces {
+            mut keys,
+            mut fragments,
+        } = built;
+        // Set apart the faces of pieces knocked out; the rest stay in order
+        // and in place (a diced pane has tens of thousands).
         let mut gone = Vec::new();
-        for (key, mut fragment) in built {
-            if self.gone.get(&key).is_some_and(|&a| same(a, fragment.area)) {
-                gone.push((key, fragment));
-                continue;
+        if !self.gone.is_empty() {
+            let is_gone =
+                |key: &FaceKey, f: &Fragment| self.gone.get(key).is_some_and(|&a| same(a, f.area));
+            let mut kept = (Vec::with_capacity(keys.len()), Vec::new());
+            kept.1.reserve(fragments.len());
+            for (key, fragment) in keys.into_iter().zip(fragments) {
+                if is_gone(&key, &fragment) {
+                    gone.push((key, fragment));
+                } else {
+                    kept.0.push(key);
+                    kept.1.push(fragment);
+                }
             }
-            fragment.id = match self.in_place.get(&key) {
-                Some(&(id, area)) if same(area, fragment.area) => id,
+            (keys, fragments) = kept;
+        }
+        for (key, fragment) in keys.iter().zip(&mut fragments) {
+            fragment.id = match self.placed(*key) {
+                Some((id, area)) if same(area, fragment.area) => id,
                 _ => {
                     self.next += 1;
                     self.next - 1
                 }
             };
-            in_place.push((key, (fragment.id, fragment.area)));
-            fragments.push(fragment);
-            keys.push(key);
         }
-        self.in_place = in_place.into_iter().collect();
+        // Keys come in ascending order (faces are numbered by key).
+        self.in_place = keys
+            .iter()
+            .zip(&fragments)
+            .map(|(&key, f)| (key, Some((f.id, f.area))))
+            .collect();
+        if !self.in_place.is_sorted_by_key(|e| e.0) {
+            self.in_place.sort_by_key(|e| e.0);
+        }
         Assigned {
             fragments,
             keys,
@@ -73,8 +92,17 @@ impl Ids {
 
     /// Records that the piece of face `key` fell out of the pane.
     pub fn knock_out(&mut self, key: FaceKey) {
-        if let Some((_, area)) = self.in_place.remove(&key) {
+        let Ok(i) = self.in_place.binary_search_by_key(&key, |e| e.0) else {
+            return;
+        };
+        if let Some((_, area)) = self.in_place[i].1.take() {
             self.gone.insert(key, area);
         }
+    }
+
+    /// The id and area (m²) of the piece in place with face `key`.
+    fn placed(&self, key: FaceKey) -> Option<(u32, f64)> {
+        let i = self.in_place.binary_search_by_key(&key, |e| e.0).ok()?;
+        self.in_place[i].1
     }
 }
