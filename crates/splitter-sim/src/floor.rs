@@ -16,8 +16,16 @@
 //! interpolated linearly, its rotation normalised-linearly) to the latest
 //! pose where no corner is deeper than that, as rapier's own continuous
 //! pass clamps a pose, and the corners still under the floor lose their
-//! downward speed (an inelastic impulse at each, like a contact's). Only
+//! downward speed (an inelastic impulse at each, like a contact's). A
+//! shard already lying on the floor whose step sank a corner by at most
+//! [`LIFT`] too far is lifted straight back up instead, keeping the step's
+//! motion; so is one for which no part of the step is clear. Only
 //! `+`, `×` and square roots: deterministic per platform.
+//!
+//! Parry's manifold between two convex polyhedra also holds the first four
+//! corners of a face only (`PolygonalFeature` has room for four), so a
+//! shard lying on a face of five or more corners is held up by the solver
+//! at one end alone; the guard catches the other corners' sinking.
 
 use rapier3d::prelude::{Pose, RigidBody, Shape, Vector};
 
@@ -25,6 +33,25 @@ use rapier3d::prelude::{Pose, RigidBody, Shape, Vector};
 /// metres: twice the overlap the solver leaves alone, so that resting
 /// shards are left to the solver.
 pub(crate) const DEPTH: f32 = 1e-3;
+/// How close to the floor a shard's lowest corner must be (after the
+/// guard) for the shard to count as lying on it, metres.
+pub(crate) const RESTING: f32 = 1e-3;
+/// Angular damping of a shard lying on the floor, 1/s (in the air it is
+/// `ANGULAR_DAMPING`, 1/s): rolling resistance. A glass plate rocking on a
+/// floor loses its rocking to the floor and to the air squeezed under it
+/// far faster than a tumbling one does to the air; the contact solver on
+/// its own left some shards rocking at 1–4 rad/s for good. 10/s takes
+/// 1/e off a rocking in 0.1 s; 20/s and 60/s let other shards rock on
+/// (measured on 18 breaks, see `tests/fall.rs`).
+pub(crate) const ROLLING_DAMPING: f32 = 10.0;
+/// Largest correction made by lifting a shard straight up instead of moving
+/// it back along its path, metres: a shard lying on the floor whose step
+/// sank a corner under its limit keeps the rest of the step's motion (the
+/// solver's position correction of its other corners among it). Moving it
+/// back along its path instead undid that correction every step: the
+/// shard stayed in one pose, 2 mm deep, with the same velocity, step after
+/// step, and never fell asleep.
+const LIFT: f32 = 3e-3;
 /// Evenly spaced poses tried along the step before bisecting.
 const SAMPLES: u32 = 8;
 /// Bisection steps after the first sample that is too deep.
@@ -99,6 +126,20 @@ pub(crate) fn keep_above(
     if clear(&after) {
         return false;
     }
+    // A shard lying on the floor whose step sank a corner a little too far:
+    // lifted straight back up, as the solver's own position correction
+    // would, keeping the rest of the step's motion.
+    let lift = corners
+        .iter()
+        .zip(&limits)
+        .map(|(&c, &limit)| limit - after.transform_point(c).y)
+        .fold(0.0, f32::max);
+    if lift <= LIFT {
+        let pose = Pose::from_parts(after.translation + Vector::Y * lift, after.rotation);
+        rb.set_position(pose, false);
+        stop_sinking(rb, corners, &pose, floor, dt);
+        return true;
+    }
     let com = rb.local_center_of_mass();
     let (c0, c1) = (before.transform_point(com), after.transform_point(com));
     let pose_at = |s: f32| {
@@ -125,7 +166,14 @@ pub(crate) fn keep_above(
             hi = mid;
         }
     }
-    let pose = pose_at(lo);
+    // No part of the step is clear (a corner at its limit sank at once):
+    // moving back would return to `before` with the same velocity and
+    // repeat the step for ever, so lift instead.
+    let pose = if lo > 0.0 {
+        pose_at(lo)
+    } else {
+        Pose::from_parts(after.translation + Vector::Y * lift, after.rotation)
+    };
     rb.set_position(pose, false);
     stop_sinking(rb, corners, &pose, floor, dt);
     true
@@ -134,14 +182,17 @@ pub(crate) fn keep_above(
 /// Speculative contacts with the floor at every corner, solved by a few
 /// projected Gauss–Seidel passes of impulses along +y: a corner may
 /// approach the floor by no more than its height above it in the next
-/// step, and one under the floor rises back to it.
+/// step, and one under the floor stops sinking (upward speed 0 m/s: the
+/// solver's contacts lift it back out). Asking a corner 2 mm under to
+/// rise by all of that in one step (0.12 m/s) kicked lying shards into
+/// rocking at up to 4 rad/s that the guard then fed every step.
 fn stop_sinking(rb: &mut RigidBody, corners: &[Vector], pose: &Pose, floor: f32, dt: f32) {
     let points: Vec<Vector> = corners.iter().map(|&c| pose.transform_point(c)).collect();
     let mut total = vec![0.0f32; points.len()];
     for _ in 0..PASSES {
         let mut pushed = false;
         for (&p, total) in points.iter().zip(&mut total) {
-            let slowest = (floor - p.y) / dt;
+            let slowest = f32::min((floor - p.y) / dt, 0.0);
             let vy = rb.velocity_at_point(p).y;
             let mprops = rb.mass_properties();
             let r = p - mprops.world_com;

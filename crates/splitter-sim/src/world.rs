@@ -271,7 +271,9 @@ impl World {
     }
 
     /// Moves the awake shards that went through the floor during the step
-    /// back along their path (see [`crate::floor`]).
+    /// back along their path (see [`crate::floor`]), and gives the ones
+    /// lying on the floor [`floor::ROLLING_DAMPING`] instead of
+    /// [`ANGULAR_DAMPING`].
     fn keep_above_floor(&mut self) {
         let floor = self.room.inner_min[1] as f32;
         let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
@@ -279,7 +281,13 @@ impl World {
             let rb = &mut bodies[body.handle];
             // `user_data`: the shard's reach (see `add_shard`).
             let reach = f32::from_bits(rb.user_data as u32);
-            if rb.is_sleeping() || rb.center_of_mass().y - reach > floor + floor::DEPTH {
+            if rb.is_sleeping() {
+                continue;
+            }
+            if rb.center_of_mass().y - reach > floor + floor::RESTING {
+                if rb.angular_damping() != ANGULAR_DAMPING {
+                    rb.set_angular_damping(ANGULAR_DAMPING);
+                }
                 continue;
             }
             let shape = colliders[body.collider].shape();
@@ -292,6 +300,18 @@ impl World {
                 }
             };
             floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
+            let pose = *rb.position();
+            let resting = corners
+                .iter()
+                .any(|&c| pose.transform_point(c).y < floor + floor::RESTING);
+            let damping = if resting {
+                floor::ROLLING_DAMPING
+            } else {
+                ANGULAR_DAMPING
+            };
+            if rb.angular_damping() != damping {
+                rb.set_angular_damping(damping);
+            }
         }
     }
 

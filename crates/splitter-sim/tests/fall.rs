@@ -85,6 +85,9 @@ fn no_shard_ever_dips_under_the_floor() {
         (40.0, 5),
         (40.0, 7),
         (50.0, 9),
+        (35.0, 12),
+        (45.0, 13),
+        (33.0, 16),
     ] {
         let (pane, fracture) = broken(v, seed);
         let mut world = knocked_out(&pane, &fracture, [0.0, 0.0, -1.5]);
@@ -98,25 +101,27 @@ fn no_shard_ever_dips_under_the_floor() {
     }
 }
 
-/// The same bound on breaks where a few shards lying flat keep rocking
-/// after 30 s instead of falling asleep (rapier's contact with the floor
-/// holds four corners of a face only, and the deepest point): those must
-/// still be nearly still, except on 30 m/s seed 4 and 25 m/s seed 2, where
-/// one shard still rocks at up to 5 cm/s or 4 rad/s (an open problem).
+/// The same bound on breaks where a few shards lying flat used to keep
+/// rocking after 30 s (the floor guard held them still in a pose and kept
+/// their velocity, or pushed them out with a kick): every body must end
+/// asleep or nearly still.
 #[test]
 fn no_shard_dips_under_the_floor_where_some_keep_rocking() {
-    for (v, seed, still) in [
-        (25.0, 11, true),
-        (20.0, 7, true),
-        (35.0, 6, true),
-        (25.0, 2, false),
-        (30.0, 4, false),
+    for (v, seed) in [
+        (25.0, 11),
+        (20.0, 7),
+        (35.0, 6),
+        (25.0, 2),
+        (30.0, 4),
+        (25.0, 3),
+        (20.0, 14),
+        (28.0, 15),
     ] {
         let (pane, fracture) = broken(v, seed);
         let mut world = knocked_out(&pane, &fracture, [0.0, 0.0, -1.5]);
         let run = run_to_rest(&mut world, &fracture);
         assert!(run.lowest > -0.003, "{v} m/s seed {seed}: {}", run.lowest);
-        for i in (0..world.body_count()).filter(|_| still) {
+        for i in 0..world.body_count() {
             let m = world.motion(i).unwrap();
             let (lin, ang) = speeds(&m);
             assert!(
