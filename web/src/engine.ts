@@ -100,6 +100,14 @@ function warmUp(): void {
     world.free();
     pane.free();
   }
+  // Tempered glass's dicing code too, on a small pane (about 1 800 dice,
+  // a few ms), so that the first tempered strike runs compiled code.
+  const tempered = new Pane(0.3, 0.3, 0.006, 'tempered');
+  try {
+    tempered.strike(0.15, 0.15, 100, 0).free();
+  } finally {
+    tempered.free();
+  }
 }
 
 interface Freeable {
