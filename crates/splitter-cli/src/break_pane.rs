@@ -24,6 +24,6 @@ pub fn run(args: &BreakArgs) -> Result<(), CliError> {
     }
     match (&args.output, format) {
         (Some(path), Some(format)) => output::write_file(path, &output::render(&fracture, format)?),
-        _ => output::print_line(&output::json::to_string(&fracture)),
+        _ => output::print_line(&splitter::export::json(&fracture)),
     }
 }

@@ -1,7 +1,6 @@
 //! Output formats and safe file writing.
 
 mod font;
-pub mod json;
 pub mod png;
 pub mod svg;
 
@@ -42,7 +41,7 @@ impl Format {
 /// The bytes of `fracture` in `format`.
 pub fn render(fracture: &Fracture, format: Format) -> Result<Vec<u8>, CliError> {
     Ok(match format {
-        Format::Json => json::to_string(fracture).into_bytes(),
+        Format::Json => splitter::export::json(fracture).into_bytes(),
         Format::Svg => svg::to_string(fracture).into_bytes(),
         Format::Png => png::single(fracture)?,
         Format::Glb => splitter::export::glb(fracture),

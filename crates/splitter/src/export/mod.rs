@@ -1,6 +1,9 @@
-//! Interchange formats that live with the engine (so that the CLI and the
-//! WebAssembly module write the same bytes).
+//! Interchange formats that live with the engine, so that every binding
+//! (the CLI, the WebAssembly module, the Python package) writes the same
+//! bytes.
 
 mod glb;
+mod json;
 
 pub use glb::glb;
+pub use json::json;

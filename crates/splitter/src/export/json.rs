@@ -1,7 +1,15 @@
-//! The `splitter.fracture/1` JSON document.
+//! The `splitter.fracture/1` JSON document: the pane, its strikes, every
+//! crack segment, the fragments in place and those that fell.
+//!
+//! One builder for every binding (the CLI's `.json` output, the Python
+//! package's `Pane.to_json`), so their bytes are equal by construction.
+//! Floats are written in full (shortest round-trip form); object keys in
+//! alphabetical order (serde_json's default map).
 
+use crate::fracture::{Fracture, Hit};
+use crate::fragments::Fragment;
+use crate::geometry::Point;
 use serde_json::{json, Value};
-use splitter::{Fracture, Fragment, Hit, Point};
 
 fn point(p: Point) -> Value {
     json!([p.x, p.y])
@@ -15,8 +23,8 @@ fn segment(s: &[Point; 2]) -> Value {
     json!([point(s[0]), point(s[1])])
 }
 
-/// The fracture as a JSON value (full float precision).
-pub fn to_value(fracture: &Fracture) -> Value {
+/// The fracture as a JSON value.
+fn to_value(fracture: &Fracture) -> Value {
     let pane = fracture.pane();
     let strikes: Vec<Value> = fracture
         .strikes()
@@ -69,7 +77,19 @@ fn fragment(f: &Fragment) -> Value {
     })
 }
 
-/// The fracture as a JSON string.
-pub fn to_string(fracture: &Fracture) -> String {
+/// The `splitter.fracture/1` JSON text of `fracture` (one line, no
+/// trailing newline).
+///
+/// ```
+/// use splitter::{Fracture, Model, Pane, Strike};
+/// let pane = Pane::default();
+/// let fracture = Fracture::of(&pane, &Strike::new(pane.center(), 20.0, 1), &Model::splitter_2004())?;
+/// let text = splitter::export::json(&fracture);
+/// let doc: serde_json::Value = serde_json::from_str(&text).unwrap();
+/// assert_eq!(doc["schema"], "splitter.fracture/1");
+/// assert_eq!(doc["fragments"].as_array().unwrap().len(), fracture.fragments().len());
+/// # Ok::<(), splitter::Error>(())
+/// ```
+pub fn json(fracture: &Fracture) -> String {
     to_value(fracture).to_string()
 }
