@@ -264,3 +264,59 @@ fn glb_has_one_node_and_mesh_per_fragment_with_consistent_buffers() {
 fn glb_is_deterministic() {
     assert_eq!(export::glb(&broken(25.0, 9)), export::glb(&broken(25.0, 9)));
 }
+
+#[test]
+fn bulk_buffers_hold_every_shard_in_order_with_local_indices() {
+    use splitter::{solid::ShardBuffers, Glass};
+    for glass in Glass::ALL {
+        let pane = Pane::default().with_glass(glass);
+        let fracture = Fracture::of(
+            &pane,
+            &Strike::new(pane.center(), 40.0, 5),
+            &Model::splitter_2004(),
+        )
+        .unwrap();
+        let shards: Vec<Shard> = fracture.shards().collect();
+        let bulk: ShardBuffers = fracture.shards().collect();
+        assert_eq!(bulk.len(), shards.len());
+        assert!(shards.len() > 10, "{glass}: {} shards", shards.len());
+        assert_eq!(bulk.vertex_offsets.len(), shards.len() + 1);
+        assert_eq!(bulk.index_offsets.len(), shards.len() + 1);
+        assert_eq!(
+            bulk.vertex_count(),
+            *bulk.vertex_offsets.last().unwrap() as usize
+        );
+        assert_eq!(bulk.normals.len(), bulk.positions.len());
+        assert_eq!(bulk.uvs.len(), 2 * bulk.vertex_count());
+        assert_eq!(
+            bulk.indices.len(),
+            *bulk.index_offsets.last().unwrap() as usize
+        );
+        for (i, shard) in shards.iter().enumerate() {
+            let (v0, v1) = (
+                bulk.vertex_offsets[i] as usize,
+                bulk.vertex_offsets[i + 1] as usize,
+            );
+            let (i0, i1) = (
+                bulk.index_offsets[i] as usize,
+                bulk.index_offsets[i + 1] as usize,
+            );
+            let mesh = &shard.mesh;
+            assert_eq!(&bulk.positions[3 * v0..3 * v1], &mesh.positions[..]);
+            assert_eq!(&bulk.normals[3 * v0..3 * v1], &mesh.normals[..]);
+            assert_eq!(&bulk.uvs[2 * v0..2 * v1], &mesh.uvs[..]);
+            assert_eq!(&bulk.indices[i0..i1], &mesh.indices[..]);
+            assert!(bulk.indices[i0..i1].iter().all(|&k| (k as usize) < v1 - v0));
+            assert_eq!((bulk.ids[i], bulk.loose[i] == 1), (shard.id, shard.loose));
+            assert_eq!((bulk.area[i], bulk.mass[i]), (shard.area, shard.mass.mass));
+            assert_eq!(&bulk.center[3 * i..3 * i + 3], &shard.mass.center[..]);
+            let t = &shard.mass.inertia;
+            assert_eq!(
+                &bulk.inertia[6 * i..6 * i + 6],
+                &[t[0][0], t[1][1], t[2][2], t[0][1], t[0][2], t[1][2]]
+            );
+        }
+    }
+    let empty = ShardBuffers::default();
+    assert!(empty.is_empty() && empty.vertex_offsets == [0] && empty.index_offsets == [0]);
+}

@@ -5,9 +5,11 @@
 //! wall. Coordinates are in the pane frame: x right and y up from the pane's
 //! lower-left corner, z through the thickness, +z towards the front.
 
+mod buffers;
 mod mass;
 mod mesh;
 
+pub use buffers::ShardBuffers;
 pub use mass::MassProperties;
 pub use mesh::ShardMesh;
 
