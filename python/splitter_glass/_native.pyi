@@ -1,0 +1,182 @@
+"""Type stubs of the engine's classes (``splitter_glass._native``).
+
+Units: metres, m/s, kg; the pane frame has x right and y up from the
+pane's lower-left corner and z through the thickness (+z the front).
+"""
+
+from typing import List, Literal, Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+ENGINE_VERSION: str
+
+Glass = Literal["annealed", "tempered", "laminated"]
+
+class StrikeReport:
+    """What one strike did (read-only)."""
+
+    @property
+    def x(self) -> float: ...
+    @property
+    def y(self) -> float: ...
+    @property
+    def velocity(self) -> float: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def hit(self) -> Literal["glass", "loose", "hole"]:
+        """Held glass (it may have broken), a loose piece in place (knocked
+        out) or a hole (a miss)."""
+    @property
+    def fragment(self) -> Optional[int]:
+        """The id of the fragment struck; None for a hole."""
+    @property
+    def broke(self) -> bool: ...
+    @property
+    def missed(self) -> bool: ...
+    @property
+    def radials(self) -> int:
+        """Radial cracks planned (0 when it did not break)."""
+    @property
+    def limit(self) -> Optional[float]:
+        """The velocity to exceed there, m/s; None unless it hit held glass."""
+    @property
+    def energy(self) -> Optional[float]:
+        """velocity - limit, m/s; None unless it hit held glass."""
+
+class Fragments:
+    """Pieces of a pane as numpy arrays, one entry per fragment; ragged
+    rings flat with offsets (fragment i's outer ring is
+    ``outer_points[outer_offsets[i]:outer_offsets[i + 1]]``). Outer rings
+    counter-clockwise, holes clockwise, not closed."""
+
+    @property
+    def ids(self) -> npt.NDArray[np.uint32]: ...
+    @property
+    def areas(self) -> npt.NDArray[np.float64]:
+        """m², (n,)."""
+    @property
+    def frame_contact(self) -> npt.NDArray[np.float64]:
+        """Length of each outline on the frame, m, (n,)."""
+    @property
+    def loose(self) -> npt.NDArray[np.bool_]:
+        """True where the frame does not hold the piece, (n,)."""
+    @property
+    def outer_points(self) -> npt.NDArray[np.float64]:
+        """(P, 2)."""
+    @property
+    def outer_offsets(self) -> npt.NDArray[np.int64]:
+        """(n + 1,)."""
+    @property
+    def hole_points(self) -> npt.NDArray[np.float64]:
+        """(Q, 2)."""
+    @property
+    def hole_offsets(self) -> npt.NDArray[np.int64]:
+        """Hole j starts at point hole_offsets[j], (h + 1,)."""
+    @property
+    def fragment_hole_offsets(self) -> npt.NDArray[np.int64]:
+        """Fragment i's holes are fragment_hole_offsets[i] to [i + 1], (n + 1,)."""
+    @property
+    def crack_segments(self) -> npt.NDArray[np.float64]:
+        """Cracks inside fragments that do not cut them apart, (K, 2, 2)."""
+    @property
+    def crack_offsets(self) -> npt.NDArray[np.int64]:
+        """(n + 1,)."""
+    def __len__(self) -> int: ...
+    def outer(self, index: int) -> npt.NDArray[np.float64]:
+        """Fragment ``index``'s outer ring, (k, 2), a view."""
+    def holes(self, index: int) -> List[npt.NDArray[np.float64]]:
+        """Fragment ``index``'s holes, views of (k, 2)."""
+    def cracks(self, index: int) -> npt.NDArray[np.float64]:
+        """Fragment ``index``'s inner cracks, (k, 2, 2), a view."""
+
+class Shards:
+    """Every shard in bulk arrays (docs/bulk-shards.md): shard i owns
+    vertices ``vertex_offsets[i]:vertex_offsets[i + 1]`` and indices
+    ``index_offsets[i]:index_offsets[i + 1]``, counted from its own first
+    vertex."""
+
+    @property
+    def positions(self) -> npt.NDArray[np.float32]:
+        """(V, 3), metres."""
+    @property
+    def normals(self) -> npt.NDArray[np.float32]:
+        """(V, 3), unit, outward."""
+    @property
+    def uvs(self) -> npt.NDArray[np.float32]:
+        """(V, 2)."""
+    @property
+    def indices(self) -> npt.NDArray[np.uint32]:
+        """(I,), three per triangle, counter-clockwise seen from outside."""
+    @property
+    def vertex_offsets(self) -> npt.NDArray[np.uint32]:
+        """(n + 1,)."""
+    @property
+    def index_offsets(self) -> npt.NDArray[np.uint32]:
+        """(n + 1,)."""
+    @property
+    def ids(self) -> npt.NDArray[np.uint32]: ...
+    @property
+    def loose(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def area(self) -> npt.NDArray[np.float64]:
+        """m², (n,)."""
+    @property
+    def mass(self) -> npt.NDArray[np.float64]:
+        """kg, (n,)."""
+    @property
+    def center(self) -> npt.NDArray[np.float64]:
+        """Centre of mass, m, (n, 3)."""
+    @property
+    def inertia(self) -> npt.NDArray[np.float64]:
+        """About the centre of mass, kg·m², (n, 6): Ixx Iyy Izz Ixy Ixz Iyz."""
+    def __len__(self) -> int: ...
+    def mesh(self, index: int) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.uint32]]:
+        """Shard ``index``: vertices (k, 3) and triangles (t, 3), views."""
+
+class Pane:
+    """A glass pane and every strike it took (one thread at a time)."""
+
+    def __init__(
+        self,
+        width: float = 1.4,
+        height: float = 1.4,
+        thickness: float = 0.006,
+        glass: Glass | str = "annealed",
+    ) -> None:
+        """Sides 0.01-100 m (at most 100:1), thickness up to 0.1 m.
+        ValueError on a bad size or glass, TypeError on a non-number."""
+    def strike(self, x: float, y: float, velocity: float, seed: Optional[int] = None) -> StrikeReport:
+        """Strike at (x, y) m with velocity m/s (0-2000), seed 0 to 2**64 - 1
+        (default 0), the GIL released. ValueError on NaN, out of range or
+        off the pane (the pane is unchanged then)."""
+    @property
+    def strikes(self) -> List[StrikeReport]: ...
+    @property
+    def width(self) -> float: ...
+    @property
+    def height(self) -> float: ...
+    @property
+    def thickness(self) -> float: ...
+    @property
+    def glass(self) -> Glass: ...
+    def fragments(self) -> Fragments:
+        """The pieces still in place, held or loose."""
+    def fallen(self) -> Fragments:
+        """The pieces knocked out, in the order they fell."""
+    def cracks(self) -> npt.NDArray[np.float64]:
+        """Every crack segment once, (C, 2, 2)."""
+    def shards(self, fallen: bool = False) -> Shards:
+        """The pieces in place (or the fallen ones) as solids, in bulk."""
+    def knock_out_loose(self) -> npt.NDArray[np.uint32]:
+        """Knocks every loose piece in place out; their ids."""
+    def to_json(self) -> bytes:
+        """The CLI's splitter.fracture/1 JSON bytes."""
+    def to_glb(self) -> bytes:
+        """glTF 2.0 binary, one node and mesh per fragment in place."""
+    def fingerprint(self) -> str:
+        """The engine's bit-exact fingerprint, 16 hex digits."""
+    def copy(self) -> "Pane": ...
+    def __copy__(self) -> "Pane": ...
+    def __deepcopy__(self, memo: object) -> "Pane": ...

@@ -1,0 +1,22 @@
+"""Fracture datasets on a Ray cluster: ``python -m splitter_glass.dataset``.
+
+A spec (``spec.py``) gives the distributions of panes and strikes and one
+master seed; each case derives from the master seed and its index alone
+(``cases.py``), so the dataset is the same whatever the number of workers.
+Parts of ``part_size`` cases are made by Ray tasks (``part.py``) and
+written as Parquet files with a manifest of their hashes (``manifest.py``);
+a re-run makes only the parts that are missing (``run.py``).
+"""
+
+from .cases import case, case_seed
+from .manifest import DatasetError
+from .spec import Spec, SpecError, load, parse
+
+__all__ = ["DatasetError", "Spec", "SpecError", "case", "case_seed", "generate", "load", "parse"]
+
+
+def generate(*args, **kwargs):  # type: ignore[no-untyped-def]
+    """See ``splitter_glass.dataset.run.generate`` (imports Ray and pyarrow)."""
+    from .run import generate as run
+
+    return run(*args, **kwargs)

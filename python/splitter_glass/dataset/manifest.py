@@ -1,0 +1,118 @@
+"""``manifest.json``: what a dataset folder holds, part by part.
+
+It records the spec (normal form and hash), the engine version, and for
+each finished part its file, first case, case count, size, SHA-256 and
+counts. It names no times or hosts, so two runs of one spec, with any
+number of workers, write the same manifest. It is rewritten whole (a
+temporary file renamed over it) after every part, so a run stopped at any
+point leaves a manifest of the parts that are really there.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+from typing import Any, Dict, Optional
+
+from .spec import Spec
+
+SCHEMA = "splitter-glass.dataset/1"
+FILE = "manifest.json"
+
+
+class DatasetError(ValueError):
+    """A dataset folder that cannot be resumed with this spec."""
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Writes ``data`` to ``path`` whole or not at all."""
+    tmp = path.with_name(f".{path.name}.partial")
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def sha256_of(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+class Manifest:
+    """The parts of one spec's dataset that are finished."""
+
+    def __init__(self, spec: Spec, engine: str, parts: Optional[Dict[int, Dict[str, Any]]] = None):
+        self.spec = spec
+        self.engine = engine
+        self.parts: Dict[int, Dict[str, Any]] = dict(parts or {})
+
+    @staticmethod
+    def load(folder: Path, spec: Spec, engine: str) -> "Manifest":
+        """The manifest in ``folder`` (empty if none); ``DatasetError`` if
+        it belongs to another spec or engine version."""
+        path = folder / FILE
+        if not path.exists():
+            return Manifest(spec, engine)
+        try:
+            doc = json.loads(path.read_bytes())
+        except ValueError as error:
+            raise DatasetError(f"'{path}' is not a readable manifest: {error}") from None
+        if not isinstance(doc, dict) or doc.get("schema") != SCHEMA:
+            raise DatasetError(f"'{path}' is not a {SCHEMA} manifest")
+        if doc.get("spec_sha256") != spec.sha256():
+            raise DatasetError(
+                f"'{folder}' holds a dataset of another spec (spec hash {doc.get('spec_sha256')}, "
+                f"this one {spec.sha256()}): give a new --out, or the spec it was made with"
+            )
+        if doc.get("engine") != engine:
+            raise DatasetError(
+                f"'{folder}' was made by engine {doc.get('engine')}, this is {engine}: "
+                "fractures may differ, so give a new --out"
+            )
+        parts = {int(p["index"]): p for p in doc.get("part_files", [])}
+        return Manifest(spec, engine, parts)
+
+    def kept(self, folder: Path, verify: bool) -> Dict[int, Dict[str, Any]]:
+        """The recorded parts whose file is there with its recorded size
+        (and, with ``verify``, its recorded SHA-256)."""
+        kept = {}
+        for index, entry in self.parts.items():
+            path = folder / entry["file"]
+            if not path.is_file() or path.stat().st_size != entry["bytes"]:
+                continue
+            if verify and sha256_of(path) != entry["sha256"]:
+                continue
+            kept[index] = entry
+        return kept
+
+    def to_json(self) -> Dict[str, Any]:
+        entries = [self.parts[i] for i in sorted(self.parts)]
+        totals = {
+            key: sum(e[key] for e in entries) for key in ("cases", "bytes", "fragments", "loose", "broke")
+        }
+        return {
+            "schema": SCHEMA,
+            "engine": self.engine,
+            "spec": self.spec.to_json(),
+            "spec_sha256": self.spec.sha256(),
+            "cases": self.spec.cases,
+            "part_size": self.spec.part_size,
+            "parts": self.spec.parts,
+            "complete": len(entries) == self.spec.parts,
+            "totals": totals,
+            "part_files": entries,
+        }
+
+    def save(self, folder: Path) -> None:
+        text = json.dumps(self.to_json(), indent=1, sort_keys=True) + "\n"
+        write_atomic(folder / FILE, text.encode())

@@ -1,0 +1,71 @@
+"""One part file: its cases, run one after the other, as Parquet bytes.
+
+This is what each Ray task does; it depends on the spec and the part's
+index only, so a part is the same bytes whichever worker makes it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from typing import Any, Dict
+
+from .. import _native
+from ..batch import run_case
+from . import cases, spec, table
+
+
+@dataclass(frozen=True)
+class Part:
+    """A finished part: its Parquet bytes and what it holds."""
+
+    index: int
+    data: bytes
+    cases: int
+    fragments: int
+    loose: int
+    broke: int
+
+    @property
+    def sha256(self) -> str:
+        return hashlib.sha256(self.data).hexdigest()
+
+    def file_name(self) -> str:
+        return file_name(self.index)
+
+
+def file_name(index: int) -> str:
+    """The file of part ``index``: ``part-00000.parquet``, …"""
+    return f"part-{index:05d}.parquet"
+
+
+def make(spec_json: Dict[str, Any], index: int) -> Part:
+    """Part ``index`` of the spec (given in its normal form, as sent to a
+    Ray worker). ``ValueError`` names the case the engine rejected."""
+    s = spec.parse(spec_json)
+    rows = []
+    for i in s.part_range(index):
+        c = cases.case(s, i)
+        try:
+            pane = run_case(c)
+        except ValueError as error:
+            raise ValueError(f"case {i} ({c}): {error}") from None
+        rows.append((i, c, pane))
+    data = table.table(rows, glb=s.glb)
+    metadata = {
+        "splitter_glass.part": index,
+        "splitter_glass.first_case": s.part_range(index).start,
+        "splitter_glass.spec_sha256": s.sha256(),
+        "splitter_glass.engine": _native.ENGINE_VERSION,
+    }
+    fragments = data.column("fragment_count").to_pylist()
+    loose = data.column("loose_count").to_pylist()
+    broke = sum(any(st.broke for st in pane.strikes) for _, _, pane in rows)
+    return Part(
+        index=index,
+        data=table.parquet_bytes(data, metadata),
+        cases=len(rows),
+        fragments=sum(fragments),
+        loose=sum(loose),
+        broke=broke,
+    )

@@ -1,0 +1,169 @@
+"""One part of a dataset as an Arrow table, and its Parquet bytes.
+
+One row per case: its parameters (``case``, ``seed``, ``width``,
+``height``, ``thickness``, ``glass``), its ``strikes`` with what each did,
+the fracture (``cracks``, ``fragments`` in place and ``fallen`` ones, each
+a list of structs whose rings are lists of ``[x, y]``), counts, the
+engine's ``fingerprint`` and, when asked, the case's ``glb`` bytes.
+Metres, m², m/s; pane frame (x right, y up from the lower-left corner).
+"""
+
+from __future__ import annotations
+
+import io
+from typing import List, Sequence, Tuple
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from .._native import Fragments, Pane
+from ..batch import Case
+
+POINT = pa.list_(pa.float64(), 2)
+RING = pa.list_(POINT)
+FRAGMENT = pa.struct(
+    [
+        ("id", pa.uint32()),
+        ("area", pa.float64()),
+        ("frame_contact", pa.float64()),
+        ("loose", pa.bool_()),
+        ("outer", RING),
+        ("holes", pa.list_(RING)),
+        ("cracks", pa.list_(pa.list_(pa.float64(), 4))),
+    ]
+)
+STRIKE = pa.struct(
+    [
+        ("x", pa.float64()),
+        ("y", pa.float64()),
+        ("velocity", pa.float64()),
+        ("seed", pa.uint64()),
+        ("hit", pa.string()),
+        ("fragment", pa.uint32()),
+        ("broke", pa.bool_()),
+        ("limit", pa.float64()),
+    ]
+)
+SCHEMA = pa.schema(
+    [
+        ("case", pa.int64()),
+        ("seed", pa.uint64()),
+        ("width", pa.float64()),
+        ("height", pa.float64()),
+        ("thickness", pa.float64()),
+        ("glass", pa.string()),
+        ("strikes", pa.list_(STRIKE)),
+        ("cracks", pa.list_(pa.list_(pa.float64(), 4))),
+        ("fragments", pa.list_(FRAGMENT)),
+        ("fallen", pa.list_(FRAGMENT)),
+        ("fragment_count", pa.uint32()),
+        ("loose_count", pa.uint32()),
+        ("fingerprint", pa.string()),
+        ("glb", pa.binary()),
+    ]
+)
+
+
+def _offsets(parts: Sequence[np.ndarray]) -> np.ndarray:
+    """Concatenates offset arrays (each starting at 0) into one, int32."""
+    out = [np.zeros(1, dtype=np.int64)]
+    base = 0
+    for offsets in parts:
+        out.append(offsets[1:] + base)
+        base += int(offsets[-1])
+    joined = np.concatenate(out)
+    if base > np.iinfo(np.int32).max:
+        raise ValueError("a part holds too many points for one Arrow list: lower part_size")
+    return joined.astype(np.int32)
+
+
+def _lengths_to_offsets(lengths: Sequence[int]) -> np.ndarray:
+    return np.concatenate([[0], np.cumsum(lengths, dtype=np.int64)]).astype(np.int32)
+
+
+def _points(arrays: Sequence[np.ndarray], width: int) -> pa.Array:
+    flat = np.concatenate([a.reshape(-1) for a in arrays]) if arrays else np.zeros(0)
+    return pa.FixedSizeListArray.from_arrays(pa.array(flat, pa.float64()), width)
+
+
+def _fragments(sets: Sequence[Fragments]) -> pa.Array:
+    """A ``list<FRAGMENT>`` array: one list per case."""
+    rings = pa.ListArray.from_arrays(
+        _offsets([f.outer_offsets for f in sets]), _points([f.outer_points for f in sets], 2)
+    )
+    hole_rings = pa.ListArray.from_arrays(
+        _offsets([f.hole_offsets for f in sets]), _points([f.hole_points for f in sets], 2)
+    )
+    holes = pa.ListArray.from_arrays(_offsets([f.fragment_hole_offsets for f in sets]), hole_rings)
+    cracks = pa.ListArray.from_arrays(
+        _offsets([f.crack_offsets for f in sets]), _points([f.crack_segments for f in sets], 4)
+    )
+
+    def column(name: str, kind: pa.DataType) -> pa.Array:
+        values = [getattr(f, name) for f in sets]
+        return pa.array(np.concatenate(values) if values else [], kind)
+
+    pieces = pa.StructArray.from_arrays(
+        [
+            column("ids", pa.uint32()),
+            column("areas", pa.float64()),
+            column("frame_contact", pa.float64()),
+            column("loose", pa.bool_()),
+            rings,
+            holes,
+            cracks,
+        ],
+        fields=list(FRAGMENT),
+    )
+    return pa.ListArray.from_arrays(_lengths_to_offsets([len(f) for f in sets]), pieces)
+
+
+def table(rows: Sequence[Tuple[int, Case, Pane]], glb: bool) -> pa.Table:
+    """The Arrow table of ``(index, case, pane)`` rows, in that order."""
+    strikes: List[list] = []
+    for _, _, pane in rows:
+        strikes.append(
+            [
+                {
+                    "x": s.x,
+                    "y": s.y,
+                    "velocity": s.velocity,
+                    "seed": s.seed,
+                    "hit": s.hit,
+                    "fragment": s.fragment,
+                    "broke": s.broke,
+                    "limit": s.limit,
+                }
+                for s in pane.strikes
+            ]
+        )
+    in_place = [pane.fragments() for _, _, pane in rows]
+    fallen = [pane.fallen() for _, _, pane in rows]
+    cracks = [pane.cracks() for _, _, pane in rows]
+    columns = [
+        pa.array([i for i, _, _ in rows], pa.int64()),
+        pa.array([c.seed for _, c, _ in rows], pa.uint64()),
+        pa.array([p.width for _, _, p in rows], pa.float64()),
+        pa.array([p.height for _, _, p in rows], pa.float64()),
+        pa.array([p.thickness for _, _, p in rows], pa.float64()),
+        pa.array([p.glass for _, _, p in rows], pa.string()),
+        pa.array(strikes, pa.list_(STRIKE)),
+        pa.ListArray.from_arrays(_lengths_to_offsets([len(c) for c in cracks]), _points(cracks, 4)),
+        _fragments(in_place),
+        _fragments(fallen),
+        pa.array([len(f) for f in in_place], pa.uint32()),
+        pa.array([int(f.loose.sum()) for f in in_place], pa.uint32()),
+        pa.array([p.fingerprint() for _, _, p in rows], pa.string()),
+        pa.array([p.to_glb() if glb else None for _, _, p in rows], pa.binary()),
+    ]
+    return pa.Table.from_arrays(columns, schema=SCHEMA)
+
+
+def parquet_bytes(data: pa.Table, metadata: dict) -> bytes:
+    """The Parquet file of ``data``: zstd, one row group, ``metadata`` in the
+    file's key-value metadata. The same table gives the same bytes."""
+    data = data.replace_schema_metadata({k: str(v) for k, v in metadata.items()})
+    sink = io.BytesIO()
+    pq.write_table(data, sink, compression="zstd", row_group_size=max(1, data.num_rows))
+    return sink.getvalue()

@@ -1,0 +1,28 @@
+//! `splitter_glass._native`: the Splitter engine for Python.
+//!
+//! A thin layer over the engine's public API: [`pane::Pane`] wraps a
+//! [`splitter::Fracture`] under the default model, [`report::StrikeReport`]
+//! says what a strike did, and [`fragments::Fragments`] and
+//! [`shards::Shards`] hand the pieces out as numpy arrays. The engine runs
+//! with the GIL released; its errors become `ValueError` with the engine's
+//! message. The Python package (`python/splitter_glass`) adds batches and
+//! datasets on top.
+
+mod errors;
+mod fragments;
+mod pane;
+mod report;
+mod shards;
+
+use pyo3::prelude::*;
+
+/// The engine's classes.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<pane::Pane>()?;
+    m.add_class::<report::StrikeReport>()?;
+    m.add_class::<fragments::Fragments>()?;
+    m.add_class::<shards::Shards>()?;
+    m.add("ENGINE_VERSION", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
