@@ -5,10 +5,11 @@
 # And a few more:
 #   make gallery - the CLI's pictures: out/gallery.png, out/fracture.{svg,json,glb}
 #   make bench   - criterion benchmarks of the engine and the physics
+#   make wheel   - the Python package: target/wheels/splitter_glass-*.whl
 
 PORT ?= 8080
 
-.PHONY: demo web test gallery bench clean
+.PHONY: demo web test gallery bench wheel clean
 
 demo: web
 	@echo ""
@@ -38,6 +39,9 @@ gallery:
 bench:
 	cargo bench -p splitter --bench pipeline
 	cargo bench -p splitter-sim
+
+wheel:
+	bash scripts/wheel.sh
 
 clean:
 	cargo clean

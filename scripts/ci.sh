@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Everything CI checks, in order. `make test` runs this; so does `.ci/run`.
 # Installs what it needs first (scripts/setup.sh: Rust targets, web/
-# packages, Debian's chromium; scripts/build-wasm.sh: the wasm-bindgen CLI).
+# packages, Debian's chromium; scripts/build-wasm.sh: the wasm-bindgen CLI;
+# scripts/python.sh: a Python venv with maturin, numpy, pytest, pyarrow,
+# ray and tqdm from PyPI).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -60,3 +62,6 @@ step "the CLI's main jobs run"
 cargo run --release -q -p splitter-cli -- gallery -o target/gallery.png
 cargo run --release -q -p splitter-cli -- bench --strikes 20 --velocity 40
 cargo run --release -q -p splitter-cli -- bench --strikes 5 --velocity 100 --glass tempered
+
+step "Python package: the wheel, a fresh-venv install, pytest (CLI equality, errors, GIL, batches, Ray datasets)"
+bash scripts/python.sh

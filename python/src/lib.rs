@@ -1,9 +1,10 @@
 //! `splitter_glass._native`: the Splitter engine for Python.
 //!
-//! A thin layer over the engine's public API: [`pane::Pane`] wraps a
-//! [`splitter::Fracture`] under the default model, [`report::StrikeReport`]
-//! says what a strike did, and [`fragments::Fragments`] and
-//! [`shards::Shards`] hand the pieces out as numpy arrays. The engine runs
+//! A thin layer over the engine's public API: `Pane` (`pane.rs`) wraps a
+//! [`splitter::Fracture`] under the default model, `StrikeReport`
+//! (`report.rs`) says what a strike did, and `Fragments` (`fragments.rs`)
+//! and `Shards` (`shards.rs`, [`splitter::solid::ShardBuffers`]) hand the
+//! pieces out as numpy arrays. The engine runs
 //! with the GIL released; its errors become `ValueError` with the engine's
 //! message. The Python package (`python/splitter_glass`) adds batches and
 //! datasets on top.

@@ -64,7 +64,11 @@ impl Pane {
     /// Every strike so far, in order (misses included).
     #[getter]
     fn strikes(&self) -> Vec<StrikeReport> {
-        self.fracture.strikes().iter().map(StrikeReport::from).collect()
+        self.fracture
+            .strikes()
+            .iter()
+            .map(StrikeReport::from)
+            .collect()
     }
 
     /// Width, metres.
@@ -127,7 +131,11 @@ impl Pane {
         let buffers: ShardBuffers = py.detach(|| {
             if fallen {
                 let pane = fracture.pane();
-                fracture.fallen().iter().map(|f| Shard::of(f, pane)).collect()
+                fracture
+                    .fallen()
+                    .iter()
+                    .map(|f| Shard::of(f, pane))
+                    .collect()
             } else {
                 fracture.shards().collect()
             }
@@ -138,7 +146,12 @@ impl Pane {
     /// Knocks every loose piece still in place out of the pane; returns
     /// their ids, `uint32`, in the order they fell.
     fn knock_out_loose<'py>(&mut self, py: Python<'py>) -> Bound<'py, PyArray1<u32>> {
-        let ids: Vec<u32> = self.fracture.knock_out_loose().iter().map(|f| f.id).collect();
+        let ids: Vec<u32> = self
+            .fracture
+            .knock_out_loose()
+            .iter()
+            .map(|f| f.id)
+            .collect();
         Array1::from_vec(ids).into_pyarray(py)
     }
 
