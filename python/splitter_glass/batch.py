@@ -9,7 +9,7 @@ the number of workers or the order they finish in.
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from concurrent.futures import CancelledError, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from typing import Any, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
@@ -103,8 +103,9 @@ def batch(
     glass at once. ``progress`` shows a tqdm bar on stderr: ``None`` (the
     default) shows one from ``PROGRESS_FROM`` cases when stderr is a
     terminal and tqdm is installed; ``True`` always (tqdm needed);
-    ``False`` never. The first bad case raises its ``ValueError`` or
-    ``TypeError``, with the case's index in the message.
+    ``False`` never. A bad case stops the batch: the bad case of lowest
+    index raises its ``ValueError`` or ``TypeError``, its index in the
+    message.
     """
     cases = [Case.of(c) for c in cases]
     if workers is None:
@@ -115,25 +116,34 @@ def batch(
         raise ValueError(f"workers must be at least 1, got {workers}")
     bar = _progress_bar(len(cases), progress)
     results: List[Optional[Pane]] = [None] * len(cases)
+    failures = {}
+    pool = ThreadPoolExecutor(max_workers=workers)
     try:
-        with ThreadPoolExecutor(max_workers=workers) as pool:
-            futures = {pool.submit(run_case, case): i for i, case in enumerate(cases)}
+        futures = {pool.submit(run_case, case): i for i, case in enumerate(cases)}
+        for future in as_completed(futures):
+            i = futures[future]
             try:
-                for future in as_completed(futures):
-                    i = futures[future]
-                    try:
-                        results[i] = future.result()
-                    except (ValueError, TypeError) as error:
-                        raise type(error)(f"case {i}: {error}") from error
-                    if bar is not None:
-                        bar.update(1)
-            except BaseException:
-                for future in futures:
-                    future.cancel()
-                raise
+                results[i] = future.result()
+            except (ValueError, TypeError) as error:
+                # Cases start in order, so the first bad case has run
+                # once the cases still queued are cancelled.
+                failures[i] = error
+                for queued in futures:
+                    queued.cancel()
+                continue
+            except CancelledError:
+                continue
+            if bar is not None:
+                bar.update(1)
     finally:
+        # On an error or Ctrl+C, cases not yet started do not run.
+        pool.shutdown(wait=True, cancel_futures=True)
         if bar is not None:
             bar.close()
+    if failures:
+        first = min(failures)
+        error = failures[first]
+        raise type(error)(f"case {first}: {error}") from error
     return results  # type: ignore[return-value]
 
 

@@ -17,6 +17,13 @@ mod shards;
 
 use pyo3::prelude::*;
 
+/// mimalloc for the engine's allocations (fragments are many small ones,
+/// and threads of a batch allocate at once); Python's own memory is not
+/// affected. Arrays handed to numpy keep their Rust buffer and free it
+/// through this allocator.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 /// The engine's classes.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {

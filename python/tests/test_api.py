@@ -141,3 +141,14 @@ def test_the_outline_keyword_is_not_there_yet() -> None:
     # rather than ignored.
     with pytest.raises(TypeError):
         sg.Pane(outline=[(0, 0), (1, 0), (0, 1)])  # type: ignore[call-arg]
+
+
+def test_the_one_mesh_recipe_of_the_bulk_shards_doc(broken: sg.Pane) -> None:
+    s = broken.shards()
+    first = np.repeat(s.vertex_offsets[:-1], np.diff(s.index_offsets))
+    triangles = (s.indices + first).reshape(-1, 3)
+    assert triangles.max() < len(s.positions)
+    for i in (0, len(s) // 2, len(s) - 1):
+        vertices, local = s.mesh(i)
+        t0, t1 = s.index_offsets[i] // 3, s.index_offsets[i + 1] // 3
+        assert (s.positions[triangles[t0:t1]] == vertices[local]).all()

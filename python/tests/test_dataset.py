@@ -31,7 +31,7 @@ def run(spec: Path, out: Path, *extra: str) -> subprocess.CompletedProcess:
 
 
 def hashes(folder: Path) -> Dict[str, str]:
-    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest = json.loads((folder / "_manifest.json").read_text())
     return {p["file"]: p["sha256"] for p in manifest["part_files"]}
 
 
@@ -136,11 +136,10 @@ def test_two_workers_make_the_one_worker_dataset_and_a_deleted_part_comes_back(t
     assert hashes(one) == hashes(two), "part by part by hash"
     for name, digest in hashes(two).items():
         assert dataset.manifest.sha256_of(two / name) == digest
-    assert (one / "manifest.json").read_bytes() == (two / "manifest.json").read_bytes()
-    manifest = json.loads((two / "manifest.json").read_text())
+    assert (one / "_manifest.json").read_bytes() == (two / "_manifest.json").read_bytes()
+    manifest = json.loads((two / "_manifest.json").read_text())
     assert manifest["complete"] and manifest["totals"]["cases"] == 500
-    rows = sum(pq.ParquetFile(two / name).metadata.num_rows for name in hashes(two))
-    assert rows == 500
+    assert pq.read_table(two).column("case").to_pylist() == list(range(500)), "the folder reads as one table"
 
     gone = two / "part-00003.parquet"
     before = gone.read_bytes()

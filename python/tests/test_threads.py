@@ -95,3 +95,11 @@ def test_a_progress_bar_on_request(capsys: pytest.CaptureFixture) -> None:
     assert "6/6" in err and "case" in err
     sg.batch(CASES[:6], workers=2)  # few cases: no bar unless asked
     assert capsys.readouterr().err == ""
+
+
+def test_the_bad_case_named_is_the_first_one() -> None:
+    good = {"strikes": [(0.7, 0.7, 30.0)]}
+    cases = [good] * 5 + [{"strikes": [(9.0, 0.5, 20.0)]}] + [good] * 5 + [{"strikes": [(0.5, 0.5, -1.0)]}]
+    for _ in range(5):
+        with pytest.raises(ValueError, match=r"^case 5: strike at \(9, 0.5\)"):
+            sg.batch(cases, workers=2)

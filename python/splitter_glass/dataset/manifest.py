@@ -1,4 +1,5 @@
-"""``manifest.json``: what a dataset folder holds, part by part.
+"""``_manifest.json``: what a dataset folder holds, part by part (the
+leading underscore keeps Arrow and Spark from reading it as data).
 
 It records the spec (normal form and hash), the engine version, and for
 each finished part its file, first case, case count, size, SHA-256 and
@@ -19,7 +20,7 @@ from typing import Any, Dict, Optional
 from .spec import Spec
 
 SCHEMA = "splitter-glass.dataset/1"
-FILE = "manifest.json"
+FILE = "_manifest.json"
 
 
 class DatasetError(ValueError):
