@@ -1,10 +1,9 @@
 //! `Fragments`: the pieces of a pane as numpy arrays.
 
-use numpy::ndarray::{Array1, Array2, Array3};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
-use pyo3::exceptions::PyIndexError;
+use crate::arrays::{self, matrix, rows, vector};
+use numpy::{PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PySlice};
+use pyo3::types::PyList;
 use splitter::{Fragment, Point};
 
 /// The fragments of a pane in flat arrays, gathered without the GIL.
@@ -64,19 +63,6 @@ impl Gathered {
     }
 }
 
-/// Points as an `(n, 2)` array without copying.
-fn points(py: Python<'_>, flat: Vec<f64>) -> Py<PyArray2<f64>> {
-    let n = flat.len() / 2;
-    Array2::from_shape_vec((n, 2), flat)
-        .expect("two numbers per point")
-        .into_pyarray(py)
-        .unbind()
-}
-
-fn vector<T: numpy::Element>(py: Python<'_>, v: Vec<T>) -> Py<PyArray1<T>> {
-    Array1::from_vec(v).into_pyarray(py).unbind()
-}
-
 /// The pieces of a pane (in place, or fallen) as numpy arrays, one entry
 /// per fragment, in the engine's fragment order. Rings are ragged, so
 /// they are stored flat with offsets: fragment `i`'s outer ring is
@@ -134,20 +120,16 @@ pub struct Fragments {
 
 impl Fragments {
     pub(crate) fn new(py: Python<'_>, g: Gathered) -> Self {
-        let cracks = g.crack_segments.len() / 4;
-        let crack_segments = Array3::from_shape_vec((cracks, 2, 2), g.crack_segments)
-            .expect("four numbers per segment")
-            .into_pyarray(py)
-            .unbind();
+        let crack_segments = arrays::segments(py, g.crack_segments).unbind();
         Fragments {
             count: g.ids.len(),
             ids: vector(py, g.ids),
             areas: vector(py, g.areas),
             frame_contact: vector(py, g.frame_contact),
             loose: vector(py, g.loose),
-            outer_points: points(py, g.outer_points),
+            outer_points: matrix(py, g.outer_points, 2),
             outer_offsets: vector(py, g.outer_offsets.clone()),
-            hole_points: points(py, g.hole_points),
+            hole_points: matrix(py, g.hole_points, 2),
             hole_offsets: vector(py, g.hole_offsets.clone()),
             fragment_hole_offsets: vector(py, g.fragment_hole_offsets.clone()),
             crack_segments,
@@ -160,21 +142,8 @@ impl Fragments {
     }
 
     fn check(&self, index: isize) -> PyResult<usize> {
-        let n = self.count as isize;
-        let i = if index < 0 { index + n } else { index };
-        if i < 0 || i >= n {
-            return Err(PyIndexError::new_err(format!(
-                "fragment index {index} is out of range for {n} fragments"
-            )));
-        }
-        Ok(i as usize)
+        arrays::index("fragment", index, self.count)
     }
-}
-
-/// `array[start:end]`: a view, no copy.
-fn rows<'py>(array: &Bound<'py, PyAny>, start: i64, end: i64) -> PyResult<Bound<'py, PyAny>> {
-    let slice = PySlice::new(array.py(), start as isize, end as isize, 1);
-    array.get_item(slice)
 }
 
 #[pymethods]

@@ -9,6 +9,7 @@
 //! message. The Python package (`python/splitter_glass`) adds batches and
 //! datasets on top.
 
+mod arrays;
 mod errors;
 mod fragments;
 mod pane;

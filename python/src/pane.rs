@@ -1,11 +1,11 @@
 //! `Pane`: a glass pane and its fracture.
 
+use crate::arrays;
 use crate::errors::{self, value_error};
 use crate::fragments::{Fragments, Gathered};
 use crate::report::StrikeReport;
 use crate::shards::Shards;
-use numpy::ndarray::{Array1, Array3};
-use numpy::{IntoPyArray, PyArray1, PyArray3};
+use numpy::{PyArray1, PyArray3};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use splitter::solid::ShardBuffers;
@@ -117,10 +117,7 @@ impl Pane {
             .cracks()
             .flat_map(|[a, b]| [a.x, a.y, b.x, b.y])
             .collect();
-        let n = flat.len() / 4;
-        Array3::from_shape_vec((n, 2, 2), flat)
-            .expect("four numbers per segment")
-            .into_pyarray(py)
+        arrays::segments(py, flat)
     }
 
     /// Every piece in place (or, with `fallen=True`, every piece knocked
@@ -152,7 +149,7 @@ impl Pane {
             .iter()
             .map(|f| f.id)
             .collect();
-        Array1::from_vec(ids).into_pyarray(py)
+        arrays::vector(py, ids).into_bound(py)
     }
 
     /// The `splitter.fracture/1` JSON document, the same bytes as the

@@ -1,24 +1,11 @@
 //! `Shards`: every shard of a pane in bulk numpy arrays, in the layout of
 //! `splitter::solid::ShardBuffers` (docs/bulk-shards.md).
 
-use numpy::ndarray::{Array1, Array2};
-use numpy::{IntoPyArray, PyArray1, PyArray2};
-use pyo3::exceptions::PyIndexError;
+use crate::arrays::{self, matrix, rows, vector};
+use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::{PySlice, PyTuple};
+use pyo3::types::PyTuple;
 use splitter::solid::ShardBuffers;
-
-fn matrix<T: numpy::Element>(py: Python<'_>, flat: Vec<T>, width: usize) -> Py<PyArray2<T>> {
-    let n = flat.len() / width;
-    Array2::from_shape_vec((n, width), flat)
-        .expect("whole rows")
-        .into_pyarray(py)
-        .unbind()
-}
-
-fn vector<T: numpy::Element>(py: Python<'_>, v: Vec<T>) -> Py<PyArray1<T>> {
-    Array1::from_vec(v).into_pyarray(py).unbind()
-}
 
 /// Every shard (each fragment as a solid slab of glass) in bulk arrays,
 /// shard after shard: the layout of the npm package's bulk form, see
@@ -110,25 +97,11 @@ impl Shards {
     /// Shard `index` as a mesh of its own: `(vertices float32 (k, 3),
     /// triangles uint32 (t, 3))`, both views into the bulk arrays.
     fn mesh<'py>(&self, py: Python<'py>, index: isize) -> PyResult<Bound<'py, PyTuple>> {
-        let n = self.count() as isize;
-        let i = if index < 0 { index + n } else { index };
-        if i < 0 || i >= n {
-            return Err(PyIndexError::new_err(format!(
-                "shard index {index} is out of range for {n} shards"
-            )));
-        }
-        let i = i as usize;
-        let slice = |a: u32, b: u32| PySlice::new(py, a as isize, b as isize, 1);
-        let vertices = self
-            .positions
-            .bind(py)
-            .as_any()
-            .get_item(slice(self.vertex_at[i], self.vertex_at[i + 1]))?;
-        let triangles = self
-            .indices
-            .bind(py)
-            .as_any()
-            .get_item(slice(self.index_at[i], self.index_at[i + 1]))?
+        let i = arrays::index("shard", index, self.count())?;
+        let (v0, v1) = (self.vertex_at[i], self.vertex_at[i + 1]);
+        let vertices = rows(self.positions.bind(py).as_any(), v0, v1)?;
+        let (i0, i1) = (self.index_at[i], self.index_at[i + 1]);
+        let triangles = rows(self.indices.bind(py).as_any(), i0, i1)?
             .call_method1("reshape", ((-1isize, 3isize),))?;
         PyTuple::new(py, [vertices, triangles])
     }

@@ -118,7 +118,7 @@ def test_rows_hold_the_parameters_and_the_fracture() -> None:
                 assert got["outer"] == want["outer"] and got["holes"] == want["holes"]
                 assert got["cracks"] == [[a, b, c, d] for (a, b), (c, d) in want["cracks"]]
         assert row["fragment_count"] == len(doc["fragments"])
-        assert row["fingerprint"] == pane.fingerprint() and row["glb"] == pane.to_glb()
+        assert row["glb"] == pane.to_glb()
     assert made.data == part.make(spec.to_json(), 1).data, "a part is the same bytes every time"
 
 

@@ -3,8 +3,8 @@
 One row per case: its parameters (``case``, ``seed``, ``width``,
 ``height``, ``thickness``, ``glass``), its ``strikes`` with what each did,
 the fracture (``cracks``, ``fragments`` in place and ``fallen`` ones, each
-a list of structs whose rings are lists of ``[x, y]``), counts, the
-engine's ``fingerprint`` and, when asked, the case's ``glb`` bytes.
+a list of structs whose rings are lists of ``[x, y]``), counts and, when
+asked, the case's ``glb`` bytes.
 Metres, m², m/s; pane frame (x right, y up from the lower-left corner).
 """
 
@@ -59,7 +59,6 @@ SCHEMA = pa.schema(
         ("fallen", pa.list_(FRAGMENT)),
         ("fragment_count", pa.uint32()),
         ("loose_count", pa.uint32()),
-        ("fingerprint", pa.string()),
         ("glb", pa.binary()),
     ]
 )
@@ -154,16 +153,36 @@ def table(rows: Sequence[Tuple[int, Case, Pane]], glb: bool) -> pa.Table:
         _fragments(fallen),
         pa.array([len(f) for f in in_place], pa.uint32()),
         pa.array([int(f.loose.sum()) for f in in_place], pa.uint32()),
-        pa.array([p.fingerprint() for _, _, p in rows], pa.string()),
         pa.array([p.to_glb() if glb else None for _, _, p in rows], pa.binary()),
     ]
     return pa.Table.from_arrays(columns, schema=SCHEMA)
 
 
+#: Columns with min/max statistics (for filters such as ``glass ==
+#: "tempered"``); the geometry has none: computing them cost more than
+#: compressing it.
+STATISTICS = ["case", "seed", "width", "height", "thickness", "glass", "fragment_count", "loose_count"]
+#: Dictionary-encoded columns (a few distinct strings); plain elsewhere.
+DICTIONARY = ["glass", "strikes.list.element.hit"]
+
+
 def parquet_bytes(data: pa.Table, metadata: dict) -> bytes:
     """The Parquet file of ``data``: zstd, one row group, ``metadata`` in the
-    file's key-value metadata. The same table gives the same bytes."""
+    file's key-value metadata. The same table gives the same bytes.
+
+    On the 500 cases of examples/dataset/small.toml, plain encoding with
+    statistics on the parameters only writes 2.7 times as fast as pyarrow's
+    defaults (dictionary attempts and statistics on every column) and 25 %
+    smaller; byte-stream-split floats came out twice as large.
+    """
     data = data.replace_schema_metadata({k: str(v) for k, v in metadata.items()})
     sink = io.BytesIO()
-    pq.write_table(data, sink, compression="zstd", row_group_size=max(1, data.num_rows))
+    pq.write_table(
+        data,
+        sink,
+        compression="zstd",
+        row_group_size=max(1, data.num_rows),
+        use_dictionary=DICTIONARY,
+        write_statistics=STATISTICS,
+    )
     return sink.getvalue()
