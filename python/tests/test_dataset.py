@@ -3,6 +3,7 @@ with 1 or 2 workers; a deleted part comes back the same)."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import subprocess
 import sys
@@ -51,8 +52,6 @@ def test_cases_depend_on_the_master_seed_and_index_only() -> None:
     other = dataset.parse({**spec.to_json(), "master_seed": spec.master_seed + 1})
     assert dataset.case(other, 0) != forwards[0]
     # The documented derivation, spelled out.
-    import hashlib
-
     digest = hashlib.blake2b(
         b"splitter-glass/case" + (2026).to_bytes(8, "little") + (7).to_bytes(8, "little"), digest_size=8
     ).digest()
@@ -135,7 +134,7 @@ def test_two_workers_make_the_one_worker_dataset_and_a_deleted_part_comes_back(t
     assert len(hashes(one)) == 10
     assert hashes(one) == hashes(two), "part by part by hash"
     for name, digest in hashes(two).items():
-        assert dataset.manifest.sha256_of(two / name) == digest
+        assert hashlib.sha256((two / name).read_bytes()).hexdigest() == digest
     assert (one / "_manifest.json").read_bytes() == (two / "_manifest.json").read_bytes()
     manifest = json.loads((two / "_manifest.json").read_text())
     assert manifest["complete"] and manifest["totals"]["cases"] == 500
@@ -153,6 +152,13 @@ def test_two_workers_make_the_one_worker_dataset_and_a_deleted_part_comes_back(t
 
     nothing = run(SMALL, two)
     assert nothing.returncode == 0 and json.loads(nothing.stdout)["made"] == 0
+
+    # Workers writing into a shared folder themselves: the same files.
+    shared = tmp_path / "shared"
+    fourth = run(SMALL, shared, "--workers", "2", "--shared")
+    assert fourth.returncode == 0, fourth.stderr
+    assert (shared / "_manifest.json").read_bytes() == (one / "_manifest.json").read_bytes()
+    assert all((shared / n).read_bytes() == (one / n).read_bytes() for n in hashes(one))
 
 
 def test_a_folder_of_another_spec_is_refused(tmp_path: Path) -> None:

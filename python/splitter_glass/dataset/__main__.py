@@ -1,6 +1,7 @@
-"""``python -m splitter_glass.dataset --spec SPEC --out DIR [--address ADDR] [--workers N]``
+"""``python -m splitter_glass.dataset --spec SPEC --out DIR [--address ADDR] [--workers N] [--shared]``
 
-Makes the dataset of SPEC (TOML or JSON) in DIR, or the parts DIR lacks.
+Makes the dataset of SPEC (TOML or JSON) in DIR (a path, or a URI such as
+``s3://bucket/prefix``), or the parts DIR lacks.
 Progress goes to stderr, one JSON line of figures to stdout. Exit code 2
 and one line on stderr for a bad spec, a folder of another spec, or a case
 the engine rejects.
@@ -25,7 +26,9 @@ def main(argv: Optional[List[str]] = None) -> int:
         description="Make a fracture dataset (Parquet parts and a manifest) on a Ray cluster.",
     )
     parser.add_argument("--spec", required=True, type=Path, help="the spec, .toml or .json")
-    parser.add_argument("--out", required=True, type=Path, help="the dataset folder (made if missing)")
+    parser.add_argument(
+        "--out", required=True, help="the dataset folder, a path or a URI such as s3://bucket/prefix (made if missing)"
+    )
     parser.add_argument(
         "--address",
         help="a Ray cluster to join (host:port, ray://host:port, or 'auto'); "
@@ -36,6 +39,12 @@ def main(argv: Optional[List[str]] = None) -> int:
         type=int,
         help="tasks at once, one CPU each (default: the cluster's CPUs; "
         "a local cluster gets this many CPUs)",
+    )
+    parser.add_argument(
+        "--shared",
+        action="store_true",
+        help="every worker reaches --out (a shared file system or an object store): "
+        "workers write their parts themselves instead of sending them to this process",
     )
     parser.add_argument("--verify", action="store_true", help="re-hash kept parts before trusting them")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -51,6 +60,7 @@ def main(argv: Optional[List[str]] = None) -> int:
             args.out,
             address=args.address,
             workers=args.workers,
+            shared=args.shared,
             verify=args.verify,
             progress=not args.quiet,
         )

@@ -4,20 +4,18 @@ leading underscore keeps Arrow and Spark from reading it as data).
 It records the spec (normal form and hash), the engine version, and for
 each finished part its file, first case, case count, size, SHA-256 and
 counts. It names no times or hosts, so two runs of one spec, with any
-number of workers, write the same manifest. It is rewritten whole (a
-temporary file renamed over it) after every part, so a run stopped at any
-point leaves a manifest of the parts that are really there.
+number of workers, write the same manifest. It is written whole (a
+temporary file renamed over it) and only after the parts it lists, so a
+run stopped at any point leaves a manifest of parts that are really there.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
-import os
-from pathlib import Path
 from typing import Any, Dict, Optional
 
 from .spec import Spec
+from .storage import Folder
 
 SCHEMA = "splitter-glass.dataset/1"
 FILE = "_manifest.json"
@@ -25,28 +23,6 @@ FILE = "_manifest.json"
 
 class DatasetError(ValueError):
     """A dataset folder that cannot be resumed with this spec."""
-
-
-def write_atomic(path: Path, data: bytes) -> None:
-    """Writes ``data`` to ``path`` whole or not at all."""
-    tmp = path.with_name(f".{path.name}.partial")
-    try:
-        with open(tmp, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-
-
-def sha256_of(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 class Manifest:
@@ -58,14 +34,15 @@ class Manifest:
         self.parts: Dict[int, Dict[str, Any]] = dict(parts or {})
 
     @staticmethod
-    def load(folder: Path, spec: Spec, engine: str) -> "Manifest":
+    def load(folder: Folder, spec: Spec, engine: str) -> "Manifest":
         """The manifest in ``folder`` (empty if none); ``DatasetError`` if
         it belongs to another spec or engine version."""
-        path = folder / FILE
-        if not path.exists():
+        path = f"{folder}/{FILE}"
+        text = folder.read(FILE)
+        if text is None:
             return Manifest(spec, engine)
         try:
-            doc = json.loads(path.read_bytes())
+            doc = json.loads(text)
         except ValueError as error:
             raise DatasetError(f"'{path}' is not a readable manifest: {error}") from None
         if not isinstance(doc, dict) or doc.get("schema") != SCHEMA:
@@ -83,15 +60,14 @@ class Manifest:
         parts = {int(p["index"]): p for p in doc.get("part_files", [])}
         return Manifest(spec, engine, parts)
 
-    def kept(self, folder: Path, verify: bool) -> Dict[int, Dict[str, Any]]:
+    def kept(self, folder: Folder, verify: bool) -> Dict[int, Dict[str, Any]]:
         """The recorded parts whose file is there with its recorded size
         (and, with ``verify``, its recorded SHA-256)."""
         kept = {}
         for index, entry in self.parts.items():
-            path = folder / entry["file"]
-            if not path.is_file() or path.stat().st_size != entry["bytes"]:
+            if folder.size(entry["file"]) != entry["bytes"]:
                 continue
-            if verify and sha256_of(path) != entry["sha256"]:
+            if verify and folder.sha256(entry["file"]) != entry["sha256"]:
                 continue
             kept[index] = entry
         return kept
@@ -114,6 +90,6 @@ class Manifest:
             "part_files": entries,
         }
 
-    def save(self, folder: Path) -> None:
+    def save(self, folder: Folder) -> None:
         text = json.dumps(self.to_json(), indent=1, sort_keys=True) + "\n"
-        write_atomic(folder / FILE, text.encode())
+        folder.write(FILE, text.encode())

@@ -1,7 +1,9 @@
 """One part file: its cases, run one after the other, as Parquet bytes.
 
 This is what each Ray task does; it depends on the spec and the part's
-index only, so a part is the same bytes whichever worker makes it.
+index only, so a part is the same bytes whichever worker makes it. The
+task hands the bytes back to the driver (``make``) or, when the output
+folder is shared, writes them there itself (``make_and_write``).
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from typing import Any, Dict
 from .. import _native
 from ..batch import run_case
 from . import cases, spec, table
+from .storage import Folder
 
 
 @dataclass(frozen=True)
@@ -20,6 +23,7 @@ class Part:
     """A finished part: its Parquet bytes and what it holds."""
 
     index: int
+    first_case: int
     data: bytes
     cases: int
     fragments: int
@@ -32,6 +36,20 @@ class Part:
 
     def file_name(self) -> str:
         return file_name(self.index)
+
+    def entry(self) -> Dict[str, Any]:
+        """The part's record in the manifest."""
+        return {
+            "index": self.index,
+            "file": self.file_name(),
+            "first_case": self.first_case,
+            "cases": self.cases,
+            "bytes": len(self.data),
+            "sha256": self.sha256,
+            "fragments": self.fragments,
+            "loose": self.loose,
+            "broke": self.broke,
+        }
 
 
 def file_name(index: int) -> str:
@@ -63,9 +81,18 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
     broke = sum(any(st.broke for st in pane.strikes) for _, _, pane in rows)
     return Part(
         index=index,
+        first_case=s.part_range(index).start,
         data=table.parquet_bytes(data, metadata),
         cases=len(rows),
         fragments=sum(fragments),
         loose=sum(loose),
         broke=broke,
     )
+
+
+def make_and_write(spec_json: Dict[str, Any], index: int, location: str) -> Dict[str, Any]:
+    """Part ``index``, written by this worker into the shared folder at
+    ``location``; returns its manifest record."""
+    made = make(spec_json, index)
+    Folder(location).write(made.file_name(), made.data)
+    return made.entry()

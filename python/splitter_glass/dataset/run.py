@@ -1,26 +1,35 @@
 """Makes a dataset's missing parts on a Ray cluster and writes them.
 
 The driver (this process) decides which parts are missing, keeps up to
-``workers`` Ray tasks in flight (one CPU each), writes each finished part
-into the output folder whole (a temporary file renamed into place) and
-rewrites the manifest after every part. Parts travel back to the driver
-through Ray's object store, so workers need no shared file system.
+``workers`` Ray tasks in flight (one CPU each) and rewrites the manifest
+as parts come in (every ``SAVE_EVERY`` seconds, and at the end). By
+default parts travel back to the driver through Ray's object store and the
+driver writes them (workers need no shared storage); with ``shared`` every
+worker writes its own parts into the output folder (a shared file system
+or an object store URI), and only their records come back, so the driver
+is no bottleneck.
 """
 
 from __future__ import annotations
 
 import logging
+import os
 import sys
 import time
+from collections import deque
 from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, Callable, List, Optional
+from typing import Any, Callable, List, Optional, Union
 
 from .. import _native
 from ..batch import default_workers
 from . import part as parts
-from .manifest import Manifest, write_atomic
+from .manifest import Manifest
 from .spec import Spec
+from .storage import Folder
+
+#: Seconds between rewrites of the manifest during a run (and once at the
+#: end): a part written but not yet recorded is only made again.
+SAVE_EVERY = 2.0
 
 
 @dataclass(frozen=True)
@@ -88,9 +97,10 @@ def _ray() -> Any:
 
 def generate(
     spec: Spec,
-    out: Path,
+    out: Union[str, "os.PathLike[str]"],
     address: Optional[str] = None,
     workers: Optional[int] = None,
+    shared: bool = False,
     verify: bool = False,
     progress: bool = True,
     log: Callable[[str], None] = lambda line: print(line, file=sys.stderr),
@@ -101,12 +111,15 @@ def generate(
     machine belongs to); without, it starts a local one of ``workers``
     CPUs (default: this machine's cores), unless Ray is already running in
     this process. ``workers`` also caps the tasks in flight (default: the
-    cluster's CPUs). Finished parts listed in the manifest are kept when
-    their file has its recorded size (``verify``: its recorded SHA-256).
+    cluster's CPUs). ``out`` is a path or a URI of pyarrow's file systems
+    (``s3://…``); with ``shared`` the workers write the parts there
+    themselves. Finished parts listed in the manifest are kept when their
+    file has its recorded size (``verify``: its recorded SHA-256).
     """
     if workers is not None and workers < 1:
         raise ValueError(f"workers must be at least 1, got {workers}")
-    out.mkdir(parents=True, exist_ok=True)
+    out = Folder(os.fspath(out))
+    out.make()
     manifest = Manifest.load(out, spec, _native.ENGINE_VERSION)
     kept = manifest.kept(out, verify)
     manifest.parts = dict(kept)
@@ -137,16 +150,18 @@ def generate(
         in_flight = workers or cpus
         ready = time.perf_counter()
         log(f"Ray: {cpus} CPUs, {in_flight} tasks at once")
-        make = ray.remote(num_cpus=1)(parts.make)
         spec_json = spec.to_json()
+        make = ray.remote(num_cpus=1)(parts.make_and_write if shared else parts.make)
+        extra = (out.location,) if shared else ()
         bar = Progress(spec.cases, done_cases, progress, log)
         pending: List[Any] = []
-        queue = list(missing)
+        queue = deque(missing)
         made = cases_made = 0
+        saved = time.perf_counter()
         try:
             while queue or pending:
                 while queue and len(pending) < in_flight:
-                    pending.append(make.remote(spec_json, queue.pop(0)))
+                    pending.append(make.remote(spec_json, queue.popleft(), *extra))
                 finished, pending = ray.wait(pending, num_returns=1)
                 for ref in finished:
                     try:
@@ -154,24 +169,21 @@ def generate(
                     except ray.exceptions.RayTaskError as error:
                         cause = getattr(error, "cause", None)
                         raise (cause if isinstance(cause, Exception) else error) from None
-                    name = result.file_name()
-                    write_atomic(out / name, result.data)
-                    manifest.parts[result.index] = {
-                        "index": result.index,
-                        "file": name,
-                        "first_case": spec.part_range(result.index).start,
-                        "cases": result.cases,
-                        "bytes": len(result.data),
-                        "sha256": result.sha256,
-                        "fragments": result.fragments,
-                        "loose": result.loose,
-                        "broke": result.broke,
-                    }
-                    manifest.save(out)
+                    if shared:
+                        entry = result
+                    else:
+                        out.write(result.file_name(), result.data)
+                        entry = result.entry()
+                    manifest.parts[entry["index"]] = entry
+                    if time.perf_counter() - saved > SAVE_EVERY:
+                        manifest.save(out)
+                        saved = time.perf_counter()
                     made += 1
-                    cases_made += result.cases
-                    bar.update(result.cases)
+                    cases_made += entry["cases"]
+                    bar.update(entry["cases"])
         finally:
+            # Also on an error or Ctrl+C: record every part written.
+            manifest.save(out)
             bar.close()
             for ref in pending:
                 ray.cancel(ref)
