@@ -32,7 +32,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument(
         "--address",
         help="a Ray cluster to join (host:port, ray://host:port, or 'auto'); "
-        "without it a local cluster starts",
+        "without it (and without RAY_ADDRESS) a local cluster starts",
     )
     parser.add_argument(
         "--workers",

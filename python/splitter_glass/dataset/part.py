@@ -68,8 +68,9 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
             pane = run_case(c)
         except ValueError as error:
             raise ValueError(f"case {i} ({c}): {error}") from None
-        rows.append((i, c, pane))
-    data = table.table(rows, glb=s.glb)
+        rows.append(table.Row.of(i, c, pane, glb=s.glb))
+        del pane
+    data = table.table(rows)
     metadata = {
         "splitter_glass.part": index,
         "splitter_glass.first_case": s.part_range(index).start,
@@ -78,7 +79,7 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
     }
     fragments = data.column("fragment_count").to_pylist()
     loose = data.column("loose_count").to_pylist()
-    broke = sum(any(st.broke for st in pane.strikes) for _, _, pane in rows)
+    broke = sum(r.broke for r in rows)
     return Part(
         index=index,
         first_case=s.part_range(index).start,

@@ -107,8 +107,9 @@ def generate(
 ) -> Summary:
     """Makes every part of ``spec`` that ``out`` lacks.
 
-    With ``address`` it joins that Ray cluster (``"auto"``: the one this
-    machine belongs to); without, it starts a local one of ``workers``
+    With ``address`` (or ``RAY_ADDRESS`` in the environment) it joins that
+    Ray cluster (``"auto"``: the one this machine belongs to); without, it
+    starts a local one of ``workers``
     CPUs (default: this machine's cores), unless Ray is already running in
     this process. ``workers`` also caps the tasks in flight (default: the
     cluster's CPUs). ``out`` is a path or a URI of pyarrow's file systems
@@ -135,6 +136,9 @@ def generate(
 
     ray = _ray()
     started = time.perf_counter()
+    # Inside a Ray job (`ray job submit`, KubeRay's RayJob) Ray names the
+    # cluster in RAY_ADDRESS: join it rather than start one.
+    address = address or os.environ.get("RAY_ADDRESS") or None
     own_cluster = not ray.is_initialized()
     if own_cluster:
         if address is None:

@@ -11,7 +11,8 @@ Metres, m², m/s; pane frame (x right, y up from the lower-left corner).
 from __future__ import annotations
 
 import io
-from typing import List, Sequence, Tuple
+from dataclasses import dataclass
+from typing import List, Optional, Sequence
 
 import numpy as np
 import pyarrow as pa
@@ -118,42 +119,76 @@ def _fragments(sets: Sequence[Fragments]) -> pa.Array:
     return pa.ListArray.from_arrays(_lengths_to_offsets([len(f) for f in sets]), pieces)
 
 
-def table(rows: Sequence[Tuple[int, Case, Pane]], glb: bool) -> pa.Table:
-    """The Arrow table of ``(index, case, pane)`` rows, in that order."""
-    strikes: List[list] = []
-    for _, _, pane in rows:
-        strikes.append(
-            [
-                {
-                    "x": s.x,
-                    "y": s.y,
-                    "velocity": s.velocity,
-                    "seed": s.seed,
-                    "hit": s.hit,
-                    "fragment": s.fragment,
-                    "broke": s.broke,
-                    "limit": s.limit,
-                }
-                for s in pane.strikes
-            ]
+@dataclass(frozen=True)
+class Row:
+    """What one case's row needs, taken from its pane at once so that the
+    pane (several times larger: it keeps triangles and the arrangement)
+    can go before the part is done."""
+
+    index: int
+    case: Case
+    width: float
+    height: float
+    thickness: float
+    glass: str
+    strikes: List[dict]
+    cracks: np.ndarray
+    fragments: Fragments
+    fallen: Fragments
+    glb: Optional[bytes]
+
+    @staticmethod
+    def of(index: int, case: Case, pane: Pane, glb: bool) -> "Row":
+        strikes = [
+            {
+                "x": s.x,
+                "y": s.y,
+                "velocity": s.velocity,
+                "seed": s.seed,
+                "hit": s.hit,
+                "fragment": s.fragment,
+                "broke": s.broke,
+                "limit": s.limit,
+            }
+            for s in pane.strikes
+        ]
+        return Row(
+            index=index,
+            case=case,
+            width=pane.width,
+            height=pane.height,
+            thickness=pane.thickness,
+            glass=pane.glass,
+            strikes=strikes,
+            cracks=pane.cracks(),
+            fragments=pane.fragments(),
+            fallen=pane.fallen(),
+            glb=pane.to_glb() if glb else None,
         )
-    in_place = [pane.fragments() for _, _, pane in rows]
-    fallen = [pane.fallen() for _, _, pane in rows]
-    cracks = [pane.cracks() for _, _, pane in rows]
+
+    @property
+    def broke(self) -> bool:
+        return any(s["broke"] for s in self.strikes)
+
+
+def table(rows: Sequence[Row]) -> pa.Table:
+    """The Arrow table of ``rows``, in that order."""
+    cracks = [r.cracks for r in rows]
+    in_place = [r.fragments for r in rows]
     columns = [
-        pa.array([i for i, _, _ in rows], pa.int64()),
-        pa.array([c.seed for _, c, _ in rows], pa.uint64()),
-        pa.array([p.width for _, _, p in rows], pa.float64()),
-        pa.array([p.height for _, _, p in rows], pa.float64()),
-        pa.array([p.thickness for _, _, p in rows], pa.float64()),
-        pa.array([p.glass for _, _, p in rows], pa.string()),
-        pa.array(strikes, pa.list_(STRIKE)),
+        pa.array([r.index for r in rows], pa.int64()),
+        pa.array([r.case.seed for r in rows], pa.uint64()),
+        pa.array([r.width for r in rows], pa.float64()),
+        pa.array([r.height for r in rows], pa.float64()),
+        pa.array([r.thickness for r in rows], pa.float64()),
+        pa.array([r.glass for r in rows], pa.string()),
+        pa.array([r.strikes for r in rows], pa.list_(STRIKE)),
         pa.ListArray.from_arrays(_lengths_to_offsets([len(c) for c in cracks]), _points(cracks, 4)),
         _fragments(in_place),
-        _fragments(fallen),
+        _fragments([r.fallen for r in rows]),
         pa.array([len(f) for f in in_place], pa.uint32()),
         pa.array([int(f.loose.sum()) for f in in_place], pa.uint32()),
-        pa.array([p.to_glb() if glb else None for _, _, p in rows], pa.binary()),
+        pa.array([r.glb for r in rows], pa.binary()),
     ]
     return pa.Table.from_arrays(columns, schema=SCHEMA)
 
