@@ -22,6 +22,9 @@ try:
     raised = None
 except ValueError as error:
     raised = str(error)
+from splitter_glass import dataset  # specs and cases need no extras
+spec = dataset.parse({"cases": 3, "part_size": 2})
+assert dataset.case(spec, 2).seed == dataset.case_seed(0, 2)
 names = sorted(d.metadata["Name"].lower() for d in md.distributions())
 print(json.dumps({
     "broke": report.broke, "fragments": len(f), "shards": len(s), "area": float(f.areas.sum()),

@@ -1,4 +1,6 @@
-"""Fracture datasets on a Ray cluster: ``python -m splitter_glass.dataset``.
+"""Fracture datasets on a Ray cluster: ``python -m splitter_glass.dataset``
+(needs ``pip install 'splitter-glass[dataset]'``: Ray, pyarrow, tqdm; they
+are imported only when parts are made, so specs and cases work without).
 
 A spec (``spec.py``) gives the distributions of panes and strikes and one
 master seed; each case derives from the master seed and its index alone
@@ -10,13 +12,7 @@ a re-run makes only the parts that are missing (``run.py``).
 
 from .cases import case, case_seed
 from .manifest import DatasetError
+from .run import Summary, generate
 from .spec import Spec, SpecError, load, parse
 
-__all__ = ["DatasetError", "Spec", "SpecError", "case", "case_seed", "generate", "load", "parse"]
-
-
-def generate(*args, **kwargs):  # type: ignore[no-untyped-def]
-    """See ``splitter_glass.dataset.run.generate`` (imports Ray and pyarrow)."""
-    from .run import generate as run
-
-    return run(*args, **kwargs)
+__all__ = ["DatasetError", "Spec", "SpecError", "Summary", "case", "case_seed", "generate", "load", "parse"]

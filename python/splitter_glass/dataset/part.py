@@ -14,7 +14,7 @@ from typing import Any, Dict
 
 from .. import _native
 from ..batch import run_case
-from . import cases, spec, table
+from . import cases, spec
 from .storage import Folder
 
 
@@ -60,6 +60,8 @@ def file_name(index: int) -> str:
 def make(spec_json: Dict[str, Any], index: int) -> Part:
     """Part ``index`` of the spec (given in its normal form, as sent to a
     Ray worker). ``ValueError`` names the case the engine rejected."""
+    from . import table  # pyarrow: only where parts are made
+
     s = spec.parse(spec_json)
     rows = []
     for i in s.part_range(index):
