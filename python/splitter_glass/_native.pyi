@@ -4,15 +4,18 @@ Units: metres, m/s, kg; the pane frame has x right and y up from the
 pane's lower-left corner and z through the thickness (+z the front).
 """
 
-from typing import List, Literal, Optional, Tuple
+from typing import List, Literal, Optional, Tuple, final
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = ["ENGINE_VERSION", "Fragments", "Pane", "Shards", "StrikeReport"]
+
 ENGINE_VERSION: str
 
-Glass = Literal["annealed", "tempered", "laminated"]
+_Glass = Literal["annealed", "tempered", "laminated"]
 
+@final
 class StrikeReport:
     """What one strike did (read-only)."""
 
@@ -45,6 +48,7 @@ class StrikeReport:
     def energy(self) -> Optional[float]:
         """velocity - limit, m/s; None unless it hit held glass."""
 
+@final
 class Fragments:
     """Pieces of a pane as numpy arrays, one entry per fragment; ragged
     rings flat with offsets (fragment i's outer ring is
@@ -91,6 +95,7 @@ class Fragments:
     def cracks(self, index: int) -> npt.NDArray[np.float64]:
         """Fragment ``index``'s inner cracks, (k, 2, 2), a view."""
 
+@final
 class Shards:
     """Every shard in bulk arrays (docs/bulk-shards.md): shard i owns
     vertices ``vertex_offsets[i]:vertex_offsets[i + 1]`` and indices
@@ -135,16 +140,17 @@ class Shards:
     def mesh(self, index: int) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.uint32]]:
         """Shard ``index``: vertices (k, 3) and triangles (t, 3), views."""
 
+@final
 class Pane:
     """A glass pane and every strike it took (one thread at a time)."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         width: float = 1.4,
         height: float = 1.4,
         thickness: float = 0.006,
-        glass: Glass | str = "annealed",
-    ) -> None:
+        glass: _Glass | str = "annealed",
+    ) -> "Pane":
         """Sides 0.01-100 m (at most 100:1), thickness up to 0.1 m.
         ValueError on a bad size or glass, TypeError on a non-number."""
     def strike(self, x: float, y: float, velocity: float, seed: Optional[int] = None) -> StrikeReport:
@@ -160,7 +166,7 @@ class Pane:
     @property
     def thickness(self) -> float: ...
     @property
-    def glass(self) -> Glass: ...
+    def glass(self) -> _Glass: ...
     def fragments(self) -> Fragments:
         """The pieces still in place, held or loose."""
     def fallen(self) -> Fragments:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 from concurrent.futures import CancelledError, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
-from typing import Any, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 from ._native import Pane
 
@@ -78,7 +78,7 @@ def _seed(value: Any) -> int:
     """A case's seed: an int from 0 to 2**64 - 1."""
     if isinstance(value, bool) or not hasattr(value, "__index__"):
         raise TypeError(f"seed must be an int, got {type(value).__name__}")
-    seed = value.__index__()
+    seed: int = value.__index__()
     if not 0 <= seed < _SEEDS:
         raise ValueError(f"seed must be an integer from 0 to 2^64 - 1, got {seed}")
     return seed
@@ -116,7 +116,7 @@ def batch(
         raise ValueError(f"workers must be at least 1, got {workers}")
     bar = _progress_bar(len(cases), progress)
     results: List[Optional[Pane]] = [None] * len(cases)
-    failures = {}
+    failures: Dict[int, Exception] = {}
     pool = ThreadPoolExecutor(max_workers=workers)
     try:
         futures = {pool.submit(run_case, case): i for i, case in enumerate(cases)}
@@ -142,8 +142,8 @@ def batch(
             bar.close()
     if failures:
         first = min(failures)
-        error = failures[first]
-        raise type(error)(f"case {first}: {error}") from error
+        cause = failures[first]
+        raise type(cause)(f"case {first}: {cause}") from cause
     return results  # type: ignore[return-value]
 
 

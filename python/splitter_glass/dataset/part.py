@@ -79,16 +79,16 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
         "splitter_glass.spec_sha256": s.sha256(),
         "splitter_glass.engine": _native.ENGINE_VERSION,
     }
-    fragments = data.column("fragment_count").to_pylist()
-    loose = data.column("loose_count").to_pylist()
+    fragments = sum(len(r.fragments) for r in rows)
+    loose = sum(int(r.fragments.loose.sum()) for r in rows)
     broke = sum(r.broke for r in rows)
     return Part(
         index=index,
         first_case=s.part_range(index).start,
         data=table.parquet_bytes(data, metadata),
         cases=len(rows),
-        fragments=sum(fragments),
-        loose=sum(loose),
+        fragments=fragments,
+        loose=loose,
         broke=broke,
     )
 

@@ -18,7 +18,7 @@ import sys
 import time
 from collections import deque
 from dataclasses import dataclass
-from typing import Any, Callable, List, Optional, Union
+from typing import Any, Callable, Dict, List, Optional, Union
 
 from .. import _native
 from ..batch import default_workers
@@ -46,7 +46,7 @@ class Summary:
     seconds: float
     startup_seconds: float
 
-    def to_json(self) -> dict:
+    def to_json(self) -> Dict[str, Any]:
         rate = self.cases_made / self.seconds if self.seconds > 0 else 0.0
         return {**self.__dict__, "cases_per_second": round(rate, 2)}
 
@@ -119,10 +119,10 @@ def generate(
     """
     if workers is not None and workers < 1:
         raise ValueError(f"workers must be at least 1, got {workers}")
-    out = Folder(os.fspath(out))
-    out.make()
-    manifest = Manifest.load(out, spec, _native.ENGINE_VERSION)
-    kept = manifest.kept(out, verify)
+    folder = Folder(os.fspath(out))
+    folder.make()
+    manifest = Manifest.load(folder, spec, _native.ENGINE_VERSION)
+    kept = manifest.kept(folder, verify)
     manifest.parts = dict(kept)
     missing = [i for i in range(spec.parts) if i not in kept]
     done_cases = sum(e["cases"] for e in kept.values())
@@ -131,7 +131,7 @@ def generate(
         f"{len(kept)} kept, {len(missing)} to make"
     )
     if not missing:
-        manifest.save(out)
+        manifest.save(folder)
         return Summary(spec.cases, spec.parts, 0, len(kept), 0, workers or 0, 0.0, 0.0)
 
     ray = _ray()
@@ -156,7 +156,7 @@ def generate(
         log(f"Ray: {cpus} CPUs, {in_flight} tasks at once")
         spec_json = spec.to_json()
         make = ray.remote(num_cpus=1)(parts.make_and_write if shared else parts.make)
-        extra = (out.location,) if shared else ()
+        extra = (folder.location,) if shared else ()
         bar = Progress(spec.cases, done_cases, progress, log)
         pending: List[Any] = []
         queue = deque(missing)
@@ -176,18 +176,18 @@ def generate(
                     if shared:
                         entry = result
                     else:
-                        out.write(result.file_name(), result.data)
+                        folder.write(result.file_name(), result.data)
                         entry = result.entry()
                     manifest.parts[entry["index"]] = entry
                     if time.perf_counter() - saved > SAVE_EVERY:
-                        manifest.save(out)
+                        manifest.save(folder)
                         saved = time.perf_counter()
                     made += 1
                     cases_made += entry["cases"]
                     bar.update(entry["cases"])
         finally:
             # Also on an error or Ctrl+C: record every part written.
-            manifest.save(out)
+            manifest.save(folder)
             bar.close()
             for ref in pending:
                 ray.cancel(ref)

@@ -28,12 +28,13 @@ only on the spec and its index.
 from __future__ import annotations
 
 import hashlib
+import importlib
 import json
 import math
 import random
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Set, Tuple, Union
 
 GLASS_KINDS = ("annealed", "tempered", "laminated")
 
@@ -53,9 +54,9 @@ class Distribution:
     """
 
     kind: str
-    args: tuple
-    clip: Optional[tuple] = None
-    weights: Optional[tuple] = None
+    args: Tuple[Any, ...]
+    clip: Optional[Tuple[float, float]] = None
+    weights: Optional[Tuple[float, ...]] = None
 
     def sample(self, rng: random.Random) -> Any:
         """One value; uses ``rng.random()`` only (its sequence is the same on
@@ -183,10 +184,9 @@ def load(path: Union[str, Path]) -> Spec:
 
 def _toml() -> Any:
     try:
-        import tomllib  # Python 3.11+
+        return importlib.import_module("tomllib")  # Python 3.11+
     except ImportError:
-        import tomli as tomllib  # type: ignore[no-redef]
-    return tomllib
+        return importlib.import_module("tomli")
 
 
 def parse(data: Any) -> Spec:
@@ -215,7 +215,7 @@ def parse(data: Any) -> Spec:
     )
 
 
-def _table(value: Any, where: str, keys: set) -> Mapping[str, Any]:
+def _table(value: Any, where: str, keys: Set[str]) -> Mapping[str, Any]:
     if not isinstance(value, Mapping):
         raise SpecError(f"{where} must be a table, got {_kind(value)}")
     unknown = sorted(set(value) - keys)
@@ -247,7 +247,7 @@ def _boolean(value: Any, where: str) -> bool:
     return value
 
 
-def _numbers(value: Any, where: str, count: int) -> tuple:
+def _numbers(value: Any, where: str, count: int) -> Tuple[float, ...]:
     if not isinstance(value, Sequence) or isinstance(value, str) or len(value) != count:
         raise SpecError(f"{where} must be a list of {count} numbers, got {value!r}")
     if not all(_is_number(v) for v in value):
@@ -284,10 +284,13 @@ def _number(
             args = tuple(int(v) if integer else float(v) for v in options)
             d = Distribution("choice", args, weights=_weights(value.get("weights"), len(args), where))
         elif kind == "integers":
-            lo, hi = value["integers"] if isinstance(value["integers"], Sequence) else (None, None)
-            if not all(isinstance(v, int) and not isinstance(v, bool) for v in (lo, hi)) or lo > hi:
-                raise SpecError(f"{where}.integers must be [lo, hi] with integers lo <= hi, got {value['integers']!r}")
-            d = Distribution("integers", (lo, hi))
+            bounds = value["integers"]
+            whole = isinstance(bounds, Sequence) and not isinstance(bounds, str) and len(bounds) == 2
+            if not whole or not all(isinstance(v, int) and not isinstance(v, bool) for v in bounds):
+                raise SpecError(f"{where}.integers must be [lo, hi] with integers lo <= hi, got {bounds!r}")
+            if bounds[0] > bounds[1]:
+                raise SpecError(f"{where}.integers must be [lo, hi] with integers lo <= hi, got {bounds!r}")
+            d = Distribution("integers", (bounds[0], bounds[1]))
         else:
             args = _numbers(value[kind], f"{where}.{kind}", 2)
             if kind in ("uniform", "log_uniform") and args[0] > args[1]:
@@ -298,9 +301,10 @@ def _number(
                 raise SpecError(f"{where}.normal sd must be at least 0, got {args[1]}")
             clip = None
             if "clip" in value:
-                clip = _numbers(value["clip"], f"{where}.clip", 2)
-                if clip[0] > clip[1]:
-                    raise SpecError(f"{where}.clip must be [lo, hi] with lo <= hi, got {list(clip)}")
+                lo, hi = _numbers(value["clip"], f"{where}.clip", 2)
+                if lo > hi:
+                    raise SpecError(f"{where}.clip must be [lo, hi] with lo <= hi, got {[lo, hi]}")
+                clip = (lo, hi)
             d = Distribution(kind, args, clip=clip)
     else:
         raise SpecError(f"{where} must be a number or a distribution table, got {value!r}")
@@ -332,7 +336,7 @@ def _check_range(d: Distribution, where: str, positive: bool, integer: bool, fra
         raise SpecError(f"{where} is a fraction of the pane's side: it must stay in [0, 1], got {values}")
 
 
-def _weights(value: Any, count: int, where: str) -> Optional[tuple]:
+def _weights(value: Any, count: int, where: str) -> Optional[Tuple[float, ...]]:
     if value is None:
         return None
     weights = _numbers(value, f"{where}.weights", count)

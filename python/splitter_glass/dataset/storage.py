@@ -12,13 +12,14 @@ from __future__ import annotations
 import hashlib
 import os
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 
 class Folder:
     """A dataset folder by location (a path or a URI)."""
 
     def __init__(self, location: str):
+        self.fs: Any = None  # a pyarrow FileSystem for URIs
         if "://" in location and not location.startswith("file://"):
             from pyarrow import fs
 
@@ -26,7 +27,6 @@ class Folder:
             self.path: Optional[Path] = None
             self.location = location
         else:
-            self.fs = None
             local = location[len("file://"):] if location.startswith("file://") else location
             self.path = Path(local).resolve()
             self.root = str(self.path)
@@ -62,7 +62,8 @@ class Folder:
         if self.path is not None:
             return (self.path / name).read_bytes()
         with self.fs.open_input_stream(self._remote(name)) as f:
-            return f.read()
+            data: bytes = f.read()
+        return data
 
     def sha256(self, name: str) -> str:
         digest = hashlib.sha256()

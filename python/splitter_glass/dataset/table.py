@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import io
 from dataclasses import dataclass
-from typing import List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 import pyarrow as pa
@@ -131,7 +131,7 @@ class Row:
     height: float
     thickness: float
     glass: str
-    strikes: List[dict]
+    strikes: List[Dict[str, Any]]
     cracks: np.ndarray
     fragments: Fragments
     fallen: Fragments
@@ -201,7 +201,7 @@ STATISTICS = ["case", "seed", "width", "height", "thickness", "glass", "fragment
 DICTIONARY = ["glass", "strikes.list.element.hit"]
 
 
-def parquet_bytes(data: pa.Table, metadata: dict) -> bytes:
+def parquet_bytes(data: pa.Table, metadata: Dict[str, Any]) -> bytes:
     """The Parquet file of ``data``: zstd, one row group, ``metadata`` in the
     file's key-value metadata. The same table gives the same bytes.
 
