@@ -100,6 +100,7 @@ def one_part(spec: dataset.Spec, repeats: int) -> None:
 
 def ray(repeats: int) -> None:
     seconds = {1: [], 2: []}
+    per_cpu = []
     for _ in range(repeats):
         for workers in (1, 2):
             with tempfile.TemporaryDirectory() as out:
@@ -108,7 +109,9 @@ def ray(repeats: int) -> None:
                      "--workers", str(workers), "--quiet"],
                     check=True, capture_output=True, text=True,
                 )
-                seconds[workers].append(json.loads(done.stdout)["seconds"])
+                summary = json.loads(done.stdout)
+                seconds[workers].append(summary["seconds"])
+                per_cpu.append(summary["cases_per_worker_cpu_second"])
     one, two = statistics.median(seconds[1]), statistics.median(seconds[2])
     emit(
         figure="ray",
@@ -119,7 +122,15 @@ def ray(repeats: int) -> None:
         cases_per_second_2=round(500 / two, 1),
         speedup=round(one / two, 2),
         speedups=[round(a / b, 2) for a, b in zip(seconds[1], seconds[2])],
+        cases_per_worker_cpu_second=statistics.median(per_cpu),
     )
+
+
+def load() -> str:
+    """The load average over the last minute, and the cores."""
+    import os
+
+    return f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores"
 
 
 def main() -> None:
@@ -127,6 +138,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--ray", action="store_true", help="also the Ray dataset runs (slow)")
     args = parser.parse_args()
+    emit(figure="load", before=load())
     spec = dataset.load(SMALL)
     cases = [dataset.case(spec, i) for i in range(spec.cases)]
     readme = [sg.Case(strikes=[(0.7, 0.7, 20.0)], seed=i) for i in range(200)]
@@ -136,6 +148,7 @@ def main() -> None:
     one_part(spec, max(1, args.repeats // 2))
     if args.ray:
         ray(args.repeats)
+    emit(figure="load", after=load())
 
 
 if __name__ == "__main__":

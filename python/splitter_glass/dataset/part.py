@@ -9,8 +9,9 @@ folder is shared, writes them there itself (``make_and_write``).
 from __future__ import annotations
 
 import hashlib
+import time
 from dataclasses import dataclass
-from typing import Any, Dict
+from typing import Any, Dict, Tuple
 
 from .. import _native
 from ..batch import run_case
@@ -29,6 +30,9 @@ class Part:
     fragments: int
     loose: int
     broke: int
+    #: Seconds of CPU the part took on its worker (not in the manifest:
+    #: it varies from run to run).
+    cpu_seconds: float = 0.0
 
     @property
     def sha256(self) -> str:
@@ -62,6 +66,7 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
     Ray worker). ``ValueError`` names the case the engine rejected."""
     from . import table  # pyarrow: only where parts are made
 
+    started = time.thread_time()
     s = spec.parse(spec_json)
     rows = []
     for i in s.part_range(index):
@@ -90,12 +95,13 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
         fragments=fragments,
         loose=loose,
         broke=broke,
+        cpu_seconds=time.thread_time() - started,
     )
 
 
-def make_and_write(spec_json: Dict[str, Any], index: int, location: str) -> Dict[str, Any]:
+def make_and_write(spec_json: Dict[str, Any], index: int, location: str) -> Tuple[Dict[str, Any], float]:
     """Part ``index``, written by this worker into the shared folder at
-    ``location``; returns its manifest record."""
+    ``location``; returns its manifest record and CPU seconds."""
     made = make(spec_json, index)
     Folder(location).write(made.file_name(), made.data)
-    return made.entry()
+    return made.entry(), made.cpu_seconds

@@ -45,10 +45,17 @@ class Summary:
     workers: int
     seconds: float
     startup_seconds: float
+    #: CPU seconds the workers spent on the parts made.
+    worker_cpu_seconds: float = 0.0
 
     def to_json(self) -> Dict[str, Any]:
         rate = self.cases_made / self.seconds if self.seconds > 0 else 0.0
-        return {**self.__dict__, "cases_per_second": round(rate, 2)}
+        per_cpu = self.cases_made / self.worker_cpu_seconds if self.worker_cpu_seconds > 0 else 0.0
+        return {
+            **self.__dict__,
+            "cases_per_second": round(rate, 2),
+            "cases_per_worker_cpu_second": round(per_cpu, 2),
+        }
 
 
 class Progress:
@@ -161,6 +168,7 @@ def generate(
         pending: List[Any] = []
         queue = deque(missing)
         made = cases_made = 0
+        cpu_seconds = 0.0
         saved = time.perf_counter()
         try:
             while queue or pending:
@@ -174,10 +182,11 @@ def generate(
                         cause = getattr(error, "cause", None)
                         raise (cause if isinstance(cause, Exception) else error) from None
                     if shared:
-                        entry = result
+                        entry, cpu = result
                     else:
                         folder.write(result.file_name(), result.data)
-                        entry = result.entry()
+                        entry, cpu = result.entry(), result.cpu_seconds
+                    cpu_seconds += cpu
                     manifest.parts[entry["index"]] = entry
                     if time.perf_counter() - saved > SAVE_EVERY:
                         manifest.save(folder)
@@ -193,7 +202,15 @@ def generate(
                 ray.cancel(ref)
         seconds = time.perf_counter() - ready
         return Summary(
-            spec.cases, spec.parts, made, len(kept), cases_made, in_flight, seconds, ready - started
+            spec.cases,
+            spec.parts,
+            made,
+            len(kept),
+            cases_made,
+            in_flight,
+            seconds,
+            ready - started,
+            cpu_seconds,
         )
     finally:
         if own_cluster:
