@@ -17,6 +17,9 @@ that load from elsewhere on the machine falls on both alike.
   cases per CPU second: what one Ray worker does.
 - ``ray`` (with ``--ray``): the whole small.toml dataset on a local Ray
   cluster with 1 and 2 workers (cluster start-up excluded), and the speed-up.
+- ``control``: a pure-Python loop in 1 and 2 processes, interleaved with
+  the above: the speed-up this machine can give at all right now (2 on
+  free cores; less when other programs keep them busy).
 """
 
 from __future__ import annotations
@@ -126,6 +129,28 @@ def ray(repeats: int) -> None:
     )
 
 
+def _spin(n: int) -> int:
+    x = 0
+    for i in range(n):
+        x += i
+    return x
+
+
+def control(repeats: int) -> None:
+    import multiprocessing
+
+    n = 10_000_000
+    times = {1: [], 2: []}
+    for _ in range(repeats):
+        for k in (1, 2):
+            start = time.perf_counter()
+            with multiprocessing.Pool(k) as pool:
+                pool.map(_spin, [n] * k)
+            times[k].append((time.perf_counter() - start) / k)
+    ratios = [a / b for a, b in zip(times[1], times[2])]
+    emit(figure="control", speedup=round(statistics.median(ratios), 2), speedups=[round(r, 2) for r in ratios])
+
+
 def load() -> str:
     """The load average over the last minute, and the cores."""
     import os
@@ -148,6 +173,7 @@ def main() -> None:
     one_part(spec, max(1, args.repeats // 2))
     if args.ray:
         ray(args.repeats)
+    control(args.repeats)
     emit(figure="load", after=load())
 
 
