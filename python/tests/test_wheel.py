@@ -15,6 +15,8 @@ from typing import List, Optional
 
 import pytest
 
+from conftest import REPO
+
 CHECK = r"""
 import importlib.metadata as md, json, sys
 import splitter_glass as sg
@@ -59,6 +61,14 @@ def test_the_wheel_is_abi3_with_stubs(wheel: Path) -> None:
     assert "Requires-Python: >=3.9" in metadata
     required = [line for line in metadata.splitlines() if line.startswith("Requires-Dist:") and "extra" not in line]
     assert required == ["Requires-Dist: numpy>=1.21"]
+
+
+def test_the_wheel_carries_both_licence_texts(wheel: Path) -> None:
+    archive = zipfile.ZipFile(wheel)
+    for name in ("LICENSE-MIT", "LICENSE-APACHE"):
+        inside = next((n for n in archive.namelist() if n.endswith(f".dist-info/licenses/{name}")), None)
+        assert inside is not None, f"{name} is not in the wheel"
+        assert archive.read(inside) == (REPO / name).read_bytes()
 
 
 def install_and_check(wheel: Path, env: Path, python: Path) -> dict:
