@@ -17,7 +17,7 @@ mod bulk;
 mod cells;
 mod sweep;
 
-use crate::arrangement::{Arrangement, Step, VertexId};
+use crate::arrangement::{Arrangement, Front, Step, VertexId};
 use crate::fragments::Faces;
 use crate::geometry::Point;
 use crate::model::Model;
@@ -38,13 +38,15 @@ pub(crate) fn spacing(model: &Model, arrangement: &Arrangement) -> f64 {
     s * (pieces / model.max_dice_pieces as f64).sqrt().max(1.0)
 }
 
-/// Dices the whole pane around `origin` (metres). Returns the pieces
-/// (face key and fragment, as [`crate::fragments::build`] would give them,
-/// triangles not yet filled) when they were built directly; `None` when the
-/// cracks went in one by one and the caller must build the faces.
+/// Dices the whole pane around `origin` (metres), strike number `strike`'s
+/// impact: the break spreads from there, reaching each point at its
+/// distance. Returns the pieces (face key and fragment, as
+/// [`crate::fragments::build`] would give them, triangles not yet filled)
+/// when they were built directly; `None` when the cracks went in one by one
+/// and the caller must build the faces.
 pub(crate) fn dice(
     arrangement: &mut Arrangement,
-    origin: Point,
+    (strike, origin): (u32, Point),
     model: &Model,
     rng: &mut Random,
 ) -> Option<Faces> {
@@ -54,17 +56,23 @@ pub(crate) fn dice(
         return None;
     };
     arrangement.refine_grid(s);
-    if let Some(pieces) = bulk::dice(arrangement, &delaunay) {
+    if let Some(pieces) = bulk::dice(arrangement, &delaunay, (strike, origin)) {
         return Some(pieces);
     }
-    dice_by_extend(arrangement, &delaunay);
+    dice_by_extend(arrangement, &delaunay, (strike, origin));
     None
 }
 
 /// The careful path, for the rare pane the bulk path refuses (a Voronoi
 /// corner within two tolerances of the frame, a crossing near a pane
-/// corner): every Voronoi edge goes through [`Arrangement::extend`].
-fn dice_by_extend(arrangement: &mut Arrangement, delaunay: &DelaunayTriangulation<Point2<f64>>) {
+/// corner): every Voronoi edge goes through [`Arrangement::extend`], its
+/// front reaching its start straight from the impact (`impact`: strike
+/// number and origin).
+fn dice_by_extend(
+    arrangement: &mut Arrangement,
+    delaunay: &DelaunayTriangulation<Point2<f64>>,
+    impact: (u32, Point),
+) {
     // Each seed's cell has about six corners, each shared by three cells,
     // and six sides, each shared by two.
     let cells = delaunay.num_vertices();
@@ -89,6 +97,7 @@ fn dice_by_extend(arrangement: &mut Arrangement, delaunay: &DelaunayTriangulatio
             arrangement,
             [(left, centres[left]), (right, centres[right])],
             &mut corner,
+            impact,
         );
     }
 }
@@ -152,6 +161,7 @@ fn add_voronoi_edge(
     arrangement: &mut Arrangement,
     ends: [(usize, Point); 2],
     corner: &mut [Option<VertexId>],
+    (strike, origin): (u32, Point),
 ) {
     let [(fa, a), (fb, b)] = ends;
     let Some((ta, tb)) = clip(arrangement, a, b) else {
@@ -170,7 +180,9 @@ fn add_voronoi_edge(
     // A straight Voronoi edge meets nothing on its way; should rounding
     // make it touch a neighbour first, it goes on from there.
     for _ in 0..4 {
-        let end = match arrangement.extend(from, pb) {
+        let start = arrangement.position(from);
+        let front = Front::new(strike, start.distance(origin));
+        let end = match arrangement.extend_front(from, pb, front) {
             Step::Open(v) | Step::Joined(v) => v,
             Step::Blocked => from,
         };
@@ -252,7 +264,7 @@ mod tests {
                 let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
                 let mut rng = Random::new(seed + 10 * i as u64);
                 let origin = Point::new(w * 0.3, h * (0.2 + 0.3 * seed as f64));
-                let pieces = dice(&mut arrangement, origin, &model, &mut rng);
+                let pieces = dice(&mut arrangement, (0, origin), &model, &mut rng);
                 arrangement.validate().unwrap();
                 if let Some(pieces) = pieces {
                     bulk += 1;
@@ -271,7 +283,7 @@ mod tests {
         let pane = Pane::new(0.3, 0.2, 0.006).with_glass(Glass::Tempered);
         let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
         let mut rng = Random::new(3);
-        let pieces = dice(&mut arrangement, Point::new(0.1, 0.1), &model, &mut rng);
+        let pieces = dice(&mut arrangement, (0, Point::new(0.1, 0.1)), &model, &mut rng);
         assert!(pieces.is_some(), "the bulk path refused this pane");
         let s = spacing(&model, &arrangement);
         let from = arrangement.insert_point(Point::new(0.2, 0.15)).unwrap();
@@ -296,7 +308,7 @@ mod tests {
         let seeds = seed_points(&arrangement, Point::new(0.1, 0.1), &model, s, &mut rng);
         let delaunay = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds).unwrap();
         arrangement.refine_grid(s);
-        dice_by_extend(&mut arrangement, &delaunay);
+        dice_by_extend(&mut arrangement, &delaunay, (0, Point::new(0.1, 0.1)));
         arrangement.validate().unwrap();
         let faces = crate::fragments::build(&arrangement);
         assert!(faces.fragments.len() > 500);

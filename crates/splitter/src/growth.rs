@@ -9,8 +9,13 @@
 //!    air bubble may turn it sharply or split it in two.
 //!
 //! Every crack stops where it meets another crack or the frame.
+//!
+//! Each crack carries its [`Front`]: how far the break has run from the
+//! impact along the cracks when it gets there. A radial starts at the
+//! impact, a ring where its radial passed it (the ring distance), a bending
+//! crack where its radial ended, a branch where its bubble was.
 
-use crate::arrangement::{Arrangement, Step, VertexId};
+use crate::arrangement::{Arrangement, Front, Step, VertexId};
 use crate::geometry::Point;
 use crate::model::{CrackPlan, Model};
 use crate::rng::Random;
@@ -20,16 +25,17 @@ use crate::rng::Random;
 /// a clean crossing, and a neighbour cut short leaves a short dead end.
 const CHORD_OVERSHOOT: f64 = 1.005;
 
-/// Grows the cracks of `plan` from the impact vertex `origin`.
-/// `unit` is metres per model unit.
+/// Grows the cracks of `plan` from the impact vertex `origin`, strike
+/// number `strike`'s. `unit` is metres per model unit.
 pub(crate) fn grow(
     arrangement: &mut Arrangement,
-    origin: VertexId,
+    (strike, origin): (u32, VertexId),
     plan: &CrackPlan,
     model: &Model,
     unit: f64,
     rng: &mut Random,
 ) {
+    let impact = Front::new(strike, 0.0);
     let centre = arrangement.position(origin);
     let min_gap = 4.0 * arrangement.tolerance();
     let n = plan.radials.len();
@@ -37,18 +43,20 @@ pub(crate) fn grow(
     // Radials: one straight edge each (clipped where it meets something),
     // then a vertex at each ring distance along it.
     let mut ring_vertices: Vec<Vec<(f64, VertexId)>> = Vec::with_capacity(n);
-    let mut tails: Vec<Option<VertexId>> = Vec::with_capacity(n);
+    let mut tails: Vec<Option<(VertexId, Front)>> = Vec::with_capacity(n);
     for (i, radial) in plan.radials.iter().enumerate() {
         let dir = Point::from_angle(radial.angle);
         let length = plan.radial_length(model, i) * unit;
         let mut rings = Vec::with_capacity(radial.rings.len());
-        let (end, open) = match arrangement.extend(origin, centre + dir * length) {
+        let (end, open) = match arrangement.extend_front(origin, centre + dir * length, impact) {
             Step::Open(v) => (Some(v), true),
             Step::Joined(v) => (Some(v), false),
             Step::Blocked => (None, false),
         };
+        let mut tail = None;
         if let Some(end) = end {
             let reach = arrangement.position(end).distance(centre);
+            tail = open.then_some((end, impact.ahead(reach)));
             let mut travelled = 0.0;
             let mut distances = Vec::with_capacity(radial.rings.len());
             for distance in radial.rings.iter().map(|d| d * unit) {
@@ -63,7 +71,7 @@ pub(crate) fn grow(
             rings.extend(distances.into_iter().zip(made));
         }
         ring_vertices.push(rings);
-        tails.push(if open { end } else { None });
+        tails.push(tail);
     }
 
     // Rings: chords to the clockwise neighbour at the same distance, aimed
@@ -76,17 +84,18 @@ pub(crate) fn grow(
         for &(distance, v) in rings {
             let from = arrangement.position(v);
             let target = centre + neighbour * distance;
-            arrangement.extend(v, from + (target - from) * CHORD_OVERSHOOT);
+            let aim = from + (target - from) * CHORD_OVERSHOOT;
+            arrangement.extend_front(v, aim, impact.ahead(distance));
         }
     }
 
     // Bending cracks from the tails of the radials.
     for (radial, tail) in plan.radials.iter().zip(&tails) {
-        if let Some(v) = *tail {
+        if let Some((v, front)) = *tail {
             if radial.bending_energy > 0.0 {
                 walk(
                     arrangement,
-                    v,
+                    (v, front),
                     radial.angle,
                     radial.bending_energy,
                     model,
@@ -99,10 +108,11 @@ pub(crate) fn grow(
 }
 
 /// One bending crack and the branches its air bubbles split off, grown
-/// depth-first from vertex `start` heading `angle` radians with `energy`.
+/// depth-first from vertex `start` (its front there) heading `angle`
+/// radians with `energy`.
 fn walk(
     arrangement: &mut Arrangement,
-    start: VertexId,
+    start: (VertexId, Front),
     angle: f64,
     energy: f64,
     model: &Model,
@@ -111,7 +121,7 @@ fn walk(
 ) {
     let step = model.step_length * unit;
     let mut stack = vec![(start, angle, energy)];
-    while let Some((at, heading, energy)) = stack.pop() {
+    while let Some(((at, front), heading, energy)) = stack.pop() {
         // At most two new directions: a bubble may split the crack.
         let mut headings = [0.0f64; 2];
         let mut count = 1usize;
@@ -136,9 +146,11 @@ fn walk(
         let from = arrangement.position(at);
         let mut grown = [None; 2];
         for (k, &dir) in headings.iter().enumerate().take(count) {
-            if let Step::Open(v) = arrangement.extend(at, from + Point::from_angle(dir) * step) {
+            let aim = from + Point::from_angle(dir) * step;
+            if let Step::Open(v) = arrangement.extend_front(at, aim, front) {
                 if left >= 0.0 {
-                    grown[k] = Some((v, dir, left));
+                    let front = front.ahead(arrangement.position(v).distance(from));
+                    grown[k] = Some(((v, front), dir, left));
                 }
             }
         }

@@ -37,7 +37,8 @@ pub mod solid;
 mod triangulate;
 
 pub use arrangement::{
-    Arrangement, BroadPhase, Edge, EdgeId, EdgeKind, Step, VertexId, RELATIVE_TOLERANCE,
+    Arrangement, BroadPhase, Edge, EdgeId, EdgeKind, Formation, Front, Step, VertexId,
+    RELATIVE_TOLERANCE,
 };
 pub use error::Error;
 pub use fracture::{Fracture, Hit, StrikeOutcome};

@@ -9,7 +9,7 @@
 //! enlarges the hole: the glass pieces inside the new disc fall, and the
 //! pieces that already fell keep their records.
 
-use crate::arrangement::{Arrangement, Step, VertexId};
+use crate::arrangement::{Arrangement, Front, Step, VertexId};
 use crate::fragments::Fragment;
 use crate::geometry::{on_segment, orient, point_in_ring, Point};
 
@@ -35,7 +35,17 @@ pub(crate) fn polygon(arrangement: &Arrangement, centre: Point, radius: f64) -> 
 /// of a side inside an old hole cut nothing (there is no glass there), so
 /// the disc's outline there is the hole's own, and the hole's record stays
 /// one face. A disc reaching into an old hole thus enlarges it.
-pub(crate) fn cut(arrangement: &mut Arrangement, ring: &[Point], fallen: &[Fragment]) {
+///
+/// `impact` is the strike's number and where it hit: the projectile tears
+/// the outline from each corner (or the start of a span over glass) as it
+/// gets there, straight from the impact, and the tear runs on along the
+/// side.
+pub(crate) fn cut(
+    arrangement: &mut Arrangement,
+    ring: &[Point],
+    fallen: &[Fragment],
+    (strike, centre): (u32, Point),
+) {
     let reach = 2.0 * arrangement.tolerance();
     // The vertex the cut has reached at the end of the last side, when it
     // ran over glass up to that corner.
@@ -56,7 +66,8 @@ pub(crate) fn cut(arrangement: &mut Arrangement, ring: &[Point], fallen: &[Fragm
                     None => continue,
                 },
             };
-            let end = run(arrangement, from, target, reach);
+            let front = Front::new(strike, arrangement.position(from).distance(centre));
+            let end = run(arrangement, (from, front), target, reach);
             if t1 == 1.0 {
                 reached = end;
             }
@@ -64,12 +75,13 @@ pub(crate) fn cut(arrangement: &mut Arrangement, ring: &[Point], fallen: &[Fragm
     }
 }
 
-/// Cuts from vertex `from` towards `target`, going on from each crack met
-/// on the way, until within `reach` metres of it; returns the vertex
-/// reached, or `None` when the target cannot be put in.
+/// Cuts from vertex `from` (the tear's front there) towards `target`,
+/// going on from each crack met on the way, until within `reach` metres of
+/// it; returns the vertex reached, or `None` when the target cannot be put
+/// in.
 fn run(
     arrangement: &mut Arrangement,
-    mut from: VertexId,
+    (mut from, mut front): (VertexId, Front),
     target: Point,
     reach: f64,
 ) -> Option<VertexId> {
@@ -79,10 +91,12 @@ fn run(
         if arrangement.position(from).distance(target) <= reach {
             break;
         }
-        match arrangement.extend(from, target) {
+        let start = arrangement.position(from);
+        match arrangement.extend_front(from, target, front) {
             Step::Open(v) | Step::Joined(v) if v != from => from = v,
             _ => from = arrangement.insert_point(target)?,
         }
+        front = front.ahead(arrangement.position(from).distance(start));
     }
     Some(from)
 }

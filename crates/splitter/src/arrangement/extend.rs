@@ -1,7 +1,7 @@
 //! Growing a crack by one straight segment.
 
 use super::clearance::{fan_crowds, FAN_END, FAN_REACH};
-use super::{Arrangement, EdgeId, EdgeKind, VertexId};
+use super::{Arrangement, EdgeId, EdgeKind, Formation, Front, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
 
 /// How far (in tolerances) a crowded split point may move to a vertex.
@@ -41,7 +41,17 @@ impl Arrangement {
     ///
     /// A `from` that is not a vertex of this arrangement, or a `to` that is
     /// not finite, adds nothing ([`Step::Blocked`]).
+    ///
+    /// The new crack edge is strike 0's, its front starting at `from`
+    /// ([`Arrangement::extend_front`] says whose and how far it has run).
     pub fn extend(&mut self, from: VertexId, to: Point) -> Step {
+        self.extend_front(from, to, Front::default())
+    }
+
+    /// [`Arrangement::extend`] for a crack whose front is at `front` when
+    /// it leaves `from`: the new edge records it (see [`Formation`]), its
+    /// far end reached that much farther on.
+    pub fn extend_front(&mut self, from: VertexId, to: Point, front: Front) -> Step {
         if !to.is_finite() || from.0 as usize >= self.vertices.len() {
             return Step::Blocked;
         }
@@ -132,19 +142,19 @@ impl Arrangement {
             None => {
                 // Nothing crossed a → p and no vertex is near it: clear.
                 let w = self.push_vertex(p);
-                self.push_edge(from, w, EdgeKind::Crack);
+                self.push_edge(from, w, EdgeKind::Crack, Formation::grown(front, len));
                 if fan_close {
                     self.note_fan(from, w);
                 }
                 Step::Open(w)
             }
-            Some(Hit::Vertex(w)) => self.join_vertex(from, w, fan_close),
+            Some(Hit::Vertex(w)) => self.join_vertex(from, w, front, fan_close),
             Some(Hit::Edge(e, x)) => {
                 self.gather_close(x);
                 let edge = self.edges[e.0 as usize];
                 for w in [edge.a, edge.b] {
                     if self.position(w).distance(x) <= tol {
-                        return self.join_vertex(from, w, fan_close);
+                        return self.join_vertex(from, w, front, fan_close);
                     }
                 }
                 // A split point that would sit within the tolerance of a
@@ -154,7 +164,7 @@ impl Arrangement {
                 // it is not on.
                 if let Some(w) = self.crowding(e, x) {
                     return match w {
-                        Some(w) => self.join_vertex(from, w, fan_close),
+                        Some(w) => self.join_vertex(from, w, front, fan_close),
                         None => Step::Blocked,
                     };
                 }
@@ -162,7 +172,8 @@ impl Arrangement {
                     return Step::Blocked;
                 }
                 let m = self.split_edge(e, x);
-                self.push_edge(from, m, EdgeKind::Crack);
+                let formation = Formation::grown(front, a.distance(x));
+                self.push_edge(from, m, EdgeKind::Crack, formation);
                 self.note_clearance(from, m);
                 if fan_close {
                     self.note_fan(from, m);
@@ -206,9 +217,9 @@ impl Arrangement {
 
     /// Joins `from` to the existing vertex `w` with a new crack edge, unless
     /// they are already joined or the edge would cross something.
-    /// `fan_close`: an edge at `from` may crowd the new edge (see
-    /// [`Arrangement::note_fan`]).
-    fn join_vertex(&mut self, from: VertexId, w: VertexId, fan_close: bool) -> Step {
+    /// `front`: the crack's front at `from`. `fan_close`: an edge at `from`
+    /// may crowd the new edge (see [`Arrangement::note_fan`]).
+    fn join_vertex(&mut self, from: VertexId, w: VertexId, front: Front, fan_close: bool) -> Step {
         let (a, q) = (self.position(from), self.position(w));
         self.gather_close(q);
         let already = self.close.iter().any(|n| {
@@ -218,7 +229,8 @@ impl Arrangement {
         if already || w == from || !self.is_clear(from, a, q, None) {
             return Step::Blocked;
         }
-        self.push_edge(from, w, EdgeKind::Crack);
+        let formation = Formation::grown(front, a.distance(q));
+        self.push_edge(from, w, EdgeKind::Crack, formation);
         self.note_clearance(from, w);
         if fan_close {
             self.note_fan(from, w);

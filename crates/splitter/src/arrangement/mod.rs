@@ -11,11 +11,13 @@
 
 mod clearance;
 mod extend;
+mod front;
 mod grid;
 mod validate;
 
 use extend::Near;
 pub use extend::Step;
+pub use front::{Formation, Front};
 pub use grid::BroadPhase;
 
 use crate::error::{check_range, Error};
@@ -80,6 +82,8 @@ pub struct Arrangement {
     separated: bool,
     /// How many of `edges` are cracks.
     cracks: usize,
+    /// When each edge formed (see [`Formation`]), beside `edges`.
+    formations: Vec<Formation>,
 }
 
 /// The arrangement's length tolerance as a fraction of the pane's diagonal:
@@ -122,10 +126,12 @@ impl Arrangement {
             close: Vec::new(),
             separated: true,
             cracks: 0,
+            formations: Vec::new(),
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
         for i in 0..4 {
-            arrangement.push_edge(corners[i], corners[(i + 1) % 4], EdgeKind::Frame);
+            let (a, b) = (corners[i], corners[(i + 1) % 4]);
+            arrangement.push_edge(a, b, EdgeKind::Frame, Formation::FRAME);
         }
         Ok(arrangement)
     }
@@ -175,12 +181,19 @@ impl Arrangement {
         self.cracks
     }
 
+    /// When each edge formed, indexed by [`EdgeId`] like
+    /// [`Arrangement::edges`].
+    pub fn formations(&self) -> &[Formation] {
+        &self.formations
+    }
+
     /// Makes room for `vertices` more vertices and `edges` more edges
     /// (a hint for bulk growth such as tempered dicing; changes nothing
     /// else).
     pub(crate) fn reserve(&mut self, vertices: usize, edges: usize) {
         self.vertices.reserve(vertices);
         self.edges.reserve(edges);
+        self.formations.reserve(edges);
         self.segs.reserve(edges);
         self.stamps.reserve(edges);
         self.grid.reserve(3 * edges);
@@ -191,18 +204,31 @@ impl Arrangement {
         VertexId((self.vertices.len() - 1) as u32)
     }
 
-    fn push_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
+    fn push_edge(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        kind: EdgeKind,
+        formation: Formation,
+    ) -> EdgeId {
         self.list_unlisted();
-        let id = self.push_unlisted_edge(a, b, kind);
+        let id = self.push_unlisted_edge(a, b, kind, formation);
         self.index_edge(id.0);
         id
     }
 
     /// Adds an edge without listing it in the grid (the caller lists it,
     /// or leaves it to [`Arrangement::list_unlisted`]).
-    fn push_unlisted_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
+    fn push_unlisted_edge(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        kind: EdgeKind,
+        formation: Formation,
+    ) -> EdgeId {
         let id = self.edges.len() as u32;
         self.edges.push(Edge { a, b, kind });
+        self.formations.push(formation);
         self.cracks += (kind == EdgeKind::Crack) as usize;
         self.segs.push([self.position(a), self.position(b)]);
         self.stamps.push(0);
@@ -238,6 +264,14 @@ impl Arrangement {
     fn shorten(&mut self, e: EdgeId, m: VertexId) {
         self.edges[e.0 as usize].b = m;
         self.segs[e.0 as usize][1] = self.position(m);
+    }
+
+    /// Edge `e`'s formation split at `at` (a point on it): its part up to
+    /// `at` and its part from there.
+    fn split_formation(&self, e: EdgeId, at: Point) -> (Formation, Formation) {
+        let [a, b] = self.segment(e);
+        let formation = self.formations[e.0 as usize];
+        formation.split(formation.run_at(a, b, at))
     }
 
     /// Makes the grid's cells at most `cell` metres (never coarser than
@@ -280,12 +314,16 @@ impl Arrangement {
     /// pane's: a consistently oriented cover of degree one, hence a planar
     /// subdivision. [`Arrangement::validate`] checks all of it again from
     /// scratch (crossings, vertices inside edges, separation).
+    ///
+    /// The cracks form as a front spreads from `origin` (metres), strike
+    /// `strike`'s impact: each end when the front's distance reaches it.
     pub(crate) fn insert_planar(
         &mut self,
         points: &[Point],
         sides: [&[u32]; 4],
         cracks: &[[u32; 2]],
         separated: bool,
+        (strike, origin): (u32, Point),
     ) -> bool {
         if self.vertices.len() != 4 || self.edges.len() != 4 || self.cracks != 0 {
             return false;
@@ -293,6 +331,7 @@ impl Arrangement {
         let frame: usize = sides.iter().map(|s| s.len()).sum();
         self.vertices.reserve(points.len());
         self.edges.reserve(frame + cracks.len());
+        self.formations.reserve(frame + cracks.len());
         self.segs.reserve(frame);
         self.stamps.reserve(frame);
         self.vertices.extend_from_slice(points);
@@ -307,7 +346,7 @@ impl Arrangement {
             let end = VertexId(((i + 1) % 4) as u32);
             let chain = side.iter().map(|&v| VertexId(v)).chain([end]);
             for (a, b) in side.iter().map(|&v| VertexId(v)).zip(chain.skip(1)) {
-                self.push_unlisted_edge(a, b, EdgeKind::Frame);
+                self.push_unlisted_edge(a, b, EdgeKind::Frame, Formation::FRAME);
             }
         }
         // The cracks in one go; their cached endpoints and stamps wait for
@@ -316,6 +355,11 @@ impl Arrangement {
             a: VertexId(a),
             b: VertexId(b),
             kind: EdgeKind::Crack,
+        }));
+        let vertices = &self.vertices;
+        self.formations.extend(cracks.iter().map(|&[a, b]| {
+            let (p, q) = (vertices[a as usize], vertices[b as usize]);
+            Formation::spread(strike, origin, p, q)
         }));
         self.cracks += cracks.len();
         self.unlisted = Some(first);
@@ -371,12 +415,15 @@ impl Arrangement {
                     && u.distance(at) > self.tolerance
                     && v.distance(at) > self.tolerance
             });
+            let (before, after) = self.split_formation(piece, at);
             let m = self.push_vertex(at);
             self.shorten(piece, m);
+            self.formations[piece.0 as usize] = before;
             if piece != e {
                 self.index_edge(piece.0);
             }
             self.edges.push(Edge { a: m, b, kind });
+            self.formations.push(after);
             self.cracks += (kind == EdgeKind::Crack) as usize;
             self.segs.push([at, self.position(b)]);
             self.stamps.push(0);
@@ -393,10 +440,12 @@ impl Arrangement {
     /// the new vertex. The edge keeps its id for the part from its first
     /// endpoint; the rest becomes a new edge of the same kind.
     fn split_edge(&mut self, e: EdgeId, at: Point) -> VertexId {
+        let (before, after) = self.split_formation(e, at);
         let m = self.push_vertex(at);
         let Edge { b, kind, .. } = self.edges[e.0 as usize];
         self.shorten(e, m);
-        self.push_edge(m, b, kind);
+        self.formations[e.0 as usize] = before;
+        self.push_edge(m, b, kind, after);
         m
     }
 

@@ -1,10 +1,33 @@
 //! The arrangement's invariants, checked from scratch (no grid involved).
 
-use super::{Arrangement, EdgeKind};
+use super::{Arrangement, EdgeKind, Formation};
 use crate::geometry::{closest_on_segment, on_segment, segments_cross, Point};
 use crate::invalid::{ensure, Invalid};
 
 impl Arrangement {
+    /// Edge `i` (from `p` to `q`) has a formation: the frame's for a frame
+    /// edge; for a crack, finite non-negative runs no farther apart than
+    /// its length (a front runs along a crack, never faster).
+    fn validate_formation(&self, i: usize, p: Point, q: Point) -> Result<(), Invalid> {
+        let f = &self.formations[i];
+        if self.edges[i].kind == EdgeKind::Frame {
+            ensure!(*f == Formation::FRAME, "frame edge {i} has a crack's formation");
+            return Ok(());
+        }
+        let [r0, r1] = f.run;
+        ensure!(
+            f.strike != u32::MAX && r0.is_finite() && r1.is_finite() && r0 >= 0.0 && r1 >= 0.0,
+            "crack {i} has a bad formation {f:?}"
+        );
+        let length = p.distance(q);
+        ensure!(
+            (r1 - r0).abs() <= length * (1.0 + 1e-9) + self.tolerance,
+            "crack {i}'s front runs {} m over a {length} m edge",
+            (r1 - r0).abs()
+        );
+        Ok(())
+    }
+
     /// Checks every invariant of the arrangement from scratch, without the
     /// grid: endpoints valid and distinct, vertices on the pane, frame edges
     /// on the border, no duplicate edges, no two edges crossing, no vertex
@@ -36,6 +59,12 @@ impl Arrangement {
             self.segs.len(),
             self.edges.len()
         );
+        ensure!(
+            self.formations.len() == self.edges.len(),
+            "{} formations for {} edges",
+            self.formations.len(),
+            self.edges.len()
+        );
         let mut pairs = Vec::with_capacity(self.edges.len());
         for (i, e) in self.edges.iter().enumerate() {
             ensure!(e.a.0 < n && e.b.0 < n, "edge {i} has a bad endpoint");
@@ -52,6 +81,7 @@ impl Arrangement {
                     || (p.y == q.y && (p.y == 0.0 || p.y == h));
                 ensure!(on_border, "frame edge {i} is not on the border");
             }
+            self.validate_formation(i, p, q)?;
             pairs.push((e.a.min(e.b), e.a.max(e.b)));
         }
         pairs.sort();

@@ -64,8 +64,13 @@ fn find(parent: &mut [u32], mut f: u32) -> u32 {
 
 /// Dices the intact `arrangement` along `delaunay`'s Voronoi cells, or
 /// returns `None` (changing nothing) when a check fails or the
-/// arrangement is not intact.
-pub(super) fn dice(arrangement: &mut Arrangement, delaunay: &Delaunay) -> Option<Faces> {
+/// arrangement is not intact. `impact`: the strike's number and origin,
+/// from which the break spreads (see [`Arrangement::insert_planar`]).
+pub(super) fn dice(
+    arrangement: &mut Arrangement,
+    delaunay: &Delaunay,
+    impact: (u32, Point),
+) -> Option<Faces> {
     if arrangement.vertices().len() != 4 || arrangement.edges().len() != 4 {
         return None;
     }
@@ -337,7 +342,7 @@ pub(super) fn dice(arrangement: &mut Arrangement, delaunay: &Delaunay) -> Option
         &sides_of[3][..],
     ];
     arrangement
-        .insert_planar(&points, sides, &cracks, separated)
+        .insert_planar(&points, sides, &cracks, separated, impact)
         .then_some(out)
 }
 

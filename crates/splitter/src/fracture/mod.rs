@@ -4,6 +4,7 @@ mod fingerprint;
 mod identity;
 mod locate;
 mod outcome;
+mod times;
 
 pub use outcome::{Hit, StrikeOutcome};
 
@@ -194,9 +195,12 @@ impl Fracture {
         let before = self.arrangement.crack_count();
         let mut radials = 0;
         let mut built = None;
+        // This strike's number: its cracks' fronts carry it.
+        let index = self.strikes.len() as u32;
         match pane.glass {
             Glass::Tempered => {
-                built = dicing::dice(&mut self.arrangement, strike.at, model, &mut rng);
+                let origin = (index, strike.at);
+                built = dicing::dice(&mut self.arrangement, origin, model, &mut rng);
             }
             Glass::Annealed | Glass::Laminated => {
                 let origin = self.arrangement.insert_point(strike.at).ok_or(off_pane)?;
@@ -205,11 +209,13 @@ impl Fracture {
                 radials = plan.radials.len();
                 let unit = model.unit_length(&pane);
                 self.arrangement.refine_grid(plan.grid_cell(&model) * unit);
-                growth::grow(&mut self.arrangement, origin, &plan, &model, unit, &mut rng);
+                let arrangement = &mut self.arrangement;
+                growth::grow(arrangement, (index, origin), &plan, &model, unit, &mut rng);
                 let radius = model.projectile_radius;
                 if pane.glass == Glass::Laminated && strike.velocity >= model.punch_velocity {
                     let ring = punch::polygon(&self.arrangement, strike.at, radius);
-                    punch::cut(&mut self.arrangement, &ring, &self.fallen);
+                    let impact = (index, strike.at);
+                    punch::cut(&mut self.arrangement, &ring, &self.fallen, impact);
                     self.punched.push(ring);
                 }
             }

@@ -124,6 +124,12 @@ pub struct Model {
     /// Laminated glass: the projectile's radius, metres: the size of the
     /// hole a punch leaves. Default 0.035 (a ball of 7 cm).
     pub projectile_radius: f64,
+
+    /// Speed of a running crack, m/s: a crack forms where the break's
+    /// front, running along the cracks from the impact at this speed, gets
+    /// to (see [`crate::Fracture::crack_times`]). Default 1500 (soda-lime
+    /// glass; published figures are 1400–1700).
+    pub crack_speed: f64,
 }
 
 impl Default for Model {
@@ -171,6 +177,7 @@ impl Model {
             laminated_ring_density: 2.0,
             punch_velocity: 30.0,
             projectile_radius: 0.035,
+            crack_speed: 1500.0,
         }
     }
 
@@ -351,6 +358,13 @@ impl Model {
             1e-4,
             10.0,
             "must be between 0.1 mm and 10 m",
+        )?;
+        check_range(
+            "model.crack_speed",
+            m.crack_speed,
+            1.0,
+            1e5,
+            "must be between 1 and 100 000 m/s (soda-lime glass: about 1500)",
         )
     }
 }
@@ -376,5 +390,10 @@ mod tests {
         let mut m = Model::splitter_2004();
         m.max_radials = 100;
         assert!(m.validate().is_err());
+        for speed in [0.0, -1500.0, f64::NAN, f64::INFINITY] {
+            let mut m = Model::splitter_2004();
+            m.crack_speed = speed;
+            assert!(m.validate().is_err(), "crack speed {speed} accepted");
+        }
     }
 }
