@@ -39,6 +39,38 @@ test('a 20 m/s strike at the centre breaks the default pane', () => {
   for (const v of segments) assert.ok(v >= -1e-6 && v <= 1.4 + 1e-6);
 });
 
+test('crack times: one pair per segment, from the impact at the crack speed', () => {
+  const { pane } = brokenPane();
+  const segments = pane.crackSegments();
+  const times = pane.crackTimes();
+  const strikes = pane.crackStrikes();
+  assert.ok(times instanceof Float32Array && strikes instanceof Uint32Array);
+  assert.equal(times.length, segments.length / 2);
+  assert.equal(strikes.length, segments.length / 4);
+  assert.equal(pane.crackSpeed, 1500);
+  let last = 0;
+  for (let s = 0; s < strikes.length; s++) {
+    assert.equal(strikes[s], 0);
+    const [t0, t1] = [times[2 * s], times[2 * s + 1]];
+    assert.ok(t1 >= t0, `segment ${s}: ${t0} → ${t1}`);
+    const length = Math.hypot(segments[4 * s + 2] - segments[4 * s], segments[4 * s + 3] - segments[4 * s + 1]);
+    assert.ok(Math.abs(t1 - t0 - length / 1500) < 1e-8, `segment ${s}: ${t1 - t0} s over ${length} m`);
+    for (const e of [0, 1]) {
+      const d = Math.hypot(segments[4 * s + 2 * e] - 0.7, segments[4 * s + 2 * e + 1] - 0.7);
+      assert.ok(times[2 * s + e] >= d / 1500 - 1e-8);
+    }
+    last = Math.max(last, t1);
+  }
+  // A 1.4 m pane breaks in under a few milliseconds.
+  assert.ok(last > 3e-4 && last < 3e-3, `last crack at ${last} s`);
+  // A second strike's cracks count from their own impact.
+  pane.strike(0.3, 1.1, 15, 2);
+  const again = pane.crackStrikes();
+  assert.ok(again.includes(1) && again.includes(0));
+  pane.reset();
+  assert.equal(pane.crackTimes().length, 0);
+});
+
 test('fragment arrays agree and the areas sum to the pane', () => {
   const { pane } = brokenPane();
   const n = pane.fragmentCount();

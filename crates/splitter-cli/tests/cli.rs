@@ -42,6 +42,21 @@ fn break_writes_the_fracture_schema_to_stdout() {
         assert_eq!(c.len(), 2);
         assert_eq!(c[0].as_array().unwrap().len(), 2);
     }
+    // One [t0, t1] per crack, seconds, the front running from the impact
+    // at 1500 m/s: never before the straight run from it.
+    let times = doc["crack_times"].as_array().unwrap();
+    let strikes = doc["crack_strikes"].as_array().unwrap();
+    assert_eq!(times.len(), cracks.len());
+    assert_eq!(strikes.len(), cracks.len());
+    for (c, t) in cracks.iter().zip(times) {
+        for end in 0..2 {
+            let (x, y) = (c[end][0].as_f64().unwrap(), c[end][1].as_f64().unwrap());
+            let earliest = (x - 0.7).hypot(y - 0.7) / 1500.0;
+            assert!(t[end].as_f64().unwrap() >= earliest * (1.0 - 1e-9));
+        }
+        assert!(t[1].as_f64() >= t[0].as_f64(), "a grown crack runs from its first point");
+    }
+    assert!(strikes.iter().all(|s| s == 0));
     let fragments = doc["fragments"].as_array().unwrap();
     let area: f64 = fragments.iter().map(|f| f["area"].as_f64().unwrap()).sum();
     assert!((area - 1.96).abs() < 1e-9, "areas sum to {area}");

@@ -161,6 +161,33 @@ impl Pane {
             .collect()
     }
 
+    /// When the break's front reached the two ends of every crack edge,
+    /// `t0, t1, …` in seconds after the impact of the strike that grew it,
+    /// in the order of `crackSegments()` (`t0` at `x0, y0`). The front runs
+    /// from the impact along the cracks at the crack speed (1500 m/s), so
+    /// a grown crack has `t0 ≤ t1`; tempered dice and a laminated punch
+    /// spread straight from the impact (either end first).
+    #[wasm_bindgen(js_name = crackTimes)]
+    pub fn crack_times(&self) -> Vec<f32> {
+        self.fracture
+            .crack_times()
+            .flat_map(|[t0, t1]| [t0 as f32, t1 as f32])
+            .collect()
+    }
+
+    /// The strike that grew each crack edge (0 for the first since the last
+    /// reset), in the order of `crackSegments()`.
+    #[wasm_bindgen(js_name = crackStrikes)]
+    pub fn crack_strikes(&self) -> Vec<u32> {
+        self.fracture.crack_strikes().collect()
+    }
+
+    /// The crack speed the times use, m/s.
+    #[wasm_bindgen(getter, js_name = crackSpeed)]
+    pub fn crack_speed(&self) -> f64 {
+        self.fracture.model().crack_speed
+    }
+
     /// Number of fragments still in place, held or loose (1 while intact).
     #[wasm_bindgen(js_name = fragmentCount)]
     pub fn fragment_count(&self) -> u32 {
@@ -279,6 +306,8 @@ mod tests {
         assert_eq!(report.fragment(), Some(0));
         assert!(pane.fragment_count() > 1);
         assert_eq!(pane.crack_segments().len() % 4, 0);
+        assert_eq!(pane.crack_times().len(), pane.crack_segments().len() / 2);
+        assert_eq!(pane.crack_strikes().len(), pane.crack_segments().len() / 4);
         let area: f64 = pane.fragment_areas().iter().sum();
         assert!((area - 1.96).abs() < 1e-9);
         for i in 0..pane.fragment_count() {

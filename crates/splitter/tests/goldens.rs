@@ -1,7 +1,8 @@
 //! Determinism goldens.
 //!
 //! Each case pins `Fracture::fingerprint()` (an FNV-1a hash of every strike,
-//! crack, fragment ring and triangle, bit for bit) for a fixed input. The
+//! crack, fragment ring and triangle, bit for bit) for a fixed input, and
+//! the cracks' times of formation (`Fracture::crack_times`). The
 //! engine promises the same output for the same input on every platform
 //! (portable PCG stream, exact predicates, `libm` maths), so these values
 //! must only change with a deliberate change of the model or of the
@@ -30,6 +31,9 @@ struct Golden {
     fingerprint: u64,
     cracks: usize,
     fragments: usize,
+    /// FNV-1a of every crack's times of formation and strike, bit for bit
+    /// (see `times_hash`).
+    times: u64,
 }
 
 const DEFAULT: Pane = Pane::new(1.4, 1.4, 0.006);
@@ -48,6 +52,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xf677_f8b3_760a_7da7,
         cracks: 225,
         fragments: 27,
+        times: 0x3bae_4f14_20b5_9dd0,
     },
     Golden {
         name: "centre_40",
@@ -57,6 +62,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x2292_f9af_457b_d540,
         cracks: 930,
         fragments: 301,
+        times: 0x0cfa_6107_74e4_88d3,
     },
     Golden {
         name: "left_edge_3mm_16",
@@ -66,6 +72,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x8d92_d1f1_9807_448c,
         cracks: 143,
         fragments: 22,
+        times: 0x4039_d592_ec60_e09b,
     },
     Golden {
         name: "corner_25",
@@ -75,6 +82,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x28c6_3ea7_89d5_7f86,
         cracks: 215,
         fragments: 54,
+        times: 0x86a1_72d9_ebda_27d7,
     },
     Golden {
         name: "off_centre_10_5",
@@ -84,6 +92,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xbf01_54a0_10df_ab2f,
         cracks: 95,
         fragments: 4,
+        times: 0x8c0d_1c1a_f021_e69c,
     },
     Golden {
         name: "wide_pane_30",
@@ -93,6 +102,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x4939_4046_0586_ab1b,
         cracks: 930,
         fragments: 301,
+        times: 0x9bac_9780_e58a_0c40,
     },
     Golden {
         name: "three_strikes",
@@ -106,6 +116,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xba4c_ca1c_c7e2_1f9d,
         cracks: 1196,
         fragments: 337,
+        times: 0x45f4_d7c5_37c2_58dc,
     },
     Golden {
         name: "knock_out_then_strike",
@@ -119,6 +130,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x7a8f_b91a_608e_24cb,
         cracks: 1067,
         fragments: 8,
+        times: 0x8412_6fdd_d322_d145,
     },
     Golden {
         name: "tempered_dice",
@@ -131,6 +143,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x30e3_814f_25a2_38c8,
         cracks: 7294,
         fragments: 2509,
+        times: 0x9b98_d802_6f8f_3e69,
     },
     Golden {
         name: "laminated_punch",
@@ -143,6 +156,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xd29d_64d7_10fd_d140,
         cracks: 2088,
         fragments: 621,
+        times: 0x4139_c3ca_be95_d84c,
     },
     Golden {
         name: "laminated_two_punches",
@@ -155,6 +169,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x11ee_717f_5c33_1176,
         cracks: 1541,
         fragments: 193,
+        times: 0xe3e8_1d9d_79c1_516c,
     },
 ];
 
@@ -171,6 +186,33 @@ fn fracture(g: &Golden, broad_phase: BroadPhase) -> Fracture {
     f
 }
 
+/// `0x1234_5678_9abc_def0`, as the table writes it.
+fn hex(v: u64) -> String {
+    format!(
+        "0x{:04x}_{:04x}_{:04x}_{:04x}",
+        v >> 48,
+        (v >> 32) & 0xffff,
+        (v >> 16) & 0xffff,
+        v & 0xffff
+    )
+}
+
+/// FNV-1a over the bits of every crack's `[t0, t1]` and strike, in order.
+fn times_hash(f: &Fracture) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |v: u64| {
+        for byte in v.to_le_bytes() {
+            h = (h ^ byte as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for ([t0, t1], strike) in f.crack_times().zip(f.crack_strikes()) {
+        eat(t0.to_bits());
+        eat(t1.to_bits());
+        eat(strike as u64);
+    }
+    h
+}
+
 #[test]
 fn fingerprints_match_the_goldens() {
     let print = std::env::var_os("GOLDEN_PRINT").is_some();
@@ -181,21 +223,20 @@ fn fingerprints_match_the_goldens() {
             .unwrap_or_else(|e| panic!("{}: the golden input does not validate: {e}", g.name));
         let got = f.fingerprint();
         let (cracks, fragments) = (f.cracks().count(), f.fragments().len());
+        let times = times_hash(&f);
         if print {
             println!(
-                "{:<18} fingerprint: 0x{:04x}_{:04x}_{:04x}_{:04x}, cracks: {cracks}, fragments: {fragments},",
+                "{:<18} fingerprint: {}, cracks: {cracks}, fragments: {fragments}, times: {},",
                 g.name,
-                got >> 48,
-                (got >> 32) & 0xffff,
-                (got >> 16) & 0xffff,
-                got & 0xffff,
+                hex(got),
+                hex(times),
             );
         }
-        if (got, cracks, fragments) != (g.fingerprint, g.cracks, g.fragments) {
+        if (got, cracks, fragments, times) != (g.fingerprint, g.cracks, g.fragments, g.times) {
             wrong.push(format!(
                 "{}: fingerprint 0x{got:016x} (golden 0x{:016x}), {cracks} cracks (golden {}), \
-                 {fragments} fragments (golden {})",
-                g.name, g.fingerprint, g.cracks, g.fragments
+                 {fragments} fragments (golden {}), times 0x{times:016x} (golden 0x{:016x})",
+                g.name, g.fingerprint, g.cracks, g.fragments, g.times
             ));
         }
     }

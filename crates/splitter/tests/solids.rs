@@ -246,6 +246,20 @@ fn glb_has_one_node_and_mesh_per_fragment_with_consistent_buffers() {
         let area = node["extras"]["area_m2"].as_f64().unwrap();
         assert!((area - fragment.area).abs() <= 1e-15 * fragment.area);
     }
+    // The scene's extras: every crack and when it formed (single precision).
+    let extras = &doc["scenes"][0]["extras"];
+    let cracks: Vec<_> = fracture.cracks().collect();
+    let times: Vec<_> = fracture.crack_times().collect();
+    assert_eq!(extras["cracks"].as_array().unwrap().len(), cracks.len());
+    assert_eq!(extras["crack_strikes"].as_array().unwrap().len(), cracks.len());
+    assert_eq!(extras["crack_speed_m_s"], 1500.0);
+    for (k, t) in extras["crack_times"].as_array().unwrap().iter().enumerate() {
+        for end in 0..2 {
+            assert_eq!(t[end].as_f64().unwrap() as f32, times[k][end] as f32);
+            let p = &extras["cracks"][k][end];
+            assert_eq!(p[0].as_f64().unwrap() as f32, cracks[k][end].x as f32);
+        }
+    }
     for accessor in doc["accessors"].as_array().unwrap() {
         let view = &doc["bufferViews"][accessor["bufferView"].as_u64().unwrap() as usize];
         let width = match accessor["type"].as_str().unwrap() {

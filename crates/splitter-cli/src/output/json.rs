@@ -40,6 +40,8 @@ pub fn to_value(fracture: &Fracture) -> Value {
         })
         .collect();
     let cracks: Vec<Value> = fracture.cracks().map(|s| segment(&s)).collect();
+    let crack_times: Vec<Value> = fracture.crack_times().map(|t| json!(t)).collect();
+    let crack_strikes: Vec<u32> = fracture.crack_strikes().collect();
     let fragments: Vec<Value> = fracture.fragments().iter().map(fragment).collect();
     let fallen: Vec<Value> = fracture.fallen().iter().map(fragment).collect();
     json!({
@@ -52,6 +54,8 @@ pub fn to_value(fracture: &Fracture) -> Value {
         },
         "strikes": strikes,
         "cracks": cracks,
+        "crack_times": crack_times,
+        "crack_strikes": crack_strikes,
         "fragments": fragments,
         "fallen": fallen,
     })

@@ -5,6 +5,13 @@
 //! `fragment-<id>-loose`; the node's `extras` carry `id`, `loose`,
 //! `area_m2` and `mass_kg`. Every mesh has positions, normals, UVs and
 //! 32-bit indices, and shares one glass material.
+//!
+//! The scene's `extras` carry the break in time: `cracks` (every crack
+//! segment, `[[x0, y0], [x1, y1]]`, pane frame, metres, in the order of
+//! [`Fracture::cracks`]), `crack_times` (`[t0, t1]`, seconds after the
+//! impact of the strike that grew it, when the front reached each point:
+//! [`Fracture::crack_times`]), `crack_strikes` (that strike's index) and
+//! `crack_speed_m_s`. Numbers there are single precision, like the meshes.
 
 use crate::fracture::Fracture;
 use crate::solid::{Shard, ShardMesh};
@@ -24,7 +31,28 @@ pub fn glb(fracture: &Fracture) -> Vec<u8> {
     for fragment in fracture.fragments() {
         doc.add_shard(&Shard::of(fragment, fracture.pane()));
     }
-    doc.into_glb()
+    doc.into_glb(crack_extras(fracture))
+}
+
+/// The scene's extras: the cracks and when they formed (see the module
+/// docs), in single precision.
+fn crack_extras(fracture: &Fracture) -> Value {
+    let single = |v: f64| json!(v as f32);
+    let cracks: Vec<Value> = fracture
+        .cracks()
+        .map(|[a, b]| json!([[single(a.x), single(a.y)], [single(b.x), single(b.y)]]))
+        .collect();
+    let times: Vec<Value> = fracture
+        .crack_times()
+        .map(|[t0, t1]| json!([single(t0), single(t1)]))
+        .collect();
+    let strikes: Vec<u32> = fracture.crack_strikes().collect();
+    json!({
+        "crack_speed_m_s": fracture.model().crack_speed,
+        "cracks": cracks,
+        "crack_times": times,
+        "crack_strikes": strikes,
+    })
 }
 
 /// The glTF JSON being built and its binary buffer.
@@ -101,11 +129,15 @@ impl Document {
         self.accessors.len() - 1
     }
 
-    fn into_glb(self) -> Vec<u8> {
+    fn into_glb(self, scene_extras: Value) -> Vec<u8> {
         let root = json!({
             "asset": { "version": "2.0", "generator": concat!("splitter ", env!("CARGO_PKG_VERSION")) },
             "scene": 0,
-            "scenes": [{ "name": "pane", "nodes": (0..self.nodes.len()).collect::<Vec<_>>() }],
+            "scenes": [{
+                "name": "pane",
+                "nodes": (0..self.nodes.len()).collect::<Vec<_>>(),
+                "extras": scene_extras,
+            }],
             "nodes": self.nodes,
             "meshes": self.meshes,
             "materials": [{
