@@ -11,14 +11,15 @@
 
 import * as THREE from 'three';
 import { Engine, type GlassKind, type HitKind, type Room, type Vec3 } from './engine';
+import { BreakFx, crackLook } from './fx';
 import { Hud } from './hud';
 import { rayDistance, type Aabb } from './input/collide';
-import { Controls, isTyping } from './input/controls';
+import { Controls } from './input/controls';
+import { isTyping } from './input/focus';
 import { Panel, type PanelParams } from './panel';
 import type { Quality } from './quality';
 import { DebrisView } from './scene/debris';
 import { PaneView } from './scene/glass';
-import { glassMaterials } from './scene/glassMaterials';
 import { buildRoom, type RoomView } from './scene/room';
 import { PaneBuild, ShardCache } from './scene/shardCache';
 import { splitShard, type SplitShard } from './scene/shardGeometry';
@@ -84,8 +85,14 @@ export class App {
     height: 1.4,
     glass: 'annealed',
     shadows: true,
+    quality: 'high',
+    slowMotion: false,
+    slowdown: 2000,
+    volume: 0.7,
+    muted: false,
   };
-  private readonly mats = glassMaterials();
+  readonly fx: BreakFx;
+  private readonly hideGlass: boolean;
   private engine: Engine;
   private roomView: RoomView;
   private paneView: PaneView;
@@ -121,7 +128,12 @@ export class App {
   constructor(canvas: HTMLCanvasElement, hudRoot: HTMLElement, quality: Quality) {
     this.stage = new Stage(canvas, quality);
     this.fenced = quality.fence;
+    this.hideGlass = quality.hideGlass;
     this.params.shadows = quality.shadows;
+    this.params.quality = quality.tier;
+    this.fx = new BreakFx(this.stage, quality, THICKNESS);
+    this.params.slowMotion = this.fx.replay.enabled;
+    this.params.slowdown = this.fx.replay.slowdown;
     this.hud = new Hud(hudRoot, () => this.controls.lock());
     this.controls = new Controls(this.stage.camera, canvas, {
       hit: (x, y, t) => this.hitScreen(x, y, t),
@@ -132,6 +144,16 @@ export class App {
       applySize: (w, h) => this.rebuild(w, h, this.params.glass),
       glassChanged: (g) => this.rebuild(this.params.width, this.params.height, g),
       shadowsChanged: (on) => (this.stage.shadows = on),
+      qualityChanged: (tier) => this.fx.setTier(tier),
+      slowMotionChanged: (on, slowdown) => {
+        this.fx.replay.enabled = on;
+        this.fx.replay.slowdown = slowdown;
+      },
+      replay: () => this.fx.replay.play(),
+      soundChanged: (volume, muted) => {
+        this.fx.audio.volume = volume;
+        this.fx.audio.muted = muted;
+      },
       knockOut: () => this.knockOut(),
       reset: () => this.reset(),
       exportGlb: () => this.downloadGlb(),
@@ -139,8 +161,8 @@ export class App {
     this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass);
     this.roomView = buildRoom(this.engine.room);
     this.paneView = this.newPaneView();
-    this.shardsView = new ShardsView(this.mats, THICKNESS);
-    this.debris = new DebrisView(this.mats, this.engine.room);
+    this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
+    this.debris = new DebrisView(this.fx.mats, this.engine.room);
     this.attach();
     this.bindKeys();
     window.addEventListener('resize', () => this.stage.resize());
@@ -268,6 +290,26 @@ export class App {
     this.controls.lookAt(new THREE.Vector3(o[0] + x, o[1] + y, o[2] + this.paneSize.thickness / 2));
   }
 
+  /** Stands at `eye` (world, the eyes' height included), looking at `at`. */
+  lookFrom(eye: Vec3, at: Vec3): void {
+    this.controls.place(new THREE.Vector3(eye[0], eye[1] - this.controls.eyeHeight, eye[2]), new THREE.Vector3(...at));
+  }
+
+  /** Shows or hides the pane's glass, cracks and spots (to see what the glass changes). */
+  setGlassVisible(on: boolean): void {
+    this.paneView.group.visible = on;
+    this.stage.invalidate();
+  }
+
+  get glassVisible(): boolean {
+    return this.paneView.group.visible;
+  }
+
+  /** Crushed spots on the pane. */
+  get impactCount(): number {
+    return this.paneView.impactCount;
+  }
+
   exportGlb(): Uint8Array {
     return this.engine.exportGlb();
   }
@@ -333,7 +375,12 @@ export class App {
     // The cracks, on screen before the handler returns: drawn over the
     // last frame (the next frame redraws everything).
     const c0 = performance.now();
-    this.paneView.setCracks(this.engine.cracks());
+    const times = this.engine.crackTimes();
+    const strikes = this.engine.crackStrikes();
+    this.paneView.setCracks(this.engine.cracks(), times, strikes);
+    const strike = this.engine.strikeCount() - 1;
+    const pieces = this.fragmentCount + this.fallenCount;
+    this.fx.broke(this.paneView, { x: px, y: py, glass: this.glass, energy: outcome.energy, strike, pieces, times, strikes });
     const r0 = performance.now();
     this.stage.overlay(this.paneView.crackObject);
     if (this.fenced) fence(this.stage.renderer.getContext());
@@ -449,6 +496,7 @@ export class App {
     this.shardsView.clear();
     this.debris.clear();
     this.cache.clear();
+    this.fx.reset(this.paneView);
     this.paneView.setCracks(new Float32Array(0));
     this.stage.invalidate();
     this.startBuild(null);
@@ -468,8 +516,9 @@ export class App {
     this.detach();
     this.engine.dispose();
     this.roomView.dispose();
+    this.fx.reset(this.paneView);
     this.paneView.dispose();
-    this.shardsView.clear();
+    this.shardsView.dispose();
     this.debris.dispose();
     this.cache.clear();
     this.build = null;
@@ -477,8 +526,8 @@ export class App {
     this.engine = engine;
     this.roomView = buildRoom(engine.room);
     this.paneView = this.newPaneView();
-    this.shardsView = new ShardsView(this.mats, THICKNESS);
-    this.debris = new DebrisView(this.mats, engine.room);
+    this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
+    this.debris = new DebrisView(this.fx.mats, engine.room);
     this.attach();
     this.params.width = engine.width;
     this.params.height = engine.height;
@@ -567,7 +616,9 @@ export class App {
     this.controls.update(dt);
     this.continueBuild(dt * 1000);
     const stepped = this.stepPhysics(dt);
+    this.fx.impacts(this.engine.takeImpacts());
     if (this.debris.advance(dt)) this.stage.invalidate();
+    if (this.fx.advance(dt)) this.stage.invalidate();
     const drawn = this.stage.renderIfNeeded(stepped ? 2 : 1);
     if (drawn === 'drawn') this.rendered++;
     if (drawn !== 'still') this.wanted++;
@@ -586,12 +637,15 @@ export class App {
     this.hud.update({
       velocity: this.params.velocity,
       glass: this.engine.glass,
-      fps: this.fps,
+      renderFps: this.renderFps,
       fragments: this.fragmentCount,
       loose: this.looseCount,
       bodies: this.shardsView.count + this.debris.count,
       sleeping: (this.shardsView.count > 0 ? this.engine.sleepingCount() : 0) + this.debris.resting,
       locked: this.controls.locked,
+      sound: this.fx.audio.state,
+      slowdown: this.fx.replay.enabled ? this.fx.replay.slowdown : 0,
+      replaying: this.fx.replay.active,
     });
   }
 
@@ -613,18 +667,19 @@ export class App {
       steps++;
       if (t1 - start > stepBudgetMs(dt * 1000)) break;
     }
-    if (steps > 0) {
-      this.shardsView.sync(this.engine.bodies());
-      this.stage.shadowsDirty();
-    }
-    return steps > 0;
+    // Only a piece that moved is worth a new frame.
+    const moved = steps > 0 && this.shardsView.sync({ transforms: this.engine.bodyTransforms() });
+    if (moved) this.stage.shadowsDirty();
+    return moved;
   }
 
   // ---- wiring ----
 
   private newPaneView(): PaneView {
     const { width, height, thickness } = this.paneSize;
-    return new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.mats);
+    const view = new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.fx.mats, crackLook(this.glass), this.fx.uniforms);
+    view.group.visible = !this.hideGlass;
+    return view;
   }
 
   private attach(): void {
@@ -633,6 +688,7 @@ export class App {
     this.startBuild(null);
     this.finishBuild();
     this.stage.fitLights(room);
+    this.fx.dressRoom(room, this.paneView, this.paneSize, [this.paneView.group, this.shardsView.group, this.debris.object]);
     // Shader programs and the crack lines' pipeline now, not in the first
     // strike's handler (a sub-pixel segment, drawn once over nothing).
     this.stage.renderer.compile(this.stage.scene, this.stage.camera);
@@ -667,7 +723,11 @@ export class App {
   private bindKeys(): void {
     window.addEventListener('keydown', (e) => {
       if (isTyping(e)) return;
-      if (e.code === 'Space') {
+      if (this.fx.key(e)) {
+        this.params.slowMotion = this.fx.replay.enabled;
+        this.params.muted = this.fx.audio.muted;
+        this.panel.refresh();
+      } else if (e.code === 'Space') {
         e.preventDefault();
         if (!e.repeat) this.reset();
       } else if (e.code === 'KeyR') {

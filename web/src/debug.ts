@@ -3,7 +3,10 @@
 // hooks (aim the camera, a physics benchmark, parse an exported .glb).
 
 import type { App, LastHit, StrikeTiming } from './app';
+import { renderBreak, renderImpacts, type Rendered } from './audio/offline';
 import { benchPhysics, type BenchOptions, type BenchResult } from './bench';
+import { isGlassKind, probeStrike } from './engine';
+import type { RenderInfo } from './scene/stage';
 
 export interface GlbSummary {
   nodeCount: number;
@@ -69,6 +72,28 @@ export interface SplitterDebug {
   /** Runs n physics steps at once (ms per step returned), e.g. for screenshots. */
   advance(steps: number): number[];
   parseGlb(bytes: ArrayLike<number>): Promise<GlbSummary>;
+  /** Draw calls and triangles of the last full render (all passes). */
+  readonly renderInfo: RenderInfo;
+  /** The glass's quality tier, and a switch. */
+  readonly quality: string;
+  setQuality(tier: 'high' | 'fast'): void;
+  /** Shows or hides the glass (as ?glass=0 does at load). */
+  showGlass(on: boolean): void;
+  readonly glassVisible: boolean;
+  /** Stands at `eye` (world, eye height included) looking at `at`. */
+  look(eye: [number, number, number], at: [number, number, number]): void;
+  /** Crushed impact spots on the pane. */
+  readonly impacts: number;
+  /** The slow-motion replay: playing, the break's clock and length (s), the strike. */
+  readonly replay: { active: boolean; clock: number; duration: number; strike: number; enabled: boolean; slowdown: number };
+  /** Shows the last break at this fraction of its length, paused. */
+  replayAt(fraction: number): void;
+  /** Sound: its state and how many sounds were started. */
+  readonly audio: { state: string; played: number; volume: number; muted: boolean };
+  /** Renders offline the sound of a strike at the centre of a default pane of `glass` (engine outcome, seed). */
+  renderBreakSound(opts: { glass?: string; velocity: number; seed?: number }): Promise<Rendered & { energy: number; pieces: number }>;
+  /** Renders offline the sounds the impact adapter makes of these contact events (4 numbers each). */
+  renderImpactSound(groups: number[]): Promise<Rendered>;
 }
 
 declare global {
@@ -207,6 +232,42 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     benchPhysics: (opts) => benchPhysics(need(), opts),
     advance: (steps) => need().stepTimed(Math.max(0, Math.min(6000, Math.floor(steps)))),
     parseGlb,
+    get renderInfo() {
+      return { ...need().stage.lastRender };
+    },
+    get quality() {
+      return getApp()?.fx.tier ?? '';
+    },
+    setQuality: (tier) => need().fx.setTier(tier === 'fast' ? 'fast' : 'high'),
+    showGlass: (on) => need().setGlassVisible(on),
+    get glassVisible() {
+      return getApp()?.glassVisible ?? false;
+    },
+    look: (eye, at) => need().lookFrom(eye, at),
+    get impacts() {
+      return num((a) => a.impactCount);
+    },
+    get replay() {
+      const r = need().fx.replay;
+      return { active: r.active, ...r.position, strike: r.lastStrike, enabled: r.enabled, slowdown: r.slowdown };
+    },
+    replayAt: (fraction) => {
+      const app = need();
+      app.fx.replay.seek(fraction);
+      app.stage.invalidate();
+    },
+    get audio() {
+      const a = need().fx.audio;
+      return { state: a.state, played: a.played, volume: a.volume, muted: a.muted };
+    },
+    renderBreakSound: async ({ glass = 'annealed', velocity, seed = 1 }) => {
+      const kind = isGlassKind(glass) ? glass : 'annealed';
+      const probe = probeStrike(kind, velocity, seed);
+      const energy = probe.broke ? probe.energy : 0;
+      const rendered = await renderBreak({ glass: kind, energy, pieces: probe.broke ? probe.fragments : 0 }, 2.5, seed);
+      return { ...rendered, energy, pieces: probe.fragments };
+    },
+    renderImpactSound: (groups) => renderImpacts(Float32Array.from(groups)),
   };
   Object.defineProperty(window, 'splitterDebug', { value: Object.freeze(api), writable: false, configurable: false });
 }

@@ -248,6 +248,29 @@ export class Engine {
   }
 
   /**
+   * t0, t1, … per crack edge: seconds after its strike's impact when the
+   * break's front reached each end (in the order of `cracks()`).
+   */
+  crackTimes(): Float32Array {
+    return this.pane.crackTimes();
+  }
+
+  /** The strike that grew each crack edge (as floats, for the GPU). */
+  crackStrikes(): Float32Array {
+    return Float32Array.from(this.pane.crackStrikes());
+  }
+
+  /**
+   * Contact events since the last call, 4 floats each: fragment id,
+   * impulse (N·s), area (m²), what was hit (0 room, 1 another piece, 2
+   * held glass or frame); null while the physics does not report them.
+   */
+  takeImpacts(): Float32Array | null {
+    const world = this.world as unknown as { takeImpacts?: () => Float32Array };
+    return typeof world.takeImpacts === 'function' ? world.takeImpacts() : null;
+  }
+
+  /**
    * Every loose fragment in place leaves the pane, and every fallen piece
    * not yet falling (those a strike knocked out too) becomes a body with
    * this velocity (m/s); returns how many started to fall.
@@ -280,6 +303,11 @@ export class Engine {
     return this.world.sleepingCount();
   }
 
+  /** 7 per body: tx, ty, tz, qx, qy, qz, qw. */
+  bodyTransforms(): Float32Array {
+    return this.world.bodyTransforms();
+  }
+
   bodies(): Bodies {
     return {
       fragmentIds: this.world.bodyFragmentIds(),
@@ -307,6 +335,19 @@ export class Engine {
   dispose(): void {
     this.world.free();
     this.pane.free();
+  }
+}
+
+/** What a strike at the centre of a default pane does (for tests of its sound). */
+export function probeStrike(glass: GlassKind, velocity: number, seed: number): { broke: boolean; energy: number; fragments: number } {
+  const pane = new Pane(1.4, 1.4, 0.006, glass);
+  try {
+    const report = pane.strike(0.7, 0.7, velocity, seed);
+    const out = { broke: report.broke, energy: report.energy, fragments: pane.fragmentCount() + pane.fallenCount() };
+    freeIfClass(report);
+    return out;
+  } finally {
+    pane.free();
   }
 }
 

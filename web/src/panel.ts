@@ -1,7 +1,13 @@
-// The lil-gui panel: velocity, seed, pane size and the actions.
+// The lil-gui panel: velocity, seed, pane size, the look (quality tier,
+// slow motion), the sound, and the actions. It starts folded in the top
+// right corner, out of the pane's way; its title unfolds it. Using a
+// control gives the keyboard back to the simulator (input/focus.ts).
 
 import GUI, { type Controller } from 'lil-gui';
 import { GLASS_KINDS, isGlassKind, type GlassKind } from './engine';
+import { releaseFocus } from './input/focus';
+import { SLOWDOWNS } from './replay';
+import type { Tier } from './scene/glassMaterials';
 
 export interface PanelParams {
   velocity: number;
@@ -11,6 +17,11 @@ export interface PanelParams {
   height: number;
   glass: GlassKind;
   shadows: boolean;
+  quality: Tier;
+  slowMotion: boolean;
+  slowdown: number;
+  volume: number;
+  muted: boolean;
 }
 
 export interface PanelActions {
@@ -19,6 +30,10 @@ export interface PanelActions {
   /** A new pane and room of this glass (annealed, tempered, laminated). */
   glassChanged(glass: GlassKind): void;
   shadowsChanged(on: boolean): void;
+  qualityChanged(tier: Tier): void;
+  slowMotionChanged(on: boolean, slowdown: number): void;
+  replay(): void;
+  soundChanged(volume: number, muted: boolean): void;
   knockOut(): void;
   reset(): void;
   exportGlb(): void;
@@ -33,7 +48,7 @@ export class Panel {
     readonly params: PanelParams,
     actions: PanelActions,
   ) {
-    this.gui = new GUI({ title: 'Splitter' });
+    this.gui = new GUI({ title: 'Splitter (settings)' });
     this.velocityCtl = this.gui
       .add(params, 'velocity', 0, 40, 1)
       .name('velocity (m/s)')
@@ -51,15 +66,42 @@ export class Panel {
     pane.add(params, 'width', 0.2, 3, 0.05).name('width (m)');
     pane.add(params, 'height', 0.2, 2.2, 0.05).name('height (m)');
     pane.add({ apply: () => actions.applySize(params.width, params.height) }, 'apply').name('apply size');
-    this.gui.add(params, 'shadows').onChange((on: boolean) => actions.shadowsChanged(on));
+    const look = this.gui.addFolder('Look');
+    look
+      .add(params, 'quality', { 'high (transmission)': 'high', 'fast (weak GPUs)': 'fast' })
+      .name('quality')
+      .onChange((t: Tier) => actions.qualityChanged(t));
+    look.add(params, 'shadows').onChange((on: boolean) => actions.shadowsChanged(on));
+    look
+      .add(params, 'slowMotion')
+      .name('slow motion (Y)')
+      .onChange(() => actions.slowMotionChanged(params.slowMotion, params.slowdown));
+    const slowdowns = Object.fromEntries(SLOWDOWNS.map((s) => [s === 1 ? '1 (real time)' : `1/${s}`, s]));
+    look
+      .add(params, 'slowdown', slowdowns)
+      .name('slow-motion factor')
+      .onChange(() => actions.slowMotionChanged(params.slowMotion, params.slowdown));
+    look.add({ replay: () => actions.replay() }, 'replay').name('replay the break (T)');
+    const sound = this.gui.addFolder('Sound');
+    sound
+      .add(params, 'volume', 0, 1, 0.05)
+      .name('volume')
+      .onChange(() => actions.soundChanged(params.volume, params.muted));
+    sound
+      .add(params, 'muted')
+      .name('mute (M)')
+      .onChange(() => actions.soundChanged(params.volume, params.muted));
     this.gui.add({ knock: () => actions.knockOut() }, 'knock').name('knock out (R)');
     this.gui.add({ reset: () => actions.reset() }, 'reset').name('new pane (Space)');
     this.gui.add({ exportGlb: () => actions.exportGlb() }, 'exportGlb').name('Export glTF');
-    // A clicked button keeps the focus, and Space would press it again:
-    // hand the keyboard back to the simulator.
-    this.gui.domElement.addEventListener('click', (e) => {
-      if (e.target instanceof HTMLButtonElement) e.target.blur();
-    });
+    releaseFocus(this.gui.domElement);
+    // Folded at first: at 1280×720 the open panel would cover the pane.
+    this.gui.close();
+  }
+
+  /** The panel's element (its title bar while folded). */
+  get element(): HTMLElement {
+    return this.gui.domElement;
   }
 
   /** Shows a velocity changed from the keyboard or the wheel. */
@@ -73,7 +115,7 @@ export class Panel {
     this.velocityCtl.updateDisplay();
   }
 
-  /** Shows pane sizes the engine corrected. */
+  /** Shows values changed elsewhere (pane sizes the engine corrected, keys). */
   refresh(): void {
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }

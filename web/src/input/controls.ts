@@ -5,6 +5,7 @@
 
 import * as THREE from 'three';
 import { resolve, type Aabb, type Body } from './collide';
+import { isTyping } from './focus';
 
 export interface PointerActions {
   /** ndc: normalised device coordinates of the aim; t: the event's timeStamp. */
@@ -30,10 +31,6 @@ const MOVE_KEYS: Record<string, [number, number]> = {
   ArrowRight: [0, 1],
 };
 
-export function isTyping(e: Event): boolean {
-  const t = e.target;
-  return t instanceof HTMLInputElement || t instanceof HTMLTextAreaElement || t instanceof HTMLSelectElement;
-}
 
 export class Controls {
   yaw = 0;
@@ -96,6 +93,11 @@ export class Controls {
     this.yaw = Math.atan2(-d.x, -d.z);
     this.pitch = Math.atan2(d.y, Math.hypot(d.x, d.z));
     this.apply();
+  }
+
+  /** Height of the eyes above the feet, m. */
+  get eyeHeight(): number {
+    return EYE;
   }
 
   eye(): THREE.Vector3 {

@@ -1,22 +1,29 @@
 // The pane in its frame: one merged mesh of every fragment still in place
 // (held ones and loose ones not yet knocked out; the engine's pane holds
-// exactly those), and the cracks on them. A strike shows its cracks at once
-// (CrackLines, one attribute from the engine's array); the merged mesh
-// follows a frame or more later, when a PaneBuild has read the new
-// fragments. Until then the old mesh stands in for the glass: the same
-// glass, only not yet cut, which cannot be seen from the front.
+// exactly those), the cracks on them and the crushed spots of the impacts.
+// A strike shows its cracks at once (CrackLines: the engine's arrays as
+// they are); the merged mesh follows a frame or more later, when a
+// PaneBuild has read the new fragments. Until then the old mesh stands in
+// for the glass: the same glass, only not yet cut.
 
 import * as THREE from 'three';
 import type { Vec3 } from '../engine';
-import { CrackLines } from './cracks';
-import { CRACK_OFFSET, type GlassMaterials } from './glassMaterials';
+import { CrackLines, crackMaterial, type CrackLook, type CrackUniforms } from './crackLines';
+import type { GlassMaterials } from './glassMaterials';
+import { ImpactMarks } from './impactMarks';
 import { LITE_ABOVE, mergeShards, type SplitShard } from './shardGeometry';
+
+/** Cracks are drawn this far outside the pane's faces (m). */
+export const CRACK_OFFSET = 0.0003;
 
 export class PaneView {
   /** Positioned at the pane frame's origin; children are in the pane frame. */
   readonly group = new THREE.Group();
   readonly mesh: THREE.Mesh;
   private readonly cracks: CrackLines;
+  private readonly marks: ImpactMarks;
+  /** The cracks and the crushed spots, drawn over the last frame at a strike. */
+  private readonly overlay = new THREE.Group();
   private readonly plane: THREE.Plane;
   private meshFragments = 0;
 
@@ -26,14 +33,21 @@ export class PaneView {
     private readonly height: number,
     thickness: number,
     mats: GlassMaterials,
+    look: CrackLook,
+    uniforms: CrackUniforms,
   ) {
     this.group.name = 'pane';
     this.group.position.set(...origin);
     this.mesh = new THREE.Mesh(new THREE.BufferGeometry(), mats.panePair);
     this.mesh.name = 'pane-glass';
     this.mesh.renderOrder = 1;
-    this.cracks = new CrackLines(mats.paneCrack, width, height, thickness / 2 + CRACK_OFFSET);
-    this.group.add(this.mesh, this.cracks.object);
+    const z = thickness / 2 + CRACK_OFFSET;
+    const bounds = new THREE.Sphere(new THREE.Vector3(width / 2, height / 2, 0), Math.hypot(width, height) / 2);
+    this.cracks = new CrackLines(crackMaterial({ look, faces: [z, -z], onGlassOnly: true, uniforms }), bounds);
+    this.cracks.object.name = 'pane-cracks';
+    this.marks = new ImpactMarks(z, look === 'laminated', uniforms);
+    this.overlay.add(this.cracks.object, this.marks.object);
+    this.group.add(this.mesh, this.overlay);
     // The front face's plane, world frame.
     this.plane = new THREE.Plane(new THREE.Vector3(0, 0, 1), -(origin[2] + thickness / 2));
   }
@@ -41,13 +55,30 @@ export class PaneView {
   /** The merged solid of these fragments becomes the pane's glass. */
   setShards(shards: readonly SplitShard[]): void {
     this.mesh.geometry.dispose();
-    this.mesh.geometry = mergeShards(shards, shards.length > LITE_ABOVE);
+    this.mesh.geometry = mergeShards(shards, shards.length > LITE_ABOVE, true);
     this.meshFragments = shards.length;
   }
 
-  /** The crack segments to show (x0, y0, x1, y1, …, pane frame). */
-  setCracks(segments: Float32Array): void {
-    this.cracks.set(segments);
+  /**
+   * The crack segments to show (x0, y0, x1, y1, …, pane frame), when the
+   * break's front reached their ends (t0, t1, … s) and each one's strike.
+   */
+  setCracks(segments: Float32Array, times?: Float32Array, strikes?: Float32Array): void {
+    this.cracks.set(segments, times, strikes);
+  }
+
+  /** A crushed spot of `radius` m at (x, y), made by strike number `strike`. */
+  addImpact(x: number, y: number, radius: number, strike: number): void {
+    this.marks.add(x, y, radius, strike);
+  }
+
+  clearImpacts(): void {
+    this.marks.clear();
+  }
+
+  /** Aims the cracks' glints at the lights (world directions towards them). */
+  setLights(key: THREE.Vector3, fill: THREE.Vector3): void {
+    this.cracks.setLights(key, fill);
   }
 
   /**
@@ -63,9 +94,9 @@ export class PaneView {
     return { x, y };
   }
 
-  /** The crack lines (for drawing them alone over the last frame). */
+  /** The cracks and crushed spots (for drawing them alone over the last frame). */
   get crackObject(): THREE.Object3D {
-    return this.cracks.object;
+    return this.overlay;
   }
 
   /** Fragments in the merged mesh (lags the engine until a build lands). */
@@ -78,8 +109,15 @@ export class PaneView {
     return this.cracks.count;
   }
 
+  /** Crushed spots shown. */
+  get impactCount(): number {
+    return this.marks.size;
+  }
+
   dispose(): void {
     this.mesh.geometry.dispose();
     this.cracks.dispose();
+    this.cracks.object.material.dispose();
+    this.marks.dispose();
   }
 }

@@ -1,10 +1,12 @@
 // The room: exactly the static boxes of `World.room()` (floor, ceiling,
 // walls, the wall around the window, frame bars), so what is drawn is what
-// the shards collide with.
+// the shards collide with; plus, drawn only (flush with the ceiling and the
+// wall), a ceiling light on each side of the window and a window to a
+// bright sky behind the player: what the glass mirrors.
 
 import * as THREE from 'three';
 import { BoxKind, type Room, type RoomBox } from '../engine';
-import { ceilingTiles, paintedWood, plaster, woodFloor } from './textures';
+import { ceilingTiles, paintedWood, plaster, sky, woodFloor } from './textures';
 
 export interface RoomView {
   group: THREE.Group;
@@ -72,9 +74,55 @@ export function buildRoom(room: Room): RoomView {
     mesh.updateMatrix();
     group.add(mesh);
   }
+  const lampGeo = new THREE.BoxGeometry(1.1, 0.012, 0.42);
+  geos.push(lampGeo);
+  const lamp = new THREE.MeshBasicMaterial({ color: new THREE.Color(5, 4.8, 4.3), name: 'lamp' });
+  const top = room.innerMax[1] - 0.006;
+  const o = room.paneOrigin;
+  for (const z of [0.5 * (o[2] + room.innerMax[2]), 0.5 * (o[2] + room.innerMin[2])]) {
+    const mesh = new THREE.Mesh(lampGeo, lamp);
+    mesh.name = 'room-lamp';
+    mesh.position.set(0.5 * (room.innerMin[0] + room.innerMax[0]), top, z);
+    mesh.matrixAutoUpdate = false;
+    mesh.updateMatrix();
+    group.add(mesh);
+  }
+  // A window behind the player: sky seen through it, in a painted frame.
+  const back = room.innerMax[2] - 0.004;
+  const skyMat = new THREE.MeshBasicMaterial({ map: sky(), color: new THREE.Color(4, 4, 4), name: 'sky' });
+  const skyGeo = new THREE.PlaneGeometry(2.4, 1.25);
+  geos.push(skyGeo);
+  const view = new THREE.Mesh(skyGeo, skyMat);
+  view.name = 'room-sky';
+  view.position.set(0.5 * (room.innerMin[0] + room.innerMax[0]), 1.55, back);
+  view.rotation.y = Math.PI;
+  view.matrixAutoUpdate = false;
+  view.updateMatrix();
+  group.add(view);
+  const barGeo = new THREE.BoxGeometry(1, 1, 1);
+  geos.push(barGeo);
+  const frameMat = mats[BoxKind.Frame];
+  for (const [w, h, x, y] of [
+    [2.5, 0.06, 0, 2.18],
+    [2.5, 0.08, 0, 0.92],
+    [0.06, 1.3, -1.22, 1.55],
+    [0.06, 1.3, 1.22, 1.55],
+    [0.04, 1.25, 0, 1.55],
+  ]) {
+    const bar = new THREE.Mesh(barGeo, frameMat);
+    bar.name = 'room-window-frame';
+    bar.scale.set(w, h, 0.05);
+    bar.position.set(view.position.x + x, y, back - 0.02);
+    bar.matrixAutoUpdate = false;
+    bar.updateMatrix();
+    group.add(bar);
+  }
   return {
     group,
     dispose() {
+      lamp.dispose();
+      skyMat.map?.dispose();
+      skyMat.dispose();
       for (const g of geos) g.dispose();
       for (const m of Object.values(mats)) {
         m.map?.dispose();

@@ -92,20 +92,63 @@ export function splitShard(mesh: FragmentMesh): SplitShard {
   return { mesh, faces: faces.slice(0, f), edges: edges.slice(0, e) };
 }
 
+/** The outline side a wall triangle stands on: its two distinct (x, y) points, as a key. */
+function wallKey(p: Float32Array, a: number, b: number, c: number): string {
+  const pts: [number, number][] = [];
+  for (const v of [a, b, c]) {
+    const x = p[3 * v];
+    const y = p[3 * v + 1];
+    if (!pts.some(([u, w]) => u === x && w === y)) pts.push([x, y]);
+  }
+  pts.sort((u, w) => u[0] - w[0] || u[1] - w[1]);
+  return pts.flat().join(',');
+}
+
+/**
+ * The wall triangles of each shard that stand on a side shared with another
+ * of `shards` (a crack between two pieces in place: hidden inside the
+ * glass, its look is the crack's), as a set of triangle starts per shard.
+ */
+function sharedWalls(parts: readonly ShardParts[]): Set<number>[] {
+  const owners = new Map<string, number>();
+  const shared = new Set<string>();
+  const keys = parts.map((s, i) => {
+    const k: string[] = [];
+    for (let t = 0; t + 2 < s.edges.length; t += 3) {
+      const key = wallKey(s.positions, s.edges[t], s.edges[t + 1], s.edges[t + 2]);
+      k.push(key);
+      const o = owners.get(key);
+      if (o === undefined) owners.set(key, i);
+      else if (o !== i) shared.add(key);
+    }
+    return k;
+  });
+  return keys.map((k) => {
+    const hidden = new Set<number>();
+    k.forEach((key, t) => {
+      if (shared.has(key)) hidden.add(3 * t);
+    });
+    return hidden;
+  });
+}
+
 /**
  * Merges shards into one geometry with a face group and an edge group
- * (lite: front faces only, no edges).
+ * (lite: front faces only, no edges). `hideShared`: leave out the walls
+ * between two of these shards (the pane in place: only the walls on holes
+ * and the frame show).
  */
-export function mergeShards(shards: readonly SplitShard[], lite = false): THREE.BufferGeometry {
+export function mergeShards(shards: readonly SplitShard[], lite = false, hideShared = false): THREE.BufferGeometry {
   const parts = shards.map((s) => shardParts(s, lite));
+  const hidden = hideShared && !lite ? sharedWalls(parts) : null;
   let vertices = 0;
   let faceCount = 0;
   let edgeCount = 0;
-  for (const s of parts) {
+  parts.forEach((s, i) => {
     vertices += s.positions.length / 3;
     faceCount += s.faces.length;
-    edgeCount += s.edges.length;
-  }
+    edgeCount += s.edges.length - 3 * (hidden?.[i].size ?? 0);
+  });
   const positions = new Float32Array(3 * vertices);
   const normals = new Float32Array(3 * vertices);
   const uvs = new Float32Array(2 * vertices);
@@ -113,16 +156,22 @@ export function mergeShards(shards: readonly SplitShard[], lite = false): THREE.
   let v = 0;
   let fi = 0;
   let ei = faceCount;
-  for (const s of parts) {
+  parts.forEach((s, i) => {
     const count = s.positions.length / 3;
     positions.set(s.positions, 3 * v);
     normals.set(s.normals, 3 * v);
     uvs.set(s.uvs.subarray(0, 2 * count), 2 * v);
     const { faces, edges } = s;
+    const skip = hidden?.[i];
     for (let k = 0; k < faces.length; k++) index[fi++] = faces[k] + v;
-    for (let k = 0; k < edges.length; k++) index[ei++] = edges[k] + v;
+    for (let t = 0; t + 2 < edges.length; t += 3) {
+      if (skip?.has(t)) continue;
+      index[ei++] = edges[t] + v;
+      index[ei++] = edges[t + 1] + v;
+      index[ei++] = edges[t + 2] + v;
+    }
     v += count;
-  }
+  });
   const geo = new THREE.BufferGeometry();
   geo.setAttribute('position', new THREE.BufferAttribute(positions, 3));
   geo.setAttribute('normal', new THREE.BufferAttribute(normals, 3));

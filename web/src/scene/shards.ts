@@ -1,12 +1,15 @@
-// Falling shards: one mesh per physics body, its matrix from the body's
-// transform (shard-local = pane frame → world). Dead-end cracks inside a
-// fragment fall with it.
+// Falling shards: every physics body in one merged mesh (faces and broken
+// edges, two draw calls, plus one for their cracks), moved on the GPU by
+// the bodies' transforms (bodyTransforms.ts). Shard-local = pane frame →
+// world. Dead-end cracks inside a fragment fall with it.
 
 import * as THREE from 'three';
 import type { Bodies } from '../engine';
+import { BodyTransforms, movedByBodies } from './bodyTransforms';
 import { crackLines, crackOwners } from './crackOwners';
-import { CRACK_OFFSET, type GlassMaterials } from './glassMaterials';
-import { mergeShards, type SplitShard } from './shardGeometry';
+import { CrackLines, crackMaterial, type CrackUniforms } from './crackLines';
+import type { GlassMaterials } from './glassMaterials';
+import { EDGE_GROUP, FACE_GROUP, type SplitShard } from './shardGeometry';
 
 /** Where the new bodies' solids and the pane's cracks come from. */
 export interface FallSource {
@@ -18,100 +21,172 @@ export interface FallSource {
   height: number;
 }
 
+/** Cracks ride this far outside a piece's faces (m). */
+const CRACK_LIFT = 0.0002;
+
 export class ShardsView {
   readonly group = new THREE.Group();
-  private readonly meshes: THREE.Mesh[] = [];
-  /** Centre of mass of each body's shard, shard-local (pane frame). */
-  private readonly centers: THREE.Vector3[] = [];
+  private readonly transforms = new BodyTransforms();
+  private readonly mesh: THREE.Mesh;
+  private readonly cracks: CrackLines;
+  /** The solid of each body (undefined when its fragment was not found). */
+  private readonly shards: (SplitShard | undefined)[] = [];
+  /** Dead-end cracks of the bodies: x0, y0, x1, y1 per segment, and each one's body. */
+  private crackSegments: number[] = [];
+  private crackBodies: number[] = [];
 
-  constructor(
-    private readonly mats: GlassMaterials,
-    private readonly thickness: number,
-  ) {
+  constructor(mats: GlassMaterials, thickness: number, uniforms: CrackUniforms) {
     this.group.name = 'shards';
+    const face = movedByBodies(mats.derive('face'), this.transforms, 'shard');
+    const edge = movedByBodies(mats.derive('edge'), this.transforms, 'shard');
+    const materials: THREE.Material[] = [];
+    materials[FACE_GROUP] = face;
+    materials[EDGE_GROUP] = edge;
+    this.mesh = new THREE.Mesh(new THREE.BufferGeometry(), materials);
+    this.mesh.name = 'shards-glass';
+    this.mesh.castShadow = true;
+    this.mesh.frustumCulled = false; // moved in the vertex shader
+    this.mesh.renderOrder = 1;
+    this.mesh.customDepthMaterial = movedByBodies(
+      new THREE.MeshDepthMaterial({ depthPacking: THREE.RGBADepthPacking }),
+      this.transforms,
+      'shard-depth',
+    );
+    this.mesh.visible = false;
+    const z = thickness / 2 + CRACK_LIFT;
+    const material = crackMaterial({ look: 'glass', faces: [z, -z], onGlassOnly: false, uniforms, bodies: this.transforms });
+    this.cracks = new CrackLines(material, new THREE.Sphere(new THREE.Vector3(), 1e4));
+    this.cracks.object.name = 'shards-cracks';
+    this.group.add(this.mesh, this.cracks.object);
   }
 
   get count(): number {
-    return this.meshes.length;
+    return this.shards.length;
   }
 
   /**
-   * Creates meshes for bodies added since the last call (bodies only grow).
-   * Cracks that end inside a piece (both sides the same piece) fall with it.
+   * Takes in the bodies added since the last call (bodies only grow), and
+   * rebuilds the merged mesh. Cracks that end inside a piece (both sides
+   * the same piece) fall with it.
    */
   addNew(bodies: Bodies, source: FallSource): void {
-    const first = this.meshes.length;
-    const shards: SplitShard[] = [];
+    const first = this.shards.length;
+    const ids = bodies.fragmentIds;
+    if (ids.length <= first) return;
+    const fresh: SplitShard[] = [];
     const slot: number[] = [];
-    for (let b = first; b < bodies.fragmentIds.length; b++) {
-      const shard = source.shard(bodies.fragmentIds[b]);
-      slot.push(shard ? shards.length : -1);
-      if (shard) shards.push(shard);
+    for (let b = first; b < ids.length; b++) {
+      const shard = source.shard(ids[b]);
+      this.shards.push(shard);
+      slot.push(shard ? fresh.length : -1);
+      if (shard) fresh.push(shard);
     }
-    const owners = crackOwners(source.cracks, shards, source.width, source.height);
-    for (let b = first; b < bodies.fragmentIds.length; b++) {
+    const owners = crackOwners(source.cracks, fresh, source.width, source.height);
+    for (let b = first; b < ids.length; b++) {
       const f = slot[b - first];
-      const shard = f >= 0 ? shards[f] : undefined;
-      const geo = shard ? mergeShards([shard]) : new THREE.BufferGeometry();
-      const mesh = new THREE.Mesh(geo, this.mats.pair);
-      mesh.name = `shard-${bodies.fragmentIds[b]}`;
-      mesh.castShadow = true;
-      mesh.matrixAutoUpdate = false;
-      mesh.renderOrder = 1;
-      if (shard) {
-        const lines = crackLines(source.cracks, owners, this.thickness / 2 + CRACK_OFFSET, (l, r) => l === f && r === f);
-        if (lines.length > 0) {
-          const lg = new THREE.BufferGeometry();
-          lg.setAttribute('position', new THREE.BufferAttribute(lines, 3));
-          const seg = new THREE.LineSegments(lg, this.mats.crack);
-          seg.renderOrder = 2;
-          mesh.add(seg);
-        }
+      if (f < 0) continue;
+      const lines = crackLines(source.cracks, owners, 0, (l, r) => l === f && r === f);
+      for (let k = 0; k + 5 < lines.length; k += 6) {
+        this.crackSegments.push(lines[k], lines[k + 1], lines[k + 3], lines[k + 4]);
+        this.crackBodies.push(b);
       }
-      const c = shard?.mesh.center ?? [0, 0, 0];
-      this.centers.push(new THREE.Vector3(c[0], c[1], c[2]));
-      this.meshes.push(mesh);
-      this.group.add(mesh);
     }
+    this.rebuild();
+    this.sync(bodies);
   }
 
-  /** Moves every mesh to its body's transform. */
-  sync(bodies: Bodies): void {
-    const t = bodies.transforms;
-    const n = Math.min(this.meshes.length, t.length / 7);
-    for (let b = 0; b < n; b++) {
-      const m = this.meshes[b];
-      const o = 7 * b;
-      m.position.set(t[o], t[o + 1], t[o + 2]);
-      m.quaternion.set(t[o + 3], t[o + 4], t[o + 5], t[o + 6]);
-      m.updateMatrix();
+  private rebuild(): void {
+    let vertices = 0;
+    let faceCount = 0;
+    let edgeCount = 0;
+    for (const s of this.shards) {
+      if (!s) continue;
+      vertices += s.mesh.positions.length / 3;
+      faceCount += s.faces.length;
+      edgeCount += s.edges.length;
     }
+    const positions = new Float32Array(3 * vertices);
+    const normals = new Float32Array(3 * vertices);
+    const uvs = new Float32Array(2 * vertices);
+    const body = new Float32Array(vertices);
+    const index = new Uint32Array(faceCount + edgeCount);
+    let v = 0;
+    let fi = 0;
+    let ei = faceCount;
+    this.shards.forEach((s, b) => {
+      if (!s) return;
+      const count = s.mesh.positions.length / 3;
+      positions.set(s.mesh.positions, 3 * v);
+      normals.set(s.mesh.normals, 3 * v);
+      uvs.set(s.mesh.uvs.subarray(0, 2 * count), 2 * v);
+      body.fill(b, v, v + count);
+      for (let k = 0; k < s.faces.length; k++) index[fi++] = s.faces[k] + v;
+      for (let k = 0; k < s.edges.length; k++) index[ei++] = s.edges[k] + v;
+      v += count;
+    });
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    geo.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
+    geo.setAttribute('uv', new THREE.BufferAttribute(uvs, 2));
+    geo.setAttribute('aBody', new THREE.BufferAttribute(body, 1));
+    geo.setIndex(new THREE.BufferAttribute(index, 1));
+    geo.addGroup(0, faceCount, FACE_GROUP);
+    geo.addGroup(faceCount, edgeCount, EDGE_GROUP);
+    this.mesh.geometry.dispose();
+    this.mesh.geometry = geo;
+    this.mesh.visible = vertices > 0;
+    this.cracks.set(Float32Array.from(this.crackSegments), undefined, undefined, Float32Array.from(this.crackBodies));
+  }
+
+  /** Moves every piece to its body's transform; true when any of them moved. */
+  sync(bodies: { transforms: Float32Array }): boolean {
+    const n = Math.min(this.shards.length, Math.floor(bodies.transforms.length / 7));
+    return this.transforms.update(bodies.transforms, n);
   }
 
   /** World y of each body's centre of mass (as last synced). */
   heights(): number[] {
     const p = new THREE.Vector3();
-    return this.meshes.map((m, i) => p.copy(this.centers[i]).applyMatrix4(m.matrix).y);
+    const q = new THREE.Quaternion();
+    return this.shards.map((s, b) => {
+      this.transforms.read(b, p, q);
+      const c = s?.mesh.center ?? [0, 0, 0];
+      return new THREE.Vector3(c[0], c[1], c[2]).applyQuaternion(q).add(p).y;
+    });
   }
 
   /** Lowest world y of each body's solid (as last synced). */
   bottoms(): number[] {
     const p = new THREE.Vector3();
-    return this.meshes.map((m) => {
-      const pos = m.geometry.getAttribute('position');
+    const q = new THREE.Quaternion();
+    const v = new THREE.Vector3();
+    return this.shards.map((s, b) => {
+      this.transforms.read(b, p, q);
+      const pos = s?.mesh.positions;
       let low = Infinity;
-      for (let i = 0; i < (pos?.count ?? 0); i++) low = Math.min(low, p.fromBufferAttribute(pos, i).applyMatrix4(m.matrix).y);
+      for (let i = 0; pos && i + 2 < pos.length; i += 3) low = Math.min(low, v.set(pos[i], pos[i + 1], pos[i + 2]).applyQuaternion(q).add(p).y);
       return low;
     });
   }
 
+  /** Triangles drawn for the pieces (both groups). */
+  get triangles(): number {
+    const index = this.mesh.geometry.getIndex();
+    return index ? index.count / 3 : 0;
+  }
+
   clear(): void {
-    for (const m of this.meshes) {
-      m.geometry.dispose();
-      for (const c of m.children) if (c instanceof THREE.LineSegments) c.geometry.dispose();
-      this.group.remove(m);
-    }
-    this.meshes.length = 0;
-    this.centers.length = 0;
+    this.shards.length = 0;
+    this.crackSegments = [];
+    this.crackBodies = [];
+    this.transforms.clear();
+    this.rebuild();
+  }
+
+  dispose(): void {
+    this.clear();
+    this.mesh.geometry.dispose();
+    this.cracks.dispose();
+    this.transforms.dispose();
   }
 }

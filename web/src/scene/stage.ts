@@ -1,21 +1,31 @@
 // Renderer, scene, camera and lights. Light is a soft hemisphere (sky and
 // floor bounce), a warm directional "sun" through the window side with a
-// modest shadow map (redrawn only when something moves), and an environment
-// map (three's RoomEnvironment, prefiltered once) for the glass's sheen.
+// modest shadow map (redrawn only when something moves), and the room
+// itself as the environment the glass reflects (environment.ts, captured
+// once per room).
 
 import * as THREE from 'three';
-import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import type { Room } from '../engine';
 import type { Quality } from '../quality';
+import { RoomReflections } from './environment';
+import type { Tier } from './glassMaterials';
 import { roomBounds } from './room';
+
+/** Draw calls and triangles of a full render (every pass: shadows, transmission). */
+export interface RenderInfo {
+  calls: number;
+  triangles: number;
+}
 
 export class Stage {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(62, 1, 0.02, 60);
   private readonly sun = new THREE.DirectionalLight(0xfff1dc, 2.2);
-  private readonly envTarget: THREE.WebGLRenderTarget;
+  private readonly reflections: RoomReflections;
   private scale: number;
+  /** What the last full render drew. */
+  readonly lastRender: RenderInfo = { calls: 0, triangles: 0 };
   /** Something other than the camera changed since the last render. */
   private dirty = true;
   private readonly lastView = new THREE.Matrix4();
@@ -48,13 +58,8 @@ export class Stage {
     this.renderer.shadowMap.autoUpdate = false;
     this.scene.background = new THREE.Color(0x9fb4c8);
 
-    const pmrem = new THREE.PMREMGenerator(this.renderer);
-    const env = new RoomEnvironment();
-    this.envTarget = pmrem.fromScene(env, 0.04);
-    env.dispose();
-    pmrem.dispose();
-    this.scene.environment = this.envTarget.texture;
-    this.scene.environmentIntensity = 0.35;
+    this.reflections = new RoomReflections(this.renderer);
+    this.setTier(quality.tier);
 
     this.scene.add(new THREE.HemisphereLight(0xe4ecff, 0x5a4a3a, 1.1));
     this.sun.castShadow = quality.shadows;
@@ -63,6 +68,29 @@ export class Stage {
     this.sun.shadow.normalBias = 0.02;
     this.scene.add(this.sun, this.sun.target);
     this.resize();
+  }
+
+  /**
+   * The room as the glass's environment, seen from in front of the pane
+   * (the glass and `hide` left out).
+   */
+  captureRoom(room: Room, pane: { width: number; height: number }, hide: readonly THREE.Object3D[]): void {
+    const o = room.paneOrigin;
+    const at = new THREE.Vector3(o[0] + pane.width / 2, o[1] + pane.height / 2, o[2] + 0.4);
+    this.reflections.capture(this.scene, at, hide);
+    this.dirty = true;
+  }
+
+  /** The tier's renderer settings. */
+  setTier(tier: Tier): void {
+    this.renderer.transmissionResolutionScale = 1;
+    this.scene.environmentIntensity = tier === 'high' ? 1 : 0.9;
+    this.dirty = true;
+  }
+
+  /** Direction towards the sun (world). */
+  sunDirection(out: THREE.Vector3): THREE.Vector3 {
+    return out.copy(this.sun.position).sub(this.sun.target.position).normalize();
   }
 
   /** Aims the sun and its shadow camera over the room. */
@@ -170,6 +198,8 @@ export class Stage {
 
   render(): void {
     this.renderer.render(this.scene, this.camera);
+    this.lastRender.calls = this.renderer.info.render.calls;
+    this.lastRender.triangles = this.renderer.info.render.triangles;
     this.dirty = false;
     this.lastView.copy(this.camera.matrixWorld);
     this.lastProjection.copy(this.camera.projectionMatrix);
@@ -203,7 +233,7 @@ export class Stage {
   }
 
   dispose(): void {
-    this.envTarget.dispose();
+    this.reflections.dispose();
     this.renderer.dispose();
   }
 }

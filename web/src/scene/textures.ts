@@ -98,3 +98,72 @@ export function paintedWood(): THREE.CanvasTexture {
     }
   });
 }
+
+/** A bright sky seen through a window: deep blue above, hazy towards the horizon, a few soft clouds. */
+export function sky(): THREE.CanvasTexture {
+  const t = canvasTexture(256, 23, (g, s, rand) => {
+    const grad = g.createLinearGradient(0, 0, 0, s);
+    grad.addColorStop(0, '#6f9fd8');
+    grad.addColorStop(0.65, '#b9d3ee');
+    grad.addColorStop(1, '#e8eef2');
+    g.fillStyle = grad;
+    g.fillRect(0, 0, s, s);
+    for (let k = 0; k < 14; k++) {
+      const x = rand() * s;
+      const y = s * (0.15 + 0.45 * rand());
+      const r = s * (0.05 + 0.08 * rand());
+      const c = g.createRadialGradient(x, y, 0, x, y, r);
+      c.addColorStop(0, 'rgba(255,255,255,0.55)');
+      c.addColorStop(1, 'rgba(255,255,255,0)');
+      g.fillStyle = c;
+      g.beginPath();
+      g.ellipse(x, y, r * 1.8, r, 0, 0, 2 * Math.PI);
+      g.fill();
+    }
+    // Distant trees along the bottom.
+    g.fillStyle = 'rgba(70,95,70,0.85)';
+    for (let x = 0; x < s; x += 3) {
+      const h = s * (0.06 + 0.05 * rand());
+      g.fillRect(x, s - h, 3, h);
+    }
+  });
+  t.wrapS = THREE.ClampToEdgeWrapping;
+  t.wrapT = THREE.ClampToEdgeWrapping;
+  return t;
+}
+
+/**
+ * A clean window's faint traces, 1 m per repeat: red is the share of light
+ * the glass lets through (0.93–1: wiping streaks, a few prints, dust), green
+ * its roughness. Barely there, like on real glass, but it catches the light.
+ */
+export function glassTraces(): THREE.CanvasTexture {
+  const t = canvasTexture(512, 29, (g, s, rand) => {
+    g.fillStyle = 'rgb(255,6,0)';
+    g.fillRect(0, 0, s, s);
+    g.globalCompositeOperation = 'source-over';
+    // Wiping arcs.
+    for (let k = 0; k < 22; k++) {
+      const x = rand() * s;
+      const y = rand() * s;
+      const r = s * (0.12 + 0.3 * rand());
+      const a0 = rand() * Math.PI * 2;
+      g.strokeStyle = `rgba(${244 + Math.floor(rand() * 8)},${20 + Math.floor(rand() * 25)},0,${0.15 + 0.25 * rand()})`;
+      g.lineWidth = 4 + rand() * 14;
+      g.beginPath();
+      g.arc(x, y, r, a0, a0 + 0.6 + rand() * 1.4);
+      g.stroke();
+    }
+    // Prints and dust.
+    for (let k = 0; k < 1400; k++) {
+      const v = 242 + Math.floor(rand() * 12);
+      g.fillStyle = `rgba(${v},${30 + Math.floor(rand() * 40)},0,${0.25 + 0.45 * rand()})`;
+      const d = rand() < 0.985 ? 0.5 + rand() * 1 : 2 + rand() * 4;
+      g.beginPath();
+      g.arc(rand() * s, rand() * s, d, 0, Math.PI * 2);
+      g.fill();
+    }
+  });
+  t.colorSpace = THREE.NoColorSpace;
+  return t;
+}
