@@ -12,7 +12,7 @@
 import * as THREE from 'three';
 import { Engine, type GlassKind, type HitKind, type Room, type Vec3 } from './engine';
 import { BreakFx, crackLook } from './fx';
-import { Hud } from './hud';
+import { Hud, type HudState } from './hud';
 import { rayDistance, type Aabb } from './input/collide';
 import { Controls } from './input/controls';
 import { isTyping } from './input/focus';
@@ -121,6 +121,20 @@ export class App {
   renderFps = 0;
   readonly stepTimes = new Recent(120);
   lastStrike: StrikeTiming | null = null;
+  /** Filled in place each frame (no allocation in the loop). */
+  private readonly hudState: HudState = {
+    velocity: 0,
+    glass: '',
+    renderFps: 0,
+    fragments: 0,
+    loose: 0,
+    bodies: 0,
+    sleeping: 0,
+    locked: false,
+    sound: 'waiting',
+    slowdown: 0,
+    replaying: false,
+  };
   lastHit: LastHit | null = null;
   /** Frames rendered so far. */
   frameCount = 0;
@@ -634,19 +648,19 @@ export class App {
       this.wanted = 0;
       this.fpsTime = now;
     }
-    this.hud.update({
-      velocity: this.params.velocity,
-      glass: this.engine.glass,
-      renderFps: this.renderFps,
-      fragments: this.fragmentCount,
-      loose: this.looseCount,
-      bodies: this.shardsView.count + this.debris.count,
-      sleeping: (this.shardsView.count > 0 ? this.engine.sleepingCount() : 0) + this.debris.resting,
-      locked: this.controls.locked,
-      sound: this.fx.audio.state,
-      slowdown: this.fx.replay.enabled ? this.fx.replay.slowdown : 0,
-      replaying: this.fx.replay.active,
-    });
+    const h = this.hudState;
+    h.velocity = this.params.velocity;
+    h.glass = this.engine.glass;
+    h.renderFps = this.renderFps;
+    h.fragments = this.fragmentCount;
+    h.loose = this.looseCount;
+    h.bodies = this.shardsView.count + this.debris.count;
+    h.sleeping = (this.shardsView.count > 0 ? this.engine.sleepingCount() : 0) + this.debris.resting;
+    h.locked = this.controls.locked;
+    h.sound = this.fx.audio.state;
+    h.slowdown = this.fx.replay.enabled ? this.fx.replay.slowdown : 0;
+    h.replaying = this.fx.replay.active;
+    this.hud.update(h);
   }
 
   /** Steps the falling bodies; true when it took a step. */

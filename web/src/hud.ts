@@ -66,7 +66,20 @@ export class Hud {
   private readonly message: HTMLElement;
   private readonly lockButton: HTMLButtonElement;
   private messageTimer = 0;
-  private last = '';
+  /** What is shown (the text is only touched when something changed). */
+  private readonly shown: HudState = {
+    velocity: NaN,
+    glass: '',
+    renderFps: NaN,
+    fragments: NaN,
+    loose: NaN,
+    bodies: NaN,
+    sleeping: NaN,
+    locked: false,
+    sound: 'waiting',
+    slowdown: NaN,
+    replaying: false,
+  };
 
   constructor(root: HTMLElement, onLock: () => void) {
     const hud = el('div', 'hud', root);
@@ -99,24 +112,26 @@ export class Hud {
   }
 
   update(s: HudState): void {
-    const text = [
-      s.velocity.toFixed(0),
-      s.glass,
-      s.renderFps.toFixed(0),
-      s.fragments,
-      s.loose,
-      s.bodies,
-      s.sleeping,
-      s.locked,
-      s.sound,
-      s.slowdown,
-      s.replaying,
-    ].join('|');
-    if (text === this.last) return;
-    this.last = text;
+    const o = this.shown;
+    const fps = Math.round(s.renderFps);
+    const same =
+      o.velocity === s.velocity &&
+      o.glass === s.glass &&
+      o.renderFps === fps &&
+      o.fragments === s.fragments &&
+      o.loose === s.loose &&
+      o.bodies === s.bodies &&
+      o.sleeping === s.sleeping &&
+      o.locked === s.locked &&
+      o.sound === s.sound &&
+      o.slowdown === s.slowdown &&
+      o.replaying === s.replaying;
+    if (same) return;
+    Object.assign(o, s);
+    o.renderFps = fps;
     this.velocity.textContent = `impact ${count(s.velocity)} m/s · ${s.glass}`;
     this.note.textContent = velocityNote(s.glass);
-    const drawn = s.renderFps >= 0.5 ? `${count(s.renderFps)} frames/s drawn` : 'still: nothing to draw';
+    const drawn = fps >= 1 ? `${fps} frame${fps === 1 ? '' : 's'}/s drawn` : 'still: nothing to draw';
     this.stats.textContent =
       `${drawn} · ${s.fragments} fragment${s.fragments === 1 ? '' : 's'}, ` +
       `${s.loose} loose · ${s.bodies} falling (${s.sleeping} at rest)`;

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
 import { readFile } from 'node:fs/promises';
 import validator from 'gltf-validator';
-import { clickPane, frames, launch, openApp, serve, sleep } from './harness.mjs';
+import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
 import { decodePng, diffShare } from './png.mjs';
 
 // A fixed, reduced render scale: cheap in software GL, and no dynamic
@@ -178,7 +178,9 @@ describe('simulator', () => {
     const s = await state();
     assert.ok(s.fragments > 1);
     const download = page.waitForEvent('download');
+    await openPanel(page);
     await page.getByText('Export glTF').click();
+    await openPanel(page, false);
     const file = await download;
     assert.equal(file.suggestedFilename(), 'splitter-shards.glb');
     const bytes = await readFile(await file.path());
@@ -237,6 +239,7 @@ describe('simulator', () => {
   });
 
   test('the panel rebuilds the pane at a new size', async () => {
+    await openPanel(page);
     const row = page.locator('.lil-controller', { hasText: 'width (m)' });
     const input = row.locator('input');
     await input.fill('1');

@@ -6,7 +6,7 @@
 
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { clickPane, frames, launch, openApp, serve, sleep } from './harness.mjs';
+import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
 
 const VIEW = { width: 800, height: 500 };
 
@@ -40,16 +40,20 @@ async function clickAt(x, y, button = 'left') {
 
 /** Types a velocity into the panel (lil-gui clamps it to the slider's range). */
 async function panelVelocity(v) {
+  await openPanel(page);
   const input = page.locator('.lil-controller', { hasText: 'velocity (m/s)' }).locator('input');
   await input.fill(String(v));
   await input.press('Enter');
+  await openPanel(page, false);
   await frames(page, 1);
   return (await state()).velocity;
 }
 
 async function chooseGlass(kind) {
+  await openPanel(page);
   const select = page.locator('.lil-controller', { hasText: /^glass/ }).locator('select');
   await select.selectOption(kind);
+  await openPanel(page, false);
   await page.waitForFunction((k) => window.splitterDebug.glass === k, kind);
   await frames(page, 2);
 }

@@ -139,3 +139,12 @@ export async function clickPane(page, fx = 0.5, fy = 0.5, button = 'left') {
 export function sleep(ms) {
   return new Promise((r) => setTimeout(r, ms));
 }
+
+/**
+ * Unfolds the settings panel (it starts folded, out of the pane's way);
+ * `open = false` folds it again.
+ */
+export async function openPanel(page, open = true) {
+  const closed = await page.evaluate(() => document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-closed') ?? false);
+  if (closed === open) await page.click('.lil-gui.lil-root > .lil-title');
+}

@@ -142,7 +142,7 @@ export class Controls {
 
   private apply(): void {
     this.pitch = Math.max(-1.5, Math.min(1.5, this.pitch));
-    this.camera.position.copy(this.eye());
+    this.camera.position.set(this.feet.x, this.feet.y + EYE, this.feet.z);
     this.camera.rotation.set(this.pitch, this.yaw, 0, 'YXZ');
     this.camera.updateMatrixWorld();
   }

@@ -1,7 +1,11 @@
 // Cracks as what they are: thin walls through the glass's thickness that
-// catch the light. One instanced quad per crack segment, straight from the
-// engine's arrays (segments x0,y0,x1,y1 and times t0,t1 as they come, no
-// per-segment work on the CPU), expanded on the GPU:
+// catch the light. One quad per crack segment, all in one draw call: the
+// engine's arrays (segments x0,y0,x1,y1, times t0,t1, strikes) are packed
+// into a float texture, two texels per segment, and each quad's vertex
+// shader reads its segment by its vertex number (no per-vertex attributes,
+// no instancing: a diced tempered pane has 120 000 segments, and tiny
+// instances are slow everywhere, very slow in software GL). Expanded on
+// the GPU:
 //
 //  - The quad covers the crack's wall from the front face to the back face
 //    as projected on screen, widened to at least MIN_PX device pixels: seen
@@ -42,12 +46,7 @@ export function crackUniforms(): CrackUniforms {
 }
 
 const VERTEX = /* glsl */ `
-attribute vec4 aSegment;
-attribute vec2 aTimes;
-attribute float aStrike;
-#ifdef BODIES
-attribute float aBody;
-#endif
+uniform highp sampler2D uSegments;
 uniform vec2 uViewport;
 uniform float uCssPx;
 uniform float uWorldWidth;
@@ -87,9 +86,20 @@ vec2 screenOf(vec4 c) {
 }
 
 void main() {
+  // This vertex's segment and corner: texel 2k holds x0, y0, x1, y1 and
+  // texel 2k + 1 holds t0, t1, strike, body.
+  int segment = gl_VertexID / 4;
+  int cornerId = gl_VertexID - 4 * segment;
+  int w = textureSize(uSegments, 0).x;
+  vec4 aSegment = texelFetch(uSegments, ivec2((2 * segment) % w, (2 * segment) / w), 0);
+  vec4 meta = texelFetch(uSegments, ivec2((2 * segment + 1) % w, (2 * segment + 1) / w), 0);
+  vec2 aTimes = meta.xy;
+  float aStrike = meta.z;
+  // The corner: x along (0, 1), y across (−1, 1).
+  vec2 position = vec2(cornerId == 1 || cornerId == 2 ? 1.0 : 0.0, cornerId >= 2 ? 1.0 : -1.0);
 #ifdef BODIES
-  gBodyQ = bodyTexel(2 * int(aBody) + 1);
-  gBodyT = bodyTexel(2 * int(aBody)).xyz;
+  gBodyQ = bodyTexel(2 * int(meta.w) + 1);
+  gBodyT = bodyTexel(2 * int(meta.w)).xyz;
 #endif
   vec2 p0 = aSegment.xy;
   vec2 p1 = aSegment.zw;
@@ -153,7 +163,7 @@ void main() {
   // The wall's normal: across the crack, tilted out of the perpendicular
   // by up to ±35° (hackle), per segment.
   vec2 along = normalize(aSegment.zw - aSegment.xy + vec2(1e-9, 0.0));
-  float seed = float(gl_InstanceID);
+  float seed = float(segment);
   float tilt = (hash11(seed) - 0.5) * 1.2;
   vec3 n = normalize(vec3(-along.y * cos(tilt), along.x * cos(tilt), sin(tilt)));
   vec3 face = vec3(0.0, 0.0, 1.0);
@@ -217,7 +227,11 @@ void main() {
   if (a < 0.003) discard;
   float depth = front >= back ? 0.0 : 1.0;
   vec3 c = mix(uColor, uDeep, max(depth, 0.6 * inWall * (1.0 - front))) * shine;
-  c += vec3(1.0, 0.97, 0.88) * vTip * 1.5;
+  // The running front: a hot point at the growing end.
+  float toFront = vLen - vCoord.x;
+  float hot = vTip * exp(-toFront * toFront / 36.0);
+  c += vec3(1.0, 0.97, 0.88) * (vTip * 0.6 + hot * 2.5);
+  a = max(a, hot * vExtent.z);
   float alpha = a * uOpacity * clamp(0.6 + 0.4 * shine, 0.0, 1.0);
   gl_FragColor = vec4(c, clamp(alpha + vTip * 0.3 * a, 0.0, 1.0));
   #include <tonemapping_fragment>
@@ -250,6 +264,7 @@ export function crackMaterial(o: CrackMaterialOptions): THREE.ShaderMaterial {
     fragmentShader: FRAGMENT,
     defines: o.bodies ? { BODIES: '' } : {},
     uniforms: {
+      uSegments: { value: null },
       uBodies: o.bodies ? o.bodies.uniform : { value: null },
       uViewport: { value: new THREE.Vector2(1, 1) },
       uCssPx: { value: 1 },
@@ -283,9 +298,18 @@ export function crackMaterial(o: CrackMaterialOptions): THREE.ShaderMaterial {
   return m;
 }
 
-/** The unit quad every crack instance expands: x along (0, 1), y across (−1, 1). */
-const QUAD_POSITION = new THREE.BufferAttribute(new Float32Array([0, -1, 1, -1, 1, 1, 0, 1]), 2);
-const QUAD_INDEX = new THREE.BufferAttribute(new Uint16Array([0, 1, 2, 0, 2, 3]), 1);
+/** Texels per row of the segment texture (two per segment). */
+const SEGMENT_TEXELS = 2048;
+
+/** 0, 1, 2, 0, 2, 3 for each quad: the corners of segment k are 4k…4k+3. */
+function quadIndex(quads: number): THREE.BufferAttribute {
+  const index = new Uint32Array(6 * quads);
+  for (let k = 0; k < quads; k++) {
+    const v = 4 * k;
+    index.set([v, v + 1, v + 2, v, v + 2, v + 3], 6 * k);
+  }
+  return new THREE.BufferAttribute(index, 1);
+}
 
 const scratchSize = new THREE.Vector2();
 const scratchEye = new THREE.Vector3();
@@ -297,19 +321,21 @@ const scratchInverse = new THREE.Matrix4();
  * come); lights are directions in that frame, towards the light.
  */
 export class CrackLines {
-  readonly object: THREE.Mesh<THREE.InstancedBufferGeometry, THREE.ShaderMaterial>;
+  readonly object: THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>;
   private segments = 0;
+  private texture: THREE.DataTexture | null = null;
+  /** Quads the index buffer has room for. */
+  private quads = 0;
   /** Width the cracks aim for, CSS pixels. */
   cssWidth = 1.1;
 
-  constructor(
-    material: THREE.ShaderMaterial,
-    private readonly bounds: THREE.Sphere,
-  ) {
-    this.object = new THREE.Mesh(new THREE.InstancedBufferGeometry(), material);
+  constructor(material: THREE.ShaderMaterial, bounds: THREE.Sphere) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.boundingSphere = bounds.clone();
+    this.object = new THREE.Mesh(geometry, material);
     this.object.name = 'cracks';
     this.object.renderOrder = 3;
-    // The vertex shader expands every segment: bounds by hand.
+    // The vertex shader places every segment: bounds by hand.
     this.object.frustumCulled = false;
     this.object.onBeforeRender = (renderer, _scene, camera) => this.prepare(renderer, camera);
     this.set(new Float32Array(0));
@@ -317,24 +343,41 @@ export class CrackLines {
 
   /**
    * Shows these segments (x0, y0, x1, y1 each), with the times the break's
-   * front reached each end (t0, t1, s) and the strike of each (default:
-   * all formed, strike 0).
+   * front reached each end (t0, t1, s), the strike of each (default: all
+   * formed, strike 0) and, for cracks riding bodies, each one's body.
    */
   set(segments: Float32Array, times?: Float32Array, strikes?: Float32Array, bodies?: Float32Array): void {
     const n = Math.floor(segments.length / 4);
-    // A new geometry each time: three sizes an instanced geometry's draw
-    // once, on its first use.
-    const g = new THREE.InstancedBufferGeometry();
-    g.setAttribute('position', QUAD_POSITION);
-    g.setIndex(QUAD_INDEX);
-    g.boundingSphere = this.bounds.clone();
-    if (bodies) g.setAttribute('aBody', new THREE.InstancedBufferAttribute(bodies, 1));
-    g.setAttribute('aSegment', new THREE.InstancedBufferAttribute(segments, 4));
-    g.setAttribute('aTimes', new THREE.InstancedBufferAttribute(times && times.length >= 2 * n ? times : new Float32Array(2 * n), 2));
-    g.setAttribute('aStrike', new THREE.InstancedBufferAttribute(strikes && strikes.length >= n ? strikes : new Float32Array(n), 1));
-    g.instanceCount = n;
-    this.object.geometry.dispose();
-    this.object.geometry = g;
+    const rows = Math.max(1, Math.ceil((2 * n) / SEGMENT_TEXELS));
+    const data = new Float32Array(4 * SEGMENT_TEXELS * rows);
+    const hasTimes = times !== undefined && times.length >= 2 * n;
+    const hasStrikes = strikes !== undefined && strikes.length >= n;
+    const hasBodies = bodies !== undefined && bodies.length >= n;
+    for (let k = 0; k < n; k++) {
+      const o = 8 * k;
+      data[o] = segments[4 * k];
+      data[o + 1] = segments[4 * k + 1];
+      data[o + 2] = segments[4 * k + 2];
+      data[o + 3] = segments[4 * k + 3];
+      data[o + 4] = hasTimes ? times[2 * k] : 0;
+      data[o + 5] = hasTimes ? times[2 * k + 1] : 0;
+      data[o + 6] = hasStrikes ? strikes[k] : 0;
+      data[o + 7] = hasBodies ? bodies[k] : 0;
+    }
+    const texture = new THREE.DataTexture(data, SEGMENT_TEXELS, rows, THREE.RGBAFormat, THREE.FloatType);
+    texture.minFilter = THREE.NearestFilter;
+    texture.magFilter = THREE.NearestFilter;
+    texture.generateMipmaps = false;
+    texture.needsUpdate = true;
+    this.texture?.dispose();
+    this.texture = texture;
+    this.object.material.uniforms.uSegments.value = texture;
+    const g = this.object.geometry;
+    if (n > this.quads) {
+      this.quads = Math.max(n, 2 * this.quads, 256);
+      g.setIndex(quadIndex(this.quads));
+    }
+    g.setDrawRange(0, 6 * n);
     this.object.visible = n > 0;
     this.segments = n;
   }
@@ -361,5 +404,6 @@ export class CrackLines {
 
   dispose(): void {
     this.object.geometry.dispose();
+    this.texture?.dispose();
   }
 }

@@ -57,6 +57,8 @@ export class PaneView {
     this.mesh.geometry.dispose();
     this.mesh.geometry = mergeShards(shards, shards.length > LITE_ABOVE, true);
     this.meshFragments = shards.length;
+    // No glass left in the frame: nothing for the cracks to be drawn on.
+    this.overlay.visible = shards.length > 0;
   }
 
   /**

@@ -27,7 +27,9 @@ const ATTENUATION_COLOR = new THREE.Color(0.52, 0.83, 0.7);
 /** Metres of glass after which light has ATTENUATION_COLOR (linear). */
 const ATTENUATION_DISTANCE = 0.09;
 /** Light crossing a broken edge runs along the glass: this far, metres. */
-const EDGE_PATH = 0.09;
+const EDGE_PATH = 0.05;
+/** What a broken edge gives off of the light piped through the glass (linear). */
+const EDGE_GLOW = new THREE.Color(0.07, 0.16, 0.11);
 
 export interface GlassMaterials {
   /** Front and back faces of falling pieces (double-sided). */
@@ -119,18 +121,23 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
         envMapIntensity: 1.25,
       },
       edge: {
-        color: 0xe6fff2,
-        transmission: 1,
+        // Light caught between the faces runs along the glass and leaves
+        // at the broken edges: they glow soda-lime green (the emissive
+        // stands for that light, the room's own brightness being fixed).
+        color: 0xe8fff2,
+        transmission: 0.65,
         opacity: 1,
         transparent: false,
         depthWrite: true,
-        roughness: 0.18,
+        roughness: 0.1,
         ior: GLASS_IOR,
         thickness: EDGE_PATH,
         attenuationColor: ATTENUATION_COLOR,
-        attenuationDistance: ATTENUATION_DISTANCE * 0.5,
-        specularIntensity: 1,
-        envMapIntensity: 1.6,
+        attenuationDistance: ATTENUATION_DISTANCE,
+        specularIntensity: 1.85,
+        envMapIntensity: 2.4,
+        emissive: EDGE_GLOW,
+        emissiveIntensity: 1,
       },
     };
   }
@@ -150,7 +157,9 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
       envMapIntensity: 2.2,
     },
     edge: {
-      color: 0x6fbf98,
+      color: 0x8fd3b0,
+      emissive: EDGE_GLOW,
+      emissiveIntensity: 1,
       transmission: 0,
       transmissionMap: null,
       roughnessMap: null,

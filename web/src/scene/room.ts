@@ -5,6 +5,7 @@
 // bright sky behind the player: what the glass mirrors.
 
 import * as THREE from 'three';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { BoxKind, type Room, type RoomBox } from '../engine';
 import { ceilingTiles, paintedWood, plaster, sky, woodFloor } from './textures';
 
@@ -54,54 +55,35 @@ function boxGeometry(box: RoomBox): THREE.BoxGeometry {
   return geo;
 }
 
+/** A box of the given size, centred at `center` (world), with world-space UVs. */
+function placedBox(center: Vec3Like, half: Vec3Like): THREE.BufferGeometry {
+  const geo = boxGeometry({ center, half, kind: BoxKind.Frame });
+  geo.translate(...center);
+  return geo;
+}
+
+/**
+ * The room as few meshes as it has looks (one draw call each; the glass's
+ * transmission pass draws the room a second time): the boxes merged by
+ * material, the lamps, the sky behind the player's window.
+ */
 export function buildRoom(room: Room): RoomView {
   const group = new THREE.Group();
   group.name = 'room';
   const mats = materials();
-  const geos: THREE.BufferGeometry[] = [];
+  const parts = new Map<Look, THREE.BufferGeometry[]>();
+  const add = (look: Look, geo: THREE.BufferGeometry): void => {
+    const list = parts.get(look) ?? [];
+    list.push(geo);
+    parts.set(look, list);
+  };
   for (const box of room.boxes) {
-    const geo = boxGeometry(box);
-    geos.push(geo);
     const far = box.kind === BoxKind.Wall && box.center[2] + box.half[2] < room.paneOrigin[2] - 0.01;
-    const mesh = new THREE.Mesh(geo, mats[far ? 'farWall' : box.kind]);
-    mesh.position.set(...box.center);
-    // Shadows land on the floor (where the shards rest) only: receiving
-    // shadows costs every pixel of a surface, and software GL is slow.
-    mesh.receiveShadow = box.kind === BoxKind.Floor;
-    mesh.castShadow = box.kind === BoxKind.Frame;
-    mesh.name = `room-${box.kind}`;
-    mesh.matrixAutoUpdate = false;
-    mesh.updateMatrix();
-    group.add(mesh);
+    add(far ? 'farWall' : box.kind, placedBox(box.center, box.half));
   }
-  const lampGeo = new THREE.BoxGeometry(1.1, 0.012, 0.42);
-  geos.push(lampGeo);
-  const lamp = new THREE.MeshBasicMaterial({ color: new THREE.Color(5, 4.8, 4.3), name: 'lamp' });
-  const top = room.innerMax[1] - 0.006;
-  const o = room.paneOrigin;
-  for (const z of [0.5 * (o[2] + room.innerMax[2]), 0.5 * (o[2] + room.innerMin[2])]) {
-    const mesh = new THREE.Mesh(lampGeo, lamp);
-    mesh.name = 'room-lamp';
-    mesh.position.set(0.5 * (room.innerMin[0] + room.innerMax[0]), top, z);
-    mesh.matrixAutoUpdate = false;
-    mesh.updateMatrix();
-    group.add(mesh);
-  }
-  // A window behind the player: sky seen through it, in a painted frame.
+  // A window behind the player: a frame around the sky seen through it.
   const back = room.innerMax[2] - 0.004;
-  const skyMat = new THREE.MeshBasicMaterial({ map: sky(), color: new THREE.Color(4, 4, 4), name: 'sky' });
-  const skyGeo = new THREE.PlaneGeometry(2.4, 1.25);
-  geos.push(skyGeo);
-  const view = new THREE.Mesh(skyGeo, skyMat);
-  view.name = 'room-sky';
-  view.position.set(0.5 * (room.innerMin[0] + room.innerMax[0]), 1.55, back);
-  view.rotation.y = Math.PI;
-  view.matrixAutoUpdate = false;
-  view.updateMatrix();
-  group.add(view);
-  const barGeo = new THREE.BoxGeometry(1, 1, 1);
-  geos.push(barGeo);
-  const frameMat = mats[BoxKind.Frame];
+  const midX = 0.5 * (room.innerMin[0] + room.innerMax[0]);
   for (const [w, h, x, y] of [
     [2.5, 0.06, 0, 2.18],
     [2.5, 0.08, 0, 0.92],
@@ -109,14 +91,43 @@ export function buildRoom(room: Room): RoomView {
     [0.06, 1.3, 1.22, 1.55],
     [0.04, 1.25, 0, 1.55],
   ]) {
-    const bar = new THREE.Mesh(barGeo, frameMat);
-    bar.name = 'room-window-frame';
-    bar.scale.set(w, h, 0.05);
-    bar.position.set(view.position.x + x, y, back - 0.02);
-    bar.matrixAutoUpdate = false;
-    bar.updateMatrix();
-    group.add(bar);
+    add(BoxKind.Frame, placedBox([midX + x, y, back - 0.02], [w / 2, h / 2, 0.025]));
   }
+  const geos: THREE.BufferGeometry[] = [];
+  const merged = (list: THREE.BufferGeometry[]): THREE.BufferGeometry => {
+    const geo = mergeGeometries(list);
+    for (const g of list) g.dispose();
+    geos.push(geo);
+    return geo;
+  };
+  for (const [look, list] of parts) {
+    const mesh = new THREE.Mesh(merged(list), mats[look]);
+    // Shadows land on the floor (where the shards rest) only: receiving
+    // shadows costs every pixel of a surface, and software GL is slow.
+    mesh.receiveShadow = look === BoxKind.Floor;
+    mesh.castShadow = look === BoxKind.Frame;
+    mesh.name = `room-${look}`;
+    mesh.matrixAutoUpdate = false;
+    group.add(mesh);
+  }
+  // Ceiling lights on both sides of the window.
+  const top = room.innerMax[1] - 0.006;
+  const o = room.paneOrigin;
+  const lamps = [0.5 * (o[2] + room.innerMax[2]), 0.5 * (o[2] + room.innerMin[2])].map((z) =>
+    new THREE.BoxGeometry(1.1, 0.012, 0.42).translate(midX, top, z),
+  );
+  const lamp = new THREE.MeshBasicMaterial({ color: new THREE.Color(5, 4.8, 4.3), name: 'lamp' });
+  const lampMesh = new THREE.Mesh(merged(lamps), lamp);
+  lampMesh.name = 'room-lamps';
+  lampMesh.matrixAutoUpdate = false;
+  group.add(lampMesh);
+  const skyMat = new THREE.MeshBasicMaterial({ map: sky(), color: new THREE.Color(4, 4, 4), name: 'sky' });
+  const skyGeo = new THREE.PlaneGeometry(2.4, 1.25).rotateY(Math.PI).translate(midX, 1.55, back);
+  geos.push(skyGeo);
+  const view = new THREE.Mesh(skyGeo, skyMat);
+  view.name = 'room-sky';
+  view.matrixAutoUpdate = false;
+  group.add(view);
   return {
     group,
     dispose() {
