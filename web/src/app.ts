@@ -719,14 +719,20 @@ export class App {
     this.stage.scene.remove(this.roomView.group, this.paneView.group, this.shardsView.group, this.debris.object);
   }
 
-  /** A few steps in front of the window, looking at its centre. */
+  /**
+   * A few steps in front of the window, looking at its centre, far enough
+   * back that the whole pane is in view below the HUD's top strip.
+   */
   private placeCamera(): void {
     const o = this.engine.room.paneOrigin;
     const { width, height, thickness } = this.paneSize;
     const cx = o[0] + width / 2;
     const front = o[2] + thickness / 2;
     const free = rayDistance(this.colliders, [cx, 1.2, front + 0.05], [0, 0, 1]);
-    const dist = Math.max(0.6, Math.min(1.6, free - 0.6));
+    const cam = this.stage.camera;
+    const tanV = Math.tan(THREE.MathUtils.degToRad(cam.fov / 2));
+    const fit = Math.max(height / 2 / (0.74 * tanV), width / 2 / (0.9 * tanV * cam.aspect));
+    const dist = Math.max(0.6, Math.min(Math.max(1.6, fit), free - 0.6));
     this.controls.place(
       new THREE.Vector3(cx, 0, front + dist),
       new THREE.Vector3(cx, o[1] + height / 2, front),

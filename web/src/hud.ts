@@ -1,9 +1,9 @@
 // The heads-up display: crosshair, impact velocity and glass, what the
 // velocity does to the break, rendered frames per second, pane state,
-// sound and slow motion, a message line and the help text. Plain DOM over
-// the canvas, kept in the corners (the glass is in the middle); it never
-// takes the mouse except for its "look" button. Text is only touched when
-// it changes.
+// sound and slow motion (a strip along the top), the help text (bottom
+// left) and messages (bottom right). Plain DOM over the canvas, kept off
+// the glass in the middle; it never takes the mouse except for its "look"
+// button. Text is only touched when it changes.
 
 export interface HudState {
   velocity: number;
@@ -101,7 +101,7 @@ export class Hud {
       this.lockButton.blur();
       onLock();
     });
-    this.message = el('div', 'hud-message', box);
+    this.message = el('div', 'hud-message', hud);
     this.message.id = 'message';
     const help = el('div', 'hud-help', hud);
     help.innerHTML =

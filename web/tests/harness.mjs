@@ -146,5 +146,8 @@ export function sleep(ms) {
  */
 export async function openPanel(page, open = true) {
   const closed = await page.evaluate(() => document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-closed') ?? false);
-  if (closed === open) await page.click('.lil-gui.lil-root > .lil-title');
+  if (closed === open) {
+    await page.click('.lil-gui.lil-root > .lil-title');
+    await sleep(400); // lil-gui's folding transition
+  }
 }

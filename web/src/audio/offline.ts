@@ -10,6 +10,12 @@ export interface Rendered {
   rms: number;
   /** Largest absolute sample. */
   peak: number;
+  /** RMS after the first 0.8 s (what lingers: tempered glass's hiss). */
+  tailRms: number;
+  /** Zero crossings per second: a rough pitch (a dull thud crosses less often than a ping). */
+  crossings: number;
+  /** True when a sample is not finite. */
+  broken: boolean;
   /** Seconds rendered. */
   seconds: number;
   /** Sounds started. */
@@ -20,13 +26,29 @@ const RATE = 44100;
 
 function measure(buffer: AudioBuffer, voices: number): Rendered {
   const d = buffer.getChannelData(0);
+  const tailFrom = Math.floor(0.8 * buffer.sampleRate);
   let sum = 0;
+  let tail = 0;
   let peak = 0;
+  let crossings = 0;
+  let broken = false;
   for (let i = 0; i < d.length; i++) {
-    sum += d[i] * d[i];
-    peak = Math.max(peak, Math.abs(d[i]));
+    const x = d[i];
+    if (!Number.isFinite(x)) broken = true;
+    sum += x * x;
+    if (i >= tailFrom) tail += x * x;
+    peak = Math.max(peak, Math.abs(x));
+    if (i > 0 && (d[i - 1] < 0) !== (x < 0) && Math.abs(x - d[i - 1]) > 1e-4) crossings++;
   }
-  return { rms: Math.sqrt(sum / Math.max(1, d.length)), peak, seconds: buffer.duration, voices };
+  return {
+    rms: Math.sqrt(sum / Math.max(1, d.length)),
+    peak,
+    tailRms: Math.sqrt(tail / Math.max(1, d.length - tailFrom)),
+    crossings: crossings / buffer.duration,
+    broken,
+    seconds: buffer.duration,
+    voices,
+  };
 }
 
 /** The sound of a break, `seconds` long, with random stream `seed`. */

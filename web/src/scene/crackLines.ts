@@ -189,7 +189,9 @@ void main() {
   vec3 seen = dot(out1, out1) > 0.0 ? normalize(out1) : r;
   float room = 0.6 + 0.35 * clamp(seen.y, 0.0, 1.0);
   float glint = 1.8 * pow(max(dot(seen, uLight0), 0.0), 40.0) + 1.2 * pow(max(dot(seen, uLight1), 0.0), 14.0);
-  vShine = reflectance * (room + glint) * (0.85 + 0.3 * hash11(seed + 7.0));
+  // Walls differ: some mirror more of the room than others.
+  float grain = hash11(seed + 7.0);
+  vShine = reflectance * (room + glint) * (0.55 + 0.9 * grain * grain);
 }
 `;
 
@@ -223,7 +225,7 @@ void main() {
   float ends = clamp(halfLine + 0.5 - beyond, 0.0, 1.0);
   float shine = 1.35 * vShine + uBase;
   float lines = max(front, 0.6 * back);
-  float a = max(max(lines, 0.32 * inWall), halo) * vExtent.z * ends;
+  float a = max(max(lines, 0.22 * inWall), halo) * vExtent.z * ends;
   if (a < 0.003) discard;
   float depth = front >= back ? 0.0 : 1.0;
   vec3 c = mix(uColor, uDeep, max(depth, 0.6 * inWall * (1.0 - front))) * shine;

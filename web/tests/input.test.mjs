@@ -1,0 +1,191 @@
+// The simulator's rough edges, at 1280×720 with real mouse and keyboard:
+//  - keys reach the app after any use of the panel (buttons, checkboxes,
+//    lists), except while a number field is being typed in; Space never
+//    presses a panel button again;
+//  - the HUD counts rendered frames, and nothing is drawn once everything
+//    is still;
+//  - messages, the HUD and the folded panel leave the pane's glass alone;
+//    the panel folds and unfolds; the HUD says how velocity shapes the break.
+
+import assert from 'node:assert/strict';
+import { after, before, describe, test } from 'node:test';
+import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
+
+const VIEW = { width: 1280, height: 720 };
+
+let server;
+let chrome;
+let page;
+let problems;
+
+const dbg = (f, arg) => page.evaluate(f, arg);
+const velocity = () => dbg(() => window.splitterDebug.velocity);
+
+function overlaps(a, b) {
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+async function rect(selector) {
+  return page.evaluate((s) => {
+    const r = document.querySelector(s)?.getBoundingClientRect();
+    return r ? { x: r.x, y: r.y, width: r.width, height: r.height } : null;
+  }, selector);
+}
+
+/** The glass's screen rectangle, shrunk by the frame that covers its edges. */
+async function glassRect() {
+  const r = await dbg(() => window.splitterDebug.paneRegion());
+  return { x: r.x + 4, y: r.y + 4, width: r.width - 8, height: r.height - 8 };
+}
+
+before(async () => {
+  server = await serve();
+  chrome = await launch(VIEW);
+  ({ page, problems } = await openApp(chrome.context, server.url + '?scale=0.5'));
+  await frames(page, 2);
+});
+
+after(async () => {
+  await chrome?.stop();
+  await server?.stop();
+});
+
+describe('keys, HUD and panel', () => {
+  test('the panel starts folded, out of the pane’s way, and its title unfolds and folds it', async () => {
+    const folded = await rect('.lil-gui.lil-root');
+    assert.ok(folded.height < 40, `folded panel ${JSON.stringify(folded)}`);
+    assert.ok(!overlaps(folded, await glassRect()), 'the folded panel covers no glass');
+    await openPanel(page);
+    const open = await rect('.lil-gui.lil-root');
+    assert.ok(open.height > 200, `unfolded panel ${JSON.stringify(open)}`);
+    await openPanel(page, false);
+    assert.ok((await rect('.lil-gui.lil-root')).height < 40);
+  });
+
+  test('after a panel button, a checkbox or a list, + − and Space reach the app (and do not press the button)', async () => {
+    await openPanel(page);
+    for (const [what, act] of [
+      ['the knock-out button', () => page.getByText('knock out (R)').click()],
+      ['the new-pane button', () => page.getByText('new pane (Space)').click()],
+      ['the random-seed checkbox', () => page.locator('.lil-controller', { hasText: 'random seed' }).locator('input').click()],
+      ['the slow-motion factor list', () => page.locator('.lil-controller', { hasText: 'slow-motion factor' }).locator('select').selectOption({ label: '1/1000' })],
+    ]) {
+      await act();
+      const v0 = await velocity();
+      await page.keyboard.press('Equal');
+      assert.equal(await velocity(), v0 + 1, `+ after ${what}`);
+      await page.keyboard.press('Minus');
+      assert.equal(await velocity(), v0, `− after ${what}`);
+    }
+    // Space after clicking a button: a new pane (the app's), not the button again.
+    await page.keyboard.press('Equal');
+    await openPanel(page, false);
+    await clickPane(page, 0.5, 0.5);
+    assert.ok((await dbg(() => window.splitterDebug.fragments)) > 1);
+    await openPanel(page);
+    let downloads = 0;
+    page.on('download', () => downloads++);
+    const download = page.waitForEvent('download');
+    await page.getByText('Export glTF').click();
+    await download;
+    await page.keyboard.press('Space');
+    await sleep(1500);
+    assert.equal(downloads, 1, 'Space did not press Export again');
+    assert.equal(await dbg(() => window.splitterDebug.fragments), 1, 'Space gave a new pane');
+    await openPanel(page, false);
+    assert.deepEqual(problems, []);
+  });
+
+  test('while a number field is being typed in, keys are the field’s; Enter gives them back', async () => {
+    await openPanel(page);
+    const v0 = await velocity();
+    const input = page.locator('.lil-controller', { hasText: 'seed' }).first().locator('input[type="text"]');
+    await input.click();
+    await input.fill('');
+    await page.keyboard.type('12');
+    await page.keyboard.press('Equal');
+    await page.keyboard.press('Minus');
+    assert.equal(await velocity(), v0, '+ and − typed into the field');
+    await page.keyboard.press('Enter');
+    await page.keyboard.press('Equal');
+    assert.equal(await velocity(), v0 + 1, '+ works again after Enter');
+    await page.keyboard.press('Minus');
+    await openPanel(page, false);
+  });
+
+  test('the HUD counts rendered frames, and nothing is drawn once everything is still', async () => {
+    // Looking around draws every frame.
+    const r = await glassRect();
+    await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
+    await page.mouse.down();
+    for (let i = 0; i < 25; i++) {
+      await page.mouse.move(r.x + r.width / 2 + 8 * (i + 1), r.y + r.height / 2);
+      await sleep(100);
+    }
+    const moving = await dbg(() => window.splitterDebug.renderFps);
+    const text = await page.textContent('#stats');
+    await page.mouse.up();
+    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    assert.ok(moving > 0, `rendered frames per second while looking around: ${moving}`);
+    assert.match(text, /frames?\/s drawn/);
+    // Still: the loop runs, no frame is drawn, and the HUD says so.
+    await sleep(2500);
+    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    await sleep(2000);
+    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    assert.ok(r1[0] > r0[0] + 20, 'the loop keeps running');
+    assert.equal(r1[1], r0[1], 'no frame drawn while nothing moves');
+    assert.match(await page.textContent('#stats'), /still: nothing to draw/);
+    assert.equal(await dbg(() => window.splitterDebug.renderFps), 0);
+  });
+
+  test('after pieces come to rest nothing more is drawn', async () => {
+    await clickPane(page, 0.5, 0.5);
+    await clickPane(page, 0.5, 0.5, 'right');
+    assert.ok((await dbg(() => window.splitterDebug.bodies)) > 0);
+    await page.waitForFunction(() => window.splitterDebug.sleeping === window.splitterDebug.bodies, null, { timeout: 240_000 });
+    await sleep(1500);
+    const r0 = await dbg(() => window.splitterDebug.renders);
+    await sleep(2000);
+    assert.equal(await dbg(() => window.splitterDebug.renders), r0, 'no frame drawn once the pieces rest');
+    await page.keyboard.press('Space');
+  });
+
+  test('the HUD and the messages hide no glass, and the HUD says how velocity shapes the break', async () => {
+    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await frames(page, 2);
+    await page.mouse.click(12, 400); // the wall: "missed the glass"
+    await page.waitForSelector('#message.shown');
+    const glass = await glassRect();
+    for (const s of ['.hud-box', '#message', '.hud-help', '.lil-gui.lil-root']) {
+      const r = await rect(s);
+      assert.ok(!overlaps(r, glass), `${s} ${JSON.stringify(r)} covers the glass ${JSON.stringify(glass)}`);
+    }
+    assert.match(await page.textContent('#velocity-note'), /harder hits .* smaller pieces and a smaller hole/i);
+  });
+
+  test('a 2.2 m wide pane: the folded panel and the HUD still leave it alone', async () => {
+    await openPanel(page);
+    const row = page.locator('.lil-controller', { hasText: 'width (m)' }).locator('input');
+    await row.fill('2.2');
+    await row.press('Enter');
+    await page.getByText('apply size').click();
+    await openPanel(page, false);
+    await page.waitForFunction(() => Math.abs(window.splitterDebug.pane.width - 2.2) < 1e-9);
+    await frames(page, 3);
+    const glass = await glassRect();
+    assert.ok(glass.x >= 0 && glass.x + glass.width <= VIEW.width, `the whole pane is in view: ${JSON.stringify(glass)}`);
+    for (const s of ['.hud-box', '.lil-gui.lil-root', '.hud-help']) {
+      const r = await rect(s);
+      assert.ok(!overlaps(r, glass), `${s} ${JSON.stringify(r)} covers the glass ${JSON.stringify(glass)}`);
+    }
+    // M mutes and unmutes; the HUD says so.
+    await page.keyboard.press('KeyM');
+    assert.equal((await dbg(() => window.splitterDebug.audio)).muted, true);
+    await frames(page, 1);
+    assert.match(await page.textContent('#status'), /muted/);
+    await page.keyboard.press('KeyM');
+    assert.equal((await dbg(() => window.splitterDebug.audio)).muted, false);
+    assert.deepEqual(problems, []);
+  });
+});
