@@ -394,11 +394,13 @@ export class App {
     this.paneView.setCracks(this.engine.cracks(), times, strikes);
     const strike = this.engine.strikeCount() - 1;
     const pieces = this.fragmentCount + this.fallenCount;
-    this.fx.broke(this.paneView, { x: px, y: py, glass: this.glass, energy: outcome.energy, strike, pieces, times, strikes });
+    const made = { x: px, y: py, glass: this.glass, energy: outcome.energy, strike, pieces, times, strikes };
+    this.fx.broke(this.paneView, made);
     const r0 = performance.now();
     this.stage.overlay(this.paneView.crackObject);
     if (this.fenced) fence(this.stage.renderer.getContext());
     const end = performance.now();
+    this.fx.sound(made);
     const timing: StrikeTiming = {
       totalMs: end - t,
       inputMs: h0 - t,
@@ -706,9 +708,12 @@ export class App {
     // Shader programs and the crack lines' pipeline now, not in the first
     // strike's handler (a sub-pixel segment, drawn once over nothing).
     this.stage.renderer.compile(this.stage.scene, this.stage.camera);
+    this.shardsView.compile(this.stage.renderer, this.stage.camera, this.stage.scene);
     this.paneView.setCracks(new Float32Array([0, 0, 1e-5, 1e-5]));
+    this.paneView.addImpact(0, 0, 0, -2);
     this.stage.overlay(this.paneView.crackObject);
     this.paneView.setCracks(new Float32Array(0));
+    this.paneView.clearImpacts();
     this.stage.invalidate();
     this.colliders = colliders(room, this.paneSize);
     this.controls.setColliders(this.colliders);

@@ -75,16 +75,20 @@ export class BreakFx {
    */
   dressRoom(room: Room, pane: PaneView, size: { width: number; height: number }, hide: readonly THREE.Object3D[]): void {
     this.mats.setPaneSize(size.width, size.height);
-    this.stage.captureRoom(room, size, hide);
+    this.mats.setEnvironment(this.stage.captureRoom(room, size, hide));
     const sun = this.stage.sunDirection(new THREE.Vector3());
     pane.setLights(sun, new THREE.Vector3(0, 1, 0.35));
   }
 
-  /** A strike broke the glass: its crushed spot, its sound, and its replay when slow motion is on. */
+  /** A strike broke the glass: its crushed spot, and its replay when slow motion is on. */
   broke(pane: PaneView, b: Break): void {
     pane.addImpact(b.x, b.y, crushRadius(b.energy, b.glass === 'laminated'), b.strike);
-    this.audio.break({ glass: b.glass, energy: b.energy, pieces: b.pieces });
     this.replay.noteBreak(b.strike, lastCrackTime(b.times, b.strikes, b.strike));
+  }
+
+  /** The sound of that break (after its cracks are on screen: scheduling it takes a few ms). */
+  sound(b: Break): void {
+    this.audio.break({ glass: b.glass, energy: b.energy, pieces: b.pieces });
   }
 
   /** Contact events from the physics (null: none reported). */

@@ -1,8 +1,9 @@
 // What the simulator looks like, at 1280×720 in the high quality tier
 // (transmission, room reflections, antialiasing), in headless Chromium.
-//  - A fixed set of screenshots goes to target/screenshots/ (the README's
-//    pictures come from them), with the draw calls and triangles of each
-//    scene in target/screenshots/scenes.json.
+//  - A fixed set of screenshots goes to target/screenshots/ (PNG, and a
+//    JPEG copy that scripts/readme-pictures.sh puts into docs/looks/ for
+//    the README), with the draw calls and triangles of each scene in
+//    target/screenshots/scenes.json.
 //  - The glass is really there: the same view with and without the pane
 //    (the `showGlass` switch) differs clearly inside the pane's screen
 //    rectangle, and nowhere else.
@@ -61,6 +62,8 @@ async function poseAt(degrees, distance, y = 1.6, fx = 0.5, fy = 0.5) {
 async function screenshot(name, note) {
   const png = await page.screenshot();
   writeFileSync(join(OUT, `${name}.png`), png);
+  // The README's copies (scripts/readme-pictures.sh): the same frame, smaller.
+  writeFileSync(join(OUT, `${name}.jpg`), await page.screenshot({ type: 'jpeg', quality: 84 }));
   const info = await dbg(() => ({
     ...window.splitterDebug.renderInfo,
     fragments: window.splitterDebug.fragments,

@@ -7,7 +7,11 @@
 //    then the deferred work (physics sync, merged pane mesh) and the frames
 //    it spanned; a second strike on the cracked pane too;
 //  - one physics step with >= 300 falling shards (wasm);
-//  - frames per second of headless software rendering with shards falling.
+//  - frames per second of headless software rendering with shards falling;
+//  - the high quality tier (transmission, room reflections, antialiasing)
+//    forced on: renders per second while the view turns, with a 40 m/s
+//    web and with 300 shards falling, and the draw calls and triangles of
+//    those scenes (SwiftShader draws what a GPU would, only slower).
 
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
@@ -35,6 +39,27 @@ async function fpsOver(page, ms) {
   const [f1, r1] = await read();
   const s = (Date.now() - t0) / 1000;
   return { loop: (f1 - f0) / s, renders: (r1 - r0) / s };
+}
+
+/** Renders per second while the view turns (a slow drag) for `ms`. */
+async function turningRate(page, ms) {
+  const r = await page.evaluate(() => window.splitterDebug.paneRegion());
+  const x0 = r.x + r.width / 2;
+  const y0 = r.y + r.height / 2;
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  await page.mouse.move(x0 + 10, y0, { steps: 2 });
+  const read = () => page.evaluate(() => [window.splitterDebug.renders, performance.now()]);
+  const [n0, t0] = await read();
+  const steps = Math.max(4, Math.round(ms / 100));
+  for (let i = 0; i < steps; i++) {
+    await page.mouse.move(x0 + 10 + 3 * (i % 20) * (Math.floor(i / 20) % 2 ? -1 : 1), y0);
+    await sleep(100);
+  }
+  const [n1, t1] = await read();
+  await page.mouse.up();
+  await page.evaluate(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+  return { rendersPerS: ((n1 - n0) * 1000) / (t1 - t0), ...(await page.evaluate(() => window.splitterDebug.renderInfo)) };
 }
 
 test('performance figures', async () => {
@@ -132,4 +157,39 @@ test('performance figures', async () => {
   };
   console.log(JSON.stringify(figures));
   assert.deepEqual(problems, []);
+
+  // The high tier, forced on in software GL (adaptive render scale as a
+  // visitor would get it).
+  const high = await openApp(chrome.context, server.url + '?quality=high&fence=1');
+  const hp = high.page;
+  assert.equal(await hp.evaluate(() => window.splitterDebug.quality), 'high');
+  await frames(hp, 3);
+  const intact = await turningRate(hp, 4000);
+  for (let i = 0; i < 20; i++) await hp.keyboard.press('Equal');
+  const highStrikes = [];
+  for (let k = 0; k < 3; k++) {
+    await hp.keyboard.press('Space');
+    await frames(hp, 2);
+    await sleep(400);
+    await clickPane(hp, 0.5, 0.5);
+    await hp.waitForFunction(() => !window.splitterDebug.building && Number.isFinite(window.splitterDebug.lastStrike?.meshMs));
+    highStrikes.push(await hp.evaluate(() => window.splitterDebug.lastStrike));
+  }
+  const web = await turningRate(hp, 4000);
+  await hp.evaluate(() => window.splitterDebug.benchPhysics({ minShards: 300, steps: 10 }));
+  const shards = await hp.evaluate(() => window.splitterDebug.bodies);
+  const falling = await turningRate(hp, 4000);
+  const highFigures = {
+    highTier: {
+      renderScale: await hp.evaluate(() => window.splitterDebug.renderScale),
+      intactTurning: intact,
+      web40Turning: web,
+      shards,
+      shardsTurning: falling,
+      strikeToScreen40: split(highStrikes),
+    },
+  };
+  console.log(JSON.stringify(highFigures));
+  assert.deepEqual(high.problems, []);
+  await hp.close();
 });

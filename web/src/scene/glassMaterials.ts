@@ -50,6 +50,8 @@ export interface GlassMaterials {
   derive(kind: 'face' | 'edge'): THREE.MeshPhysicalMaterial;
   /** The pane's size, metres (the glass's traces keep their size). */
   setPaneSize(width: number, height: number): void;
+  /** What the glass reflects (a prefiltered environment map; per-material strength). */
+  setEnvironment(map: THREE.Texture | null): void;
   dispose(): void;
 }
 
@@ -111,6 +113,7 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
         opacity: 1,
         transparent: false,
         depthWrite: true,
+        blending: THREE.NormalBlending,
         roughness: 1,
         ior: GLASS_IOR,
         thickness,
@@ -118,7 +121,7 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
         attenuationDistance: ATTENUATION_DISTANCE,
         // A pane reflects from both faces: 2R / (1 + R) of one face's R.
         specularIntensity: 1.85,
-        envMapIntensity: 1.25,
+        envMapIntensity: 1,
       },
       edge: {
         // Light caught between the faces runs along the glass and leaves
@@ -135,26 +138,32 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
         attenuationColor: ATTENUATION_COLOR,
         attenuationDistance: ATTENUATION_DISTANCE,
         specularIntensity: 1.85,
-        envMapIntensity: 2.4,
+        envMapIntensity: 1.6,
         emissive: EDGE_GLOW,
         emissiveIntensity: 1,
       },
     };
   }
   return {
+    // Blended: what is behind loses `opacity` of its light, and the
+    // reflections are added whole (premultiplied: a plain blend would scale
+    // them by the opacity too and the glass would all but vanish).
     face: {
-      color: 0xd9efe6,
+      color: 0x0b1410,
       transmission: 0,
       transmissionMap: null,
       roughnessMap: null,
-      opacity: 0.16,
+      opacity: 0.1,
       transparent: true,
       depthWrite: false,
-      roughness: 0.03,
+      blending: THREE.CustomBlending,
+      blendSrc: THREE.OneFactor,
+      blendDst: THREE.OneMinusSrcAlphaFactor,
+      roughness: 0.02,
       ior: GLASS_IOR,
       thickness: 0,
-      specularIntensity: 1,
-      envMapIntensity: 2.2,
+      specularIntensity: 1.85,
+      envMapIntensity: 0.6,
     },
     edge: {
       color: 0x8fd3b0,
@@ -170,7 +179,7 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
       ior: GLASS_IOR,
       thickness: 0,
       specularIntensity: 1,
-      envMapIntensity: 1.8,
+      envMapIntensity: 1.2,
     },
   };
 }
@@ -189,6 +198,7 @@ export function glassMaterials(tier: Tier, thickness: number): GlassMaterials {
   stencil(edge, 0);
   for (const m of [face, edge, paneFace, paneEdge]) slabPath(m);
   const derived: [THREE.MeshPhysicalMaterial, 'face' | 'edge'][] = [];
+  let environment: THREE.Texture | null = null;
   let current: Tier = tier;
   const apply = (t: Tier): void => {
     const l = look(t, thickness, traces);
@@ -211,6 +221,7 @@ export function glassMaterials(tier: Tier, thickness: number): GlassMaterials {
     stencil(m, 0);
     slabPath(m);
     m.setValues(look(current, thickness, traces)[kind]);
+    m.envMap = environment;
     derived.push([m, kind]);
     return m;
   };
@@ -224,6 +235,13 @@ export function glassMaterials(tier: Tier, thickness: number): GlassMaterials {
     },
     setTier: apply,
     derive,
+    setEnvironment(map: THREE.Texture | null) {
+      environment = map;
+      for (const [m] of [[face], [edge], [paneFace], [paneEdge], ...derived]) {
+        m.envMap = map;
+        m.needsUpdate = true;
+      }
+    },
     setPaneSize(width: number, height: number) {
       // Face UVs run 0–1 across the pane: the traces keep their size in metres.
       traces.repeat.set(width, height);

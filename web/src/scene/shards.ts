@@ -64,6 +64,15 @@ export class ShardsView {
     return this.shards.length;
   }
 
+  /** Compiles the pieces' shaders now (they are hidden until the first fall). */
+  compile(renderer: THREE.WebGLRenderer, camera: THREE.Camera, scene: THREE.Scene): void {
+    const shown = [this.mesh.visible, this.cracks.object.visible];
+    this.mesh.visible = true;
+    this.cracks.object.visible = true;
+    renderer.compile(this.group, camera, scene);
+    [this.mesh.visible, this.cracks.object.visible] = shown;
+  }
+
   /**
    * Takes in the bodies added since the last call (bodies only grow), and
    * rebuilds the merged mesh. Cracks that end inside a piece (both sides

@@ -74,11 +74,12 @@ export class Stage {
    * The room as the glass's environment, seen from in front of the pane
    * (the glass and `hide` left out).
    */
-  captureRoom(room: Room, pane: { width: number; height: number }, hide: readonly THREE.Object3D[]): void {
+  captureRoom(room: Room, pane: { width: number; height: number }, hide: readonly THREE.Object3D[]): THREE.Texture {
     const o = room.paneOrigin;
     const at = new THREE.Vector3(o[0] + pane.width / 2, o[1] + pane.height / 2, o[2] + 0.4);
-    this.reflections.capture(this.scene, at, hide);
+    const map = this.reflections.capture(this.scene, at, hide);
     this.dirty = true;
+    return map;
   }
 
   /** The tier's renderer settings. */
