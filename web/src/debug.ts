@@ -74,6 +74,12 @@ export interface SplitterDebug {
   parseGlb(bytes: ArrayLike<number>): Promise<GlbSummary>;
   /** Draw calls and triangles of the last full render (all passes). */
   readonly renderInfo: RenderInfo;
+  /**
+   * Draw calls one full render makes for the objects under the scene
+   * object named `name` (e.g. "pane", "shards", "debris"), shadow and
+   * transmission passes included.
+   */
+  drawCalls(name: string): Promise<number>;
   /** The glass's quality tier, and a switch. */
   readonly quality: string;
   setQuality(tier: 'high' | 'fast'): void;
@@ -234,6 +240,36 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     parseGlb,
     get renderInfo() {
       return { ...need().stage.lastRender };
+    },
+    drawCalls: async (name) => {
+      const app = need();
+      const root = app.stage.scene.getObjectByName(name);
+      if (!root) return 0;
+      let calls = 0;
+      const restore: (() => void)[] = [];
+      root.traverse((o) => {
+        const { onBeforeRender, onBeforeShadow } = o;
+        o.onBeforeRender = (...a) => {
+          calls++;
+          onBeforeRender.apply(o, a);
+        };
+        o.onBeforeShadow = (...a) => {
+          calls++;
+          onBeforeShadow.apply(o, a);
+        };
+        restore.push(() => {
+          o.onBeforeRender = onBeforeRender;
+          o.onBeforeShadow = onBeforeShadow;
+        });
+      });
+      const renders = app.stage.renders;
+      app.stage.shadowsDirty();
+      try {
+        while (app.stage.renders === renders) await new Promise((r) => requestAnimationFrame(r));
+      } finally {
+        restore.forEach((f) => f());
+      }
+      return calls;
     },
     get quality() {
       return getApp()?.fx.tier ?? '';

@@ -208,6 +208,9 @@ describe('the look, in the high tier at 1280×720', () => {
     await dbg(() => window.splitterDebug.advance(480));
     await look([cx + 0.35, 0.6, o[2] + 1.6], [cx - 0.1, 0.0, o[2] + 0.8]);
     await screenshot('shards-floor', `${bodies} pieces of a 30 m/s hit at rest on the floor (one merged mesh)`);
+    const shardCalls = await dbg(() => window.splitterDebug.drawCalls('shards'));
+    scenes['shards-floor'].shardCalls = shardCalls;
+    assert.ok(shardCalls <= 10, `${bodies} falling pieces take ${shardCalls} draw calls`);
     assert.deepEqual(problems, []);
   });
 
@@ -242,6 +245,17 @@ describe('the look, in the high tier at 1280×720', () => {
     await settled();
     assert.ok((await dbg(() => window.splitterDebug.fragments)) > 20_000);
     await screenshot('tempered', '100 m/s on tempered glass: the whole pane diced, still in the frame');
+    // The diced pane's own draw calls, and those of the dice falling (one
+    // merged mesh moved on the GPU); the transmission pass that draws the
+    // room again for all glass is the room's.
+    const paneCalls = await dbg(() => window.splitterDebug.drawCalls('pane'));
+    await change(() => page.keyboard.press('KeyR'));
+    const dice = await dbg(() => window.splitterDebug.debris);
+    const debrisCalls = await dbg(() => window.splitterDebug.drawCalls('debris'));
+    const scene = await dbg(() => window.splitterDebug.renderInfo);
+    console.log(JSON.stringify({ temperedCalls: { pane: paneCalls, fallingDice: debrisCalls, dice, scene } }));
+    assert.ok(paneCalls <= 10, `the 40 000-dice pane takes ${paneCalls} draw calls`);
+    assert.ok(dice > 20_000 && debrisCalls <= 10, `${dice} falling dice take ${debrisCalls} draw calls`);
     assert.deepEqual(problems, []);
   });
 });

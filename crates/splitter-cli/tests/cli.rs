@@ -54,7 +54,10 @@ fn break_writes_the_fracture_schema_to_stdout() {
             let earliest = (x - 0.7).hypot(y - 0.7) / 1500.0;
             assert!(t[end].as_f64().unwrap() >= earliest * (1.0 - 1e-9));
         }
-        assert!(t[1].as_f64() >= t[0].as_f64(), "a grown crack runs from its first point");
+        assert!(
+            t[1].as_f64() >= t[0].as_f64(),
+            "a grown crack runs from its first point"
+        );
     }
     assert!(strikes.iter().all(|s| s == 0));
     let fragments = doc["fragments"].as_array().unwrap();

@@ -283,7 +283,12 @@ mod tests {
         let pane = Pane::new(0.3, 0.2, 0.006).with_glass(Glass::Tempered);
         let mut arrangement = Arrangement::new(&pane, 0.05, BroadPhase::Grid).unwrap();
         let mut rng = Random::new(3);
-        let pieces = dice(&mut arrangement, (0, Point::new(0.1, 0.1)), &model, &mut rng);
+        let pieces = dice(
+            &mut arrangement,
+            (0, Point::new(0.1, 0.1)),
+            &model,
+            &mut rng,
+        );
         assert!(pieces.is_some(), "the bulk path refused this pane");
         let s = spacing(&model, &arrangement);
         let from = arrangement.insert_point(Point::new(0.2, 0.15)).unwrap();

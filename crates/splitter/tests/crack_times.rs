@@ -73,11 +73,14 @@ fn check_tree(t: &Timed, strike: u32, impact: Point, speed: f64, scale: f64) -> 
         if p0.distance(impact) <= 1e-6 && t0 == 0.0 {
             continue; // a radial, from the impact
         }
-        let from = ends
-            .get(&key(p0))
-            .and_then(|c| c.iter().find(|&&j| j != i && close(t.times[j][1], t0, scale / speed)));
+        let from = ends.get(&key(p0)).and_then(|c| {
+            c.iter()
+                .find(|&&j| j != i && close(t.times[j][1], t0, scale / speed))
+        });
         let Some(&j) = from else {
-            panic!("segment {i} starts at {p0:?} at {t0} s, where no crack of its strike ended then");
+            panic!(
+                "segment {i} starts at {p0:?} at {t0} s, where no crack of its strike ended then"
+            );
         };
         parent[i] = Some(j);
     }
@@ -185,14 +188,13 @@ fn grown_cracks_form_along_the_tree_from_the_impact() {
         );
         // And no crack forms before the shortest way along the cracks.
         let shortest = shortest_ways(&t, 0, at);
-        for (i, s) in t.segments.iter().enumerate() {
-            for end in 0..2 {
-                let p = s[end];
+        for (i, (s, times)) in t.segments.iter().zip(&t.times).enumerate() {
+            for (p, time) in s.iter().zip(times) {
                 let d = shortest[&(p.x.to_bits(), p.y.to_bits())];
                 assert!(
-                    t.times[i][end] * speed >= d * (1.0 - SLACK) - 1e-12,
+                    time * speed >= d * (1.0 - SLACK) - 1e-12,
                     "{v} m/s, segment {i}: reached at {} m along, the shortest way is {d} m",
-                    t.times[i][end] * speed
+                    time * speed
                 );
             }
         }
@@ -205,7 +207,10 @@ fn the_whole_break_takes_the_longest_crack_over_the_speed() {
     // its longest crack runs about to the frame and back along a ring.
     let f = struck(Pane::default(), &[(CENTRE, 20.0, 3)]);
     let last = f.crack_times().map(|[_, t1]| t1).fold(0.0, f64::max);
-    assert!(last > 0.6 / 1500.0 && last < 3.0 / 1500.0, "last crack at {last} s");
+    assert!(
+        last > 0.6 / 1500.0 && last < 3.0 / 1500.0,
+        "last crack at {last} s"
+    );
     // Twice the speed, half the time, same cracks.
     let mut fast = Model::splitter_2004();
     fast.crack_speed *= 2.0;
@@ -256,7 +261,10 @@ fn tempered_dicing_spreads_straight_from_the_origin() {
     for (s, times) in t.segments.iter().zip(&t.times) {
         for end in 0..2 {
             let expected = s[end].distance(at) / speed;
-            assert!(close(times[end], expected, 1.0 / speed), "{times:?} for {s:?}");
+            assert!(
+                close(times[end], expected, 1.0 / speed),
+                "{times:?} for {s:?}"
+            );
         }
     }
     // The last die forms when the front reaches the farthest corner (the
@@ -306,7 +314,11 @@ fn a_laminated_punch_tears_from_the_impact_out() {
     for i in rim {
         for end in 0..2 {
             let time = t.times[i][end];
-            assert!(time <= (radius + side) / speed * (1.0 + SLACK), "{:?}", t.times[i]);
+            assert!(
+                time <= (radius + side) / speed * (1.0 + SLACK),
+                "{:?}",
+                t.times[i]
+            );
         }
     }
 }

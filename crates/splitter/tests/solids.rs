@@ -251,7 +251,10 @@ fn glb_has_one_node_and_mesh_per_fragment_with_consistent_buffers() {
     let cracks: Vec<_> = fracture.cracks().collect();
     let times: Vec<_> = fracture.crack_times().collect();
     assert_eq!(extras["cracks"].as_array().unwrap().len(), cracks.len());
-    assert_eq!(extras["crack_strikes"].as_array().unwrap().len(), cracks.len());
+    assert_eq!(
+        extras["crack_strikes"].as_array().unwrap().len(),
+        cracks.len()
+    );
     assert_eq!(extras["crack_speed_m_s"], 1500.0);
     for (k, t) in extras["crack_times"].as_array().unwrap().iter().enumerate() {
         for end in 0..2 {

@@ -11,7 +11,10 @@ impl Arrangement {
     fn validate_formation(&self, i: usize, p: Point, q: Point) -> Result<(), Invalid> {
         let f = &self.formations[i];
         if self.edges[i].kind == EdgeKind::Frame {
-            ensure!(*f == Formation::FRAME, "frame edge {i} has a crack's formation");
+            ensure!(
+                *f == Formation::FRAME,
+                "frame edge {i} has a crack's formation"
+            );
             return Ok(());
         }
         let [r0, r1] = f.run;
