@@ -221,7 +221,7 @@ function nativeGoldens() {
     points[m[1]] = [Number(m[2]), Number(m[3])];
   }
   const hit = new RegExp(String.raw`\((?:Point::new\((${num}), (${num})\)|(\w+)), (${num}), (\d+)\)`, 'g');
-  const entry = /Golden \{\s*name: "(\w+)",\s*pane: (\w+),\s*hits: &\[([^\]]*)\],\s*knock_out_after: (?:None|Some\((\d+)\)),\s*fingerprint: 0x([0-9a-f_]+),\s*cracks: (\d+),\s*fragments: (\d+),?\s*\}/g;
+  const entry = /Golden \{\s*name: "(\w+)",\s*pane: (\w+),\s*hits: &\[([^\]]*)\],\s*knock_out_after: (?:None|Some\((\d+)\)),\s*fingerprint: 0x([0-9a-f_]+),\s*cracks: (\d+),\s*fragments: (\d+),?\s*(?:times: 0x[0-9a-f_]+,?\s*)?\}/g;
   const goldens = [];
   for (const m of source.matchAll(entry)) {
     goldens.push({

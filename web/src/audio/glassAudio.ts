@@ -4,7 +4,8 @@
 // simply skipped.
 
 import { ImpactFeed } from './impacts';
-import { masterChain, playBreak, playImpact, seeded, type BreakSound, type Voice } from './synth';
+import { seeded } from '../random';
+import { masterChain, playBreak, playImpact, type BreakSound, type Voice } from './synth';
 
 export type AudioState = 'waiting' | 'on' | 'muted' | 'unavailable';
 

@@ -3,7 +3,8 @@
 // silent? does it grow louder with the hit?) and for anyone tuning them.
 
 import { ImpactFeed } from './impacts';
-import { masterChain, playBreak, playImpact, seeded, type BreakSound } from './synth';
+import { seeded } from '../random';
+import { masterChain, playBreak, playImpact, type BreakSound } from './synth';
 
 export interface Rendered {
   /** Root mean square of the samples (full scale 1). */

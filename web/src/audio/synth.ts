@@ -16,6 +16,8 @@
 //    modes of a small plate: louder with the impulse, higher for smaller
 //    pieces, duller on the floor.
 
+import { seeded } from '../random';
+
 export type GlassKindName = 'annealed' | 'tempered' | 'laminated';
 
 /** Where and how a sound is made. */
@@ -45,17 +47,6 @@ export interface ImpactSound {
   kind: ImpactKind;
 }
 
-/** A small deterministic PRNG (mulberry32). */
-export function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const noiseBuffers = new WeakMap<BaseAudioContext, AudioBuffer>();
 

@@ -26,6 +26,7 @@
 
 import * as THREE from 'three';
 import { BODY_HEAD, type BodyTransforms } from './bodyTransforms';
+import { onGlassOnly } from './glassMaterials';
 
 /** Least on-screen width of a crack, device pixels (thinner fades instead). */
 export const MIN_PX = 1.5;
@@ -289,15 +290,7 @@ export function crackMaterial(o: CrackMaterialOptions): THREE.ShaderMaterial {
     depthTest: !o.onGlassOnly,
     blending: THREE.NormalBlending,
   });
-  if (o.onGlassOnly) {
-    m.stencilWrite = true;
-    m.stencilRef = 1;
-    m.stencilFunc = THREE.EqualStencilFunc;
-    m.stencilZPass = THREE.KeepStencilOp;
-    m.stencilZFail = THREE.KeepStencilOp;
-    m.stencilFail = THREE.KeepStencilOp;
-  }
-  return m;
+  return o.onGlassOnly ? onGlassOnly(m) : m;
 }
 
 /** Texels per row of the segment texture (two per segment). */

@@ -58,6 +58,20 @@ export interface GlassMaterials {
 /** Stencil value of the pane's glass (the renderer clears it every frame). */
 export const GLASS_STENCIL = 1;
 
+/**
+ * Makes `m` draw only where the pane's visible glass marked the stencil
+ * (the pane's cracks and crushed spots: they vanish with the glass).
+ */
+export function onGlassOnly<M extends THREE.Material>(m: M): M {
+  m.stencilWrite = true;
+  m.stencilRef = GLASS_STENCIL;
+  m.stencilFunc = THREE.EqualStencilFunc;
+  m.stencilZPass = THREE.KeepStencilOp;
+  m.stencilZFail = THREE.KeepStencilOp;
+  m.stencilFail = THREE.KeepStencilOp;
+  return m;
+}
+
 function stencil<M extends THREE.Material>(m: M, ref: number): M {
   m.stencilWrite = true;
   m.stencilRef = ref;

@@ -7,7 +7,7 @@
 
 import * as THREE from 'three';
 import type { CrackUniforms } from './crackLines';
-import { GLASS_STENCIL } from './glassMaterials';
+import { onGlassOnly } from './glassMaterials';
 
 /** Radius of the crushed spot, metres, for a crack energy (m/s above the break limit). */
 export function crushRadius(energy: number, laminated: boolean): number {
@@ -105,13 +105,7 @@ export class ImpactMarks {
       depthWrite: false,
       depthTest: false,
     });
-    m.stencilWrite = true;
-    m.stencilRef = GLASS_STENCIL;
-    m.stencilFunc = THREE.EqualStencilFunc;
-    m.stencilZPass = THREE.KeepStencilOp;
-    m.stencilZFail = THREE.KeepStencilOp;
-    m.stencilFail = THREE.KeepStencilOp;
-    this.object = new THREE.Mesh(g, m);
+    this.object = new THREE.Mesh(g, onGlassOnly(m));
     this.object.name = 'impact-marks';
     this.object.renderOrder = 4;
     this.object.frustumCulled = false;

@@ -1,20 +1,9 @@
 // Small procedural textures drawn on a 2D canvas: no image files to load.
 
 import * as THREE from 'three';
+import { seeded } from '../random';
 
 type Painter = (g: CanvasRenderingContext2D, size: number, rand: () => number) => void;
-
-/** A tiny deterministic PRNG so the textures look the same every load. */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function canvasTexture(size: number, seed: number, paint: Painter): THREE.CanvasTexture {
   const canvas = document.createElement('canvas');
@@ -22,7 +11,7 @@ function canvasTexture(size: number, seed: number, paint: Painter): THREE.Canvas
   canvas.height = size;
   const g = canvas.getContext('2d');
   if (!g) throw new Error('2D canvas unavailable');
-  paint(g, size, mulberry32(seed));
+  paint(g, size, seeded(seed));
   const tex = new THREE.CanvasTexture(canvas);
   tex.wrapS = THREE.RepeatWrapping;
   tex.wrapT = THREE.RepeatWrapping;
