@@ -52,7 +52,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xf677_f8b3_760a_7da7,
         cracks: 225,
         fragments: 27,
-        times: 0x3bae_4f14_20b5_9dd0,
+        times: 0x771d_dac4_ae58_0b38,
     },
     Golden {
         name: "centre_40",
@@ -62,7 +62,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x2292_f9af_457b_d540,
         cracks: 930,
         fragments: 301,
-        times: 0x0cfa_6107_74e4_88d3,
+        times: 0x57a1_1390_6664_326b,
     },
     Golden {
         name: "left_edge_3mm_16",
@@ -72,7 +72,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x8d92_d1f1_9807_448c,
         cracks: 143,
         fragments: 22,
-        times: 0x4039_d592_ec60_e09b,
+        times: 0xf3e8_3bc2_94f9_570f,
     },
     Golden {
         name: "corner_25",
@@ -82,7 +82,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x28c6_3ea7_89d5_7f86,
         cracks: 215,
         fragments: 54,
-        times: 0x86a1_72d9_ebda_27d7,
+        times: 0xfa28_6e24_f609_53df,
     },
     Golden {
         name: "off_centre_10_5",
@@ -102,7 +102,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x4939_4046_0586_ab1b,
         cracks: 930,
         fragments: 301,
-        times: 0x9bac_9780_e58a_0c40,
+        times: 0x2e62_4253_c85a_b4d4,
     },
     Golden {
         name: "three_strikes",
@@ -116,7 +116,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xba4c_ca1c_c7e2_1f9d,
         cracks: 1196,
         fragments: 337,
-        times: 0x45f4_d7c5_37c2_58dc,
+        times: 0xb502_0788_d8a0_3f9c,
     },
     Golden {
         name: "knock_out_then_strike",
@@ -130,7 +130,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x7a8f_b91a_608e_24cb,
         cracks: 1067,
         fragments: 8,
-        times: 0x8412_6fdd_d322_d145,
+        times: 0xe54b_141e_4f30_a8a9,
     },
     Golden {
         name: "tempered_dice",
@@ -156,7 +156,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0xd29d_64d7_10fd_d140,
         cracks: 2088,
         fragments: 621,
-        times: 0x4139_c3ca_be95_d84c,
+        times: 0x010a_7519_775c_f8d4,
     },
     Golden {
         name: "laminated_two_punches",
@@ -169,7 +169,7 @@ const GOLDENS: [Golden; 11] = [
         fingerprint: 0x11ee_717f_5c33_1176,
         cracks: 1541,
         fragments: 193,
-        times: 0xe3e8_1d9d_79c1_516c,
+        times: 0xa70a_7ed9_fb74_0350,
     },
 ];
 

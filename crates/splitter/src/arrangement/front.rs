@@ -75,13 +75,14 @@ impl Formation {
     }
 
     /// The run at `at`, a point on the segment `a b` this edge spans
-    /// (linear in the distance from `a`).
+    /// (linear along it; `at` is projected on the segment, no square root).
     pub(crate) fn run_at(&self, a: Point, b: Point, at: Point) -> f64 {
-        let length = a.distance(b);
-        if length == 0.0 {
+        let ab = b - a;
+        let squared = ab.dot(ab);
+        if squared == 0.0 {
             return self.run[0];
         }
-        let t = (at.distance(a) / length).min(1.0);
+        let t = ((at - a).dot(ab) / squared).clamp(0.0, 1.0);
         self.run[0] + (self.run[1] - self.run[0]) * t
     }
 
