@@ -134,14 +134,14 @@ export class Hud {
     const drawn = fps >= 1 ? `${fps} frame${fps === 1 ? '' : 's'}/s drawn` : 'still: nothing to draw';
     this.stats.textContent =
       `${drawn} · ${s.fragments} fragment${s.fragments === 1 ? '' : 's'}, ` +
-      `${s.loose} loose · ${s.bodies} falling (${s.sleeping} at rest)`;
+      `${s.loose} loose · ${s.bodies} pieces out (${s.sleeping} at rest)`;
     const slow = s.replaying
       ? 'replaying the break in slow motion'
       : s.slowdown > 1
         ? `slow motion 1/${s.slowdown} (Y: off)`
         : 'slow motion off (Y: on, T: replay)';
     this.status.textContent = `${soundText(s.sound)} · ${slow}`;
-    this.lockButton.textContent = s.locked ? 'mouse locked (Esc frees it)' : 'look (lock the mouse: L)';
+    this.lockButton.textContent = s.locked ? 'mouse locked (Esc)' : 'lock the mouse (L)';
   }
 
   say(text: string, seconds = 3): void {

@@ -206,7 +206,7 @@ describe('the look, in the high tier at 1280×720', () => {
     const bodies = await dbg(() => window.splitterDebug.bodies);
     assert.ok(bodies > 100, `${bodies} pieces fall`);
     await dbg(() => window.splitterDebug.advance(480));
-    await look([cx + 0.35, 0.6, o[2] + 1.6], [cx - 0.1, 0.0, o[2] + 0.8]);
+    await look([cx + 0.3, 0.42, o[2] + 1.45], [cx - 0.12, 0.0, o[2] + 0.85]);
     await screenshot('shards-floor', `${bodies} pieces of a 30 m/s hit at rest on the floor (one merged mesh)`);
     const shardCalls = await dbg(() => window.splitterDebug.drawCalls('shards'));
     scenes['shards-floor'].shardCalls = shardCalls;

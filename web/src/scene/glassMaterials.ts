@@ -26,10 +26,15 @@ export const GLASS_IOR = 1.52;
 const ATTENUATION_COLOR = new THREE.Color(0.52, 0.83, 0.7);
 /** Metres of glass after which light has ATTENUATION_COLOR (linear). */
 const ATTENUATION_DISTANCE = 0.09;
+/**
+ * Along the glass (through a broken wall) light meets the iron of the
+ * whole pane's width, not 6 mm: the edges of float glass look deep green.
+ */
+const EDGE_ATTENUATION_DISTANCE = 0.03;
 /** Light crossing a broken edge runs along the glass: this far, metres. */
 const EDGE_PATH = 0.05;
 /** What a broken edge gives off of the light piped through the glass (linear). */
-const EDGE_GLOW = new THREE.Color(0.07, 0.16, 0.11);
+const EDGE_GLOW = new THREE.Color(0.035, 0.1, 0.065);
 
 export interface GlassMaterials {
   /** Front and back faces of falling pieces (double-sided). */
@@ -135,22 +140,28 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
         attenuationDistance: ATTENUATION_DISTANCE,
         // A pane reflects from both faces: 2R / (1 + R) of one face's R.
         specularIntensity: 1.85,
-        envMapIntensity: 1,
+        // The room's capture is low dynamic range (its light panel clipped
+        // near white), so its reflections are lifted to where a lit room's
+        // would be.
+        envMapIntensity: 1.7,
       },
       edge: {
-        // Light caught between the faces runs along the glass and leaves
-        // at the broken edges: they glow soda-lime green (the emissive
-        // stands for that light, the room's own brightness being fixed).
-        color: 0xe8fff2,
-        transmission: 0.65,
+        // A broken wall is glass too: no paint, everything seen in it is
+        // light through it (along the glass, so deep green) or reflected
+        // off it. Light caught between the faces leaves there as well: a
+        // faint green glow (the emissive stands for that light).
+        color: 0xffffff,
+        transmission: 1,
         opacity: 1,
         transparent: false,
         depthWrite: true,
-        roughness: 0.1,
+        // Broken walls are not polished: the sun's highlight spreads over
+        // them, so each edge is lit or dark by its own angle.
+        roughness: 0.22,
         ior: GLASS_IOR,
         thickness: EDGE_PATH,
         attenuationColor: ATTENUATION_COLOR,
-        attenuationDistance: ATTENUATION_DISTANCE,
+        attenuationDistance: EDGE_ATTENUATION_DISTANCE,
         specularIntensity: 1.85,
         envMapIntensity: 1.6,
         emissive: EDGE_GLOW,
@@ -180,7 +191,7 @@ function look(tier: Tier, thickness: number, traces: THREE.Texture): Look {
       envMapIntensity: 0.6,
     },
     edge: {
-      color: 0x8fd3b0,
+      color: 0x4f9c7c,
       emissive: EDGE_GLOW,
       emissiveIntensity: 1,
       transmission: 0,
