@@ -324,6 +324,11 @@ export class App {
     return this.paneView.impactCount;
   }
 
+  /** Radius of each crushed spot on the pane, metres, oldest first. */
+  impactRadii(): number[] {
+    return this.paneView.impactRadii();
+  }
+
   exportGlb(): Uint8Array {
     return this.engine.exportGlb();
   }

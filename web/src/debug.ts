@@ -90,6 +90,8 @@ export interface SplitterDebug {
   look(eye: [number, number, number], at: [number, number, number]): void;
   /** Crushed impact spots on the pane. */
   readonly impacts: number;
+  /** Radius of each crushed spot on the pane, metres, oldest first. */
+  impactRadii(): number[];
   /** The slow-motion replay: playing, the break's clock and length (s), the strike. */
   readonly replay: { active: boolean; clock: number; duration: number; strike: number; enabled: boolean; slowdown: number };
   /** Shows the last break at this fraction of its length, paused. */
@@ -283,6 +285,7 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     get impacts() {
       return num((a) => a.impactCount);
     },
+    impactRadii: () => getApp()?.impactRadii() ?? [],
     get replay() {
       const r = need().fx.replay;
       return { active: r.active, ...r.position, strike: r.lastStrike, enabled: r.enabled, slowdown: r.slowdown };

@@ -163,6 +163,26 @@ describe('repeated strikes and glass kinds', () => {
     assert.deepEqual(problems, []);
   });
 
+  test('a harder hit crushes a larger spot at the impact; a new pane has none', async () => {
+    const radii = [];
+    for (const v of [12, 24, 38]) {
+      await page.keyboard.press('Space');
+      await frames(page, 2);
+      assert.equal(await dbg(() => window.splitterDebug.impacts), 0, 'a new pane has no crushed spot');
+      assert.equal(await panelVelocity(v), v);
+      await clickPane(page, 0.5, 0.5);
+      await page.waitForFunction(() => window.splitterDebug.impacts === 1);
+      const r = await dbg(() => window.splitterDebug.impactRadii());
+      assert.equal(r.length, 1);
+      radii.push(r[0]);
+    }
+    for (let i = 1; i < radii.length; i++) assert.ok(radii[i] > radii[i - 1], `spot radii grow with velocity: ${radii.join(', ')} m`);
+    assert.ok(radii[0] > 0 && radii[2] < 0.05, `spot radii ${radii.join(', ')} m`);
+    await page.keyboard.press('Space');
+    await frames(page, 2);
+    assert.deepEqual(problems, []);
+  });
+
   test('laminated: 20 m/s leaves no loose piece, a 30 m/s hit punches loose pieces out only around the impact', async () => {
     await chooseGlass('laminated');
     assert.match(await page.textContent('#velocity'), /laminated/);

@@ -148,6 +148,11 @@ export async function openPanel(page, open = true) {
   const closed = await page.evaluate(() => document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-closed') ?? false);
   if (closed === open) {
     await page.click('.lil-gui.lil-root > .lil-title');
-    await sleep(400); // lil-gui's folding transition
+    // lil-gui's folding transition: it starts on the next animation frame
+    // (the class lil-transition) and ends at the transitionend; a fixed
+    // sleep is too short on a loaded machine.
+    const moving = () => document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-transition') ?? false;
+    await page.waitForFunction(moving, null, { timeout: 2000 }).catch(() => {});
+    await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-transition'), null, { timeout: 10_000 });
   }
 }

@@ -10,6 +10,7 @@
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
 import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
+import { decodePng } from './png.mjs';
 
 const VIEW = { width: 1280, height: 720 };
 
@@ -60,6 +61,30 @@ describe('keys, HUD and panel', () => {
     assert.ok(open.height > 200, `unfolded panel ${JSON.stringify(open)}`);
     await openPanel(page, false);
     assert.ok((await rect('.lil-gui.lil-root')).height < 40);
+  });
+
+  test('the quality tier: fast in software GL by default, switched in the panel, and the glass is drawn differently', async () => {
+    assert.equal(await dbg(() => window.splitterDebug.quality), 'fast', 'SwiftShader gets the fast tier');
+    const region = await glassRect();
+    const shot = async () => decodePng(await page.screenshot({ clip: region }));
+    const fast = await shot();
+    const choose = async (label, tier) => {
+      await openPanel(page);
+      const r0 = await dbg(() => window.splitterDebug.renders);
+      await page.locator('.lil-controller', { hasText: /^quality/ }).locator('select').selectOption(label);
+      await openPanel(page, false);
+      await page.waitForFunction((t) => window.splitterDebug.quality === t, tier);
+      await page.waitForFunction((n) => window.splitterDebug.renders > n, r0, { timeout: 60_000 });
+      await frames(page, 2);
+    };
+    await choose('high (transmission)', 'high');
+    const high = await shot();
+    await choose('fast (weak GPUs)', 'fast');
+    let sum = 0;
+    for (let i = 0; i < fast.rgba.length; i += 4) sum += Math.abs(fast.rgba[i] - high.rgba[i]) + Math.abs(fast.rgba[i + 1] - high.rgba[i + 1]) + Math.abs(fast.rgba[i + 2] - high.rgba[i + 2]);
+    const mean = sum / (3 * (fast.rgba.length / 4));
+    assert.ok(mean > 1, `the tiers draw the glass differently: mean difference ${mean.toFixed(2)} (0-255)`);
+    assert.deepEqual(problems, []);
   });
 
   test('after a panel button, a checkbox or a list, + − and Space reach the app (and do not press the button)', async () => {

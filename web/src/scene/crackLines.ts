@@ -230,13 +230,16 @@ void main() {
   if (a < 0.003) discard;
   float depth = front >= back ? 0.0 : 1.0;
   vec3 c = mix(uColor, uDeep, max(depth, 0.6 * inWall * (1.0 - front))) * shine;
-  // The running front: a hot point at the growing end.
+  // The running front: a small round hot point at the growing end (round
+  // in screen pixels, and no wider than the crack's own wall and lines: a
+  // glow filling the quad would show its rectangle).
   float toFront = vLen - vCoord.x;
-  float hot = vTip * exp(-toFront * toFront / 36.0);
-  c += vec3(1.0, 0.97, 0.88) * (vTip * 0.6 + hot * 2.5);
-  a = max(a, hot * vExtent.z);
+  float r2 = toFront * toFront + outside * outside;
+  float hot = vTip * exp(-r2 / 5.0) * step(0.0, toFront + 1.0);
+  c += vec3(1.0, 0.97, 0.88) * (vTip * 0.25 + hot * 1.6);
+  a = max(a, hot * max(lines, inWall) * vExtent.z);
   float alpha = a * uOpacity * clamp(0.6 + 0.4 * shine, 0.0, 1.0);
-  gl_FragColor = vec4(c, clamp(alpha + vTip * 0.3 * a, 0.0, 1.0));
+  gl_FragColor = vec4(c, clamp(alpha + vTip * 0.15 * a, 0.0, 1.0));
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
 }

@@ -116,6 +116,11 @@ export class PaneView {
     return this.marks.size;
   }
 
+  /** Radius of each crushed spot, metres, oldest first. */
+  impactRadii(): number[] {
+    return this.marks.radii();
+  }
+
   dispose(): void {
     this.mesh.geometry.dispose();
     this.cracks.dispose();

@@ -133,6 +133,11 @@ export class ImpactMarks {
     return this.count;
   }
 
+  /** Radius of each spot shown, metres, oldest first. */
+  radii(): number[] {
+    return Array.from({ length: this.count }, (_, k) => this.marks[4 * k + 2]);
+  }
+
   clear(): void {
     this.count = 0;
     this.object.geometry.instanceCount = 0;
