@@ -168,7 +168,11 @@ describe('keys, HUD and panel', () => {
     await clickPane(page, 0.5, 0.5);
     await clickPane(page, 0.5, 0.5, 'right');
     assert.ok((await dbg(() => window.splitterDebug.bodies)) > 0);
-    await page.waitForFunction(() => window.splitterDebug.sleeping === window.splitterDebug.bodies, null, { timeout: 240_000 });
+    const rested = await page
+      .waitForFunction(() => window.splitterDebug.sleeping === window.splitterDebug.bodies, null, { timeout: 240_000 })
+      .then(() => true, () => false);
+    const counts = await dbg(() => ({ bodies: window.splitterDebug.bodies, sleeping: window.splitterDebug.sleeping }));
+    assert.ok(rested, `every piece comes to rest within 240 s: ${JSON.stringify(counts)}`);
     await sleep(1500);
     const r0 = await dbg(() => window.splitterDebug.renders);
     await sleep(2000);
