@@ -11,14 +11,15 @@
 
 import * as THREE from 'three';
 import { Engine, type GlassKind, type HitKind, type Room, type Vec3 } from './engine';
-import { Hud } from './hud';
+import { BreakFx, crackLook } from './fx';
+import { Hud, type HudState } from './hud';
 import { rayDistance, type Aabb } from './input/collide';
-import { Controls, isTyping } from './input/controls';
+import { Controls } from './input/controls';
+import { isTyping } from './input/focus';
 import { Panel, type PanelParams } from './panel';
 import type { Quality } from './quality';
 import { DebrisView } from './scene/debris';
 import { PaneView } from './scene/glass';
-import { glassMaterials } from './scene/glassMaterials';
 import { buildRoom, type RoomView } from './scene/room';
 import { PaneBuild, ShardCache } from './scene/shardCache';
 import { splitShard, type SplitShard } from './scene/shardGeometry';
@@ -84,8 +85,14 @@ export class App {
     height: 1.4,
     glass: 'annealed',
     shadows: true,
+    quality: 'high',
+    slowMotion: false,
+    slowdown: 2000,
+    volume: 0.7,
+    muted: false,
   };
-  private readonly mats = glassMaterials();
+  readonly fx: BreakFx;
+  private readonly hideGlass: boolean;
   private engine: Engine;
   private roomView: RoomView;
   private paneView: PaneView;
@@ -114,6 +121,20 @@ export class App {
   renderFps = 0;
   readonly stepTimes = new Recent(120);
   lastStrike: StrikeTiming | null = null;
+  /** Filled in place each frame (no allocation in the loop). */
+  private readonly hudState: HudState = {
+    velocity: 0,
+    glass: '',
+    renderFps: 0,
+    fragments: 0,
+    loose: 0,
+    bodies: 0,
+    sleeping: 0,
+    locked: false,
+    sound: 'waiting',
+    slowdown: 0,
+    replaying: false,
+  };
   lastHit: LastHit | null = null;
   /** Frames rendered so far. */
   frameCount = 0;
@@ -121,7 +142,12 @@ export class App {
   constructor(canvas: HTMLCanvasElement, hudRoot: HTMLElement, quality: Quality) {
     this.stage = new Stage(canvas, quality);
     this.fenced = quality.fence;
+    this.hideGlass = quality.hideGlass;
     this.params.shadows = quality.shadows;
+    this.params.quality = quality.tier;
+    this.fx = new BreakFx(this.stage, quality, THICKNESS);
+    this.params.slowMotion = this.fx.replay.enabled;
+    this.params.slowdown = this.fx.replay.slowdown;
     this.hud = new Hud(hudRoot, () => this.controls.lock());
     this.controls = new Controls(this.stage.camera, canvas, {
       hit: (x, y, t) => this.hitScreen(x, y, t),
@@ -132,6 +158,16 @@ export class App {
       applySize: (w, h) => this.rebuild(w, h, this.params.glass),
       glassChanged: (g) => this.rebuild(this.params.width, this.params.height, g),
       shadowsChanged: (on) => (this.stage.shadows = on),
+      qualityChanged: (tier) => this.fx.setTier(tier),
+      slowMotionChanged: (on, slowdown) => {
+        this.fx.replay.enabled = on;
+        this.fx.replay.slowdown = slowdown;
+      },
+      replay: () => this.fx.replay.play(),
+      soundChanged: (volume, muted) => {
+        this.fx.audio.volume = volume;
+        this.fx.audio.muted = muted;
+      },
       knockOut: () => this.knockOut(),
       reset: () => this.reset(),
       exportGlb: () => this.downloadGlb(),
@@ -139,8 +175,8 @@ export class App {
     this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass);
     this.roomView = buildRoom(this.engine.room);
     this.paneView = this.newPaneView();
-    this.shardsView = new ShardsView(this.mats, THICKNESS);
-    this.debris = new DebrisView(this.mats, this.engine.room);
+    this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
+    this.debris = new DebrisView(this.fx.mats, this.engine.room);
     this.attach();
     this.bindKeys();
     window.addEventListener('resize', () => this.stage.resize());
@@ -268,6 +304,31 @@ export class App {
     this.controls.lookAt(new THREE.Vector3(o[0] + x, o[1] + y, o[2] + this.paneSize.thickness / 2));
   }
 
+  /** Stands at `eye` (world, the eyes' height included), looking at `at`. */
+  lookFrom(eye: Vec3, at: Vec3): void {
+    this.controls.place(new THREE.Vector3(eye[0], eye[1] - this.controls.eyeHeight, eye[2]), new THREE.Vector3(...at));
+  }
+
+  /** Shows or hides the pane's glass, cracks and spots (to see what the glass changes). */
+  setGlassVisible(on: boolean): void {
+    this.paneView.group.visible = on;
+    this.stage.invalidate();
+  }
+
+  get glassVisible(): boolean {
+    return this.paneView.group.visible;
+  }
+
+  /** Crushed spots on the pane. */
+  get impactCount(): number {
+    return this.paneView.impactCount;
+  }
+
+  /** Radius of each crushed spot on the pane, metres, oldest first. */
+  impactRadii(): number[] {
+    return this.paneView.impactRadii();
+  }
+
   exportGlb(): Uint8Array {
     return this.engine.exportGlb();
   }
@@ -333,11 +394,18 @@ export class App {
     // The cracks, on screen before the handler returns: drawn over the
     // last frame (the next frame redraws everything).
     const c0 = performance.now();
-    this.paneView.setCracks(this.engine.cracks());
+    const times = this.engine.crackTimes();
+    const strikes = this.engine.crackStrikes();
+    this.paneView.setCracks(this.engine.cracks(), times, strikes);
+    const strike = this.engine.strikeCount() - 1;
+    const pieces = this.fragmentCount + this.fallenCount;
+    const made = { x: px, y: py, glass: this.glass, energy: outcome.energy, strike, pieces, times, strikes };
+    this.fx.broke(this.paneView, made);
     const r0 = performance.now();
     this.stage.overlay(this.paneView.crackObject);
     if (this.fenced) fence(this.stage.renderer.getContext());
     const end = performance.now();
+    this.fx.sound(made);
     const timing: StrikeTiming = {
       totalMs: end - t,
       inputMs: h0 - t,
@@ -449,6 +517,7 @@ export class App {
     this.shardsView.clear();
     this.debris.clear();
     this.cache.clear();
+    this.fx.reset(this.paneView);
     this.paneView.setCracks(new Float32Array(0));
     this.stage.invalidate();
     this.startBuild(null);
@@ -468,8 +537,9 @@ export class App {
     this.detach();
     this.engine.dispose();
     this.roomView.dispose();
+    this.fx.reset(this.paneView);
     this.paneView.dispose();
-    this.shardsView.clear();
+    this.shardsView.dispose();
     this.debris.dispose();
     this.cache.clear();
     this.build = null;
@@ -477,8 +547,8 @@ export class App {
     this.engine = engine;
     this.roomView = buildRoom(engine.room);
     this.paneView = this.newPaneView();
-    this.shardsView = new ShardsView(this.mats, THICKNESS);
-    this.debris = new DebrisView(this.mats, engine.room);
+    this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
+    this.debris = new DebrisView(this.fx.mats, engine.room);
     this.attach();
     this.params.width = engine.width;
     this.params.height = engine.height;
@@ -567,7 +637,9 @@ export class App {
     this.controls.update(dt);
     this.continueBuild(dt * 1000);
     const stepped = this.stepPhysics(dt);
+    this.fx.impacts(this.engine.takeImpacts());
     if (this.debris.advance(dt)) this.stage.invalidate();
+    if (this.fx.advance(dt)) this.stage.invalidate();
     const drawn = this.stage.renderIfNeeded(stepped ? 2 : 1);
     if (drawn === 'drawn') this.rendered++;
     if (drawn !== 'still') this.wanted++;
@@ -583,16 +655,19 @@ export class App {
       this.wanted = 0;
       this.fpsTime = now;
     }
-    this.hud.update({
-      velocity: this.params.velocity,
-      glass: this.engine.glass,
-      fps: this.fps,
-      fragments: this.fragmentCount,
-      loose: this.looseCount,
-      bodies: this.shardsView.count + this.debris.count,
-      sleeping: (this.shardsView.count > 0 ? this.engine.sleepingCount() : 0) + this.debris.resting,
-      locked: this.controls.locked,
-    });
+    const h = this.hudState;
+    h.velocity = this.params.velocity;
+    h.glass = this.engine.glass;
+    h.renderFps = this.renderFps;
+    h.fragments = this.fragmentCount;
+    h.loose = this.looseCount;
+    h.bodies = this.shardsView.count + this.debris.count;
+    h.sleeping = (this.shardsView.count > 0 ? this.engine.sleepingCount() : 0) + this.debris.resting;
+    h.locked = this.controls.locked;
+    h.sound = this.fx.audio.state;
+    h.slowdown = this.fx.replay.enabled ? this.fx.replay.slowdown : 0;
+    h.replaying = this.fx.replay.active;
+    this.hud.update(h);
   }
 
   /** Steps the falling bodies; true when it took a step. */
@@ -613,18 +688,19 @@ export class App {
       steps++;
       if (t1 - start > stepBudgetMs(dt * 1000)) break;
     }
-    if (steps > 0) {
-      this.shardsView.sync(this.engine.bodies());
-      this.stage.shadowsDirty();
-    }
-    return steps > 0;
+    // Only a piece that moved is worth a new frame.
+    const moved = steps > 0 && this.shardsView.sync({ transforms: this.engine.bodyTransforms() });
+    if (moved) this.stage.shadowsDirty();
+    return moved;
   }
 
   // ---- wiring ----
 
   private newPaneView(): PaneView {
     const { width, height, thickness } = this.paneSize;
-    return new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.mats);
+    const view = new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.fx.mats, crackLook(this.glass), this.fx.uniforms);
+    view.group.visible = !this.hideGlass;
+    return view;
   }
 
   private attach(): void {
@@ -633,12 +709,16 @@ export class App {
     this.startBuild(null);
     this.finishBuild();
     this.stage.fitLights(room);
+    this.fx.dressRoom(room, this.paneView, this.paneSize, [this.paneView.group, this.shardsView.group, this.debris.object]);
     // Shader programs and the crack lines' pipeline now, not in the first
     // strike's handler (a sub-pixel segment, drawn once over nothing).
     this.stage.renderer.compile(this.stage.scene, this.stage.camera);
+    this.shardsView.compile(this.stage.renderer, this.stage.camera, this.stage.scene);
     this.paneView.setCracks(new Float32Array([0, 0, 1e-5, 1e-5]));
+    this.paneView.addImpact(0, 0, 0, -2);
     this.stage.overlay(this.paneView.crackObject);
     this.paneView.setCracks(new Float32Array(0));
+    this.paneView.clearImpacts();
     this.stage.invalidate();
     this.colliders = colliders(room, this.paneSize);
     this.controls.setColliders(this.colliders);
@@ -649,14 +729,20 @@ export class App {
     this.stage.scene.remove(this.roomView.group, this.paneView.group, this.shardsView.group, this.debris.object);
   }
 
-  /** A few steps in front of the window, looking at its centre. */
+  /**
+   * A few steps in front of the window, looking at its centre, far enough
+   * back that the whole pane is in view below the HUD's top strip.
+   */
   private placeCamera(): void {
     const o = this.engine.room.paneOrigin;
     const { width, height, thickness } = this.paneSize;
     const cx = o[0] + width / 2;
     const front = o[2] + thickness / 2;
     const free = rayDistance(this.colliders, [cx, 1.2, front + 0.05], [0, 0, 1]);
-    const dist = Math.max(0.6, Math.min(1.6, free - 0.6));
+    const cam = this.stage.camera;
+    const tanV = Math.tan(THREE.MathUtils.degToRad(cam.fov / 2));
+    const fit = Math.max(height / 2 / (0.74 * tanV), width / 2 / (0.9 * tanV * cam.aspect));
+    const dist = Math.max(0.6, Math.min(Math.max(1.6, fit), free - 0.6));
     this.controls.place(
       new THREE.Vector3(cx, 0, front + dist),
       new THREE.Vector3(cx, o[1] + height / 2, front),
@@ -667,7 +753,11 @@ export class App {
   private bindKeys(): void {
     window.addEventListener('keydown', (e) => {
       if (isTyping(e)) return;
-      if (e.code === 'Space') {
+      if (this.fx.key(e)) {
+        this.params.slowMotion = this.fx.replay.enabled;
+        this.params.muted = this.fx.audio.muted;
+        this.panel.refresh();
+      } else if (e.code === 'Space') {
         e.preventDefault();
         if (!e.repeat) this.reset();
       } else if (e.code === 'KeyR') {

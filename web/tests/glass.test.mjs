@@ -6,7 +6,7 @@
 
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { clickPane, frames, launch, openApp, serve, sleep } from './harness.mjs';
+import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
 
 const VIEW = { width: 800, height: 500 };
 
@@ -40,16 +40,20 @@ async function clickAt(x, y, button = 'left') {
 
 /** Types a velocity into the panel (lil-gui clamps it to the slider's range). */
 async function panelVelocity(v) {
+  await openPanel(page);
   const input = page.locator('.lil-controller', { hasText: 'velocity (m/s)' }).locator('input');
   await input.fill(String(v));
   await input.press('Enter');
+  await openPanel(page, false);
   await frames(page, 1);
   return (await state()).velocity;
 }
 
 async function chooseGlass(kind) {
+  await openPanel(page);
   const select = page.locator('.lil-controller', { hasText: /^glass/ }).locator('select');
   await select.selectOption(kind);
+  await openPanel(page, false);
   await page.waitForFunction((k) => window.splitterDebug.glass === k, kind);
   await frames(page, 2);
 }
@@ -156,6 +160,26 @@ describe('repeated strikes and glass kinds', () => {
     assert.equal(s2.fragments, 1);
     assert.equal(s2.strikes, 0);
     assert.equal(s2.bodies, 0);
+    assert.deepEqual(problems, []);
+  });
+
+  test('a harder hit crushes a larger spot at the impact; a new pane has none', async () => {
+    const radii = [];
+    for (const v of [12, 24, 38]) {
+      await page.keyboard.press('Space');
+      await frames(page, 2);
+      assert.equal(await dbg(() => window.splitterDebug.impacts), 0, 'a new pane has no crushed spot');
+      assert.equal(await panelVelocity(v), v);
+      await clickPane(page, 0.5, 0.5);
+      await page.waitForFunction(() => window.splitterDebug.impacts === 1);
+      const r = await dbg(() => window.splitterDebug.impactRadii());
+      assert.equal(r.length, 1);
+      radii.push(r[0]);
+    }
+    for (let i = 1; i < radii.length; i++) assert.ok(radii[i] > radii[i - 1], `spot radii grow with velocity: ${radii.join(', ')} m`);
+    assert.ok(radii[0] > 0 && radii[2] < 0.05, `spot radii ${radii.join(', ')} m`);
+    await page.keyboard.press('Space');
+    await frames(page, 2);
     assert.deepEqual(problems, []);
   });
 

@@ -139,3 +139,20 @@ export async function clickPane(page, fx = 0.5, fy = 0.5, button = 'left') {
 export function sleep(ms) {
   return new Promise((r) => setTimeout(r, ms));
 }
+
+/**
+ * Unfolds the settings panel (it starts folded, out of the pane's way);
+ * `open = false` folds it again.
+ */
+export async function openPanel(page, open = true) {
+  const closed = await page.evaluate(() => document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-closed') ?? false);
+  if (closed === open) {
+    await page.click('.lil-gui.lil-root > .lil-title');
+    // lil-gui's folding transition: it starts on the next animation frame
+    // (the class lil-transition) and ends at the transitionend; a fixed
+    // sleep is too short on a loaded machine.
+    const moving = () => document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-transition') ?? false;
+    await page.waitForFunction(moving, null, { timeout: 2000 }).catch(() => {});
+    await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-transition'), null, { timeout: 10_000 });
+  }
+}

@@ -5,6 +5,7 @@
 
 import * as THREE from 'three';
 import { resolve, type Aabb, type Body } from './collide';
+import { isTyping } from './focus';
 
 export interface PointerActions {
   /** ndc: normalised device coordinates of the aim; t: the event's timeStamp. */
@@ -30,10 +31,6 @@ const MOVE_KEYS: Record<string, [number, number]> = {
   ArrowRight: [0, 1],
 };
 
-export function isTyping(e: Event): boolean {
-  const t = e.target;
-  return t instanceof HTMLInputElement || t instanceof HTMLTextAreaElement || t instanceof HTMLSelectElement;
-}
 
 export class Controls {
   yaw = 0;
@@ -98,6 +95,11 @@ export class Controls {
     this.apply();
   }
 
+  /** Height of the eyes above the feet, m. */
+  get eyeHeight(): number {
+    return EYE;
+  }
+
   eye(): THREE.Vector3 {
     return new THREE.Vector3(this.feet.x, this.feet.y + EYE, this.feet.z);
   }
@@ -140,7 +142,7 @@ export class Controls {
 
   private apply(): void {
     this.pitch = Math.max(-1.5, Math.min(1.5, this.pitch));
-    this.camera.position.copy(this.eye());
+    this.camera.position.set(this.feet.x, this.feet.y + EYE, this.feet.z);
     this.camera.rotation.set(this.pitch, this.yaw, 0, 'YXZ');
     this.camera.updateMatrixWorld();
   }
