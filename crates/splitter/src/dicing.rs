@@ -48,8 +48,8 @@ pub(crate) fn dice(
     model: &Model,
     rng: &mut Random,
 ) -> Option<Faces> {
-    let s = spacing(model, arrangement);
-    let seeds = sweep::order(seed_points(arrangement, origin, model, s, rng));
+    let (s, seeds) = capped_seeds(arrangement, origin, model, rng);
+    let seeds = sweep::order(seeds);
     let Ok(delaunay) = DelaunayTriangulation::<Point2<f64>>::bulk_load(seeds) else {
         return None;
     };
@@ -60,6 +60,37 @@ pub(crate) fn dice(
     dice_by_extend(arrangement, &delaunay);
     None
 }
+
+/// The seed points and their spacing, at most [`Model::max_dice_pieces`]
+/// of them: each seed's cell is convex, so it makes at most one piece of
+/// the pane. [`spacing`] aims at the limit, but the denser pieces near the
+/// origin can overshoot it; then the spacing grows by the square root of
+/// the overshoot and the seeds are drawn again from the same stream. (A
+/// cap of a few pieces cannot be met: the seeds around a pane much
+/// smaller than their spacing number about nine. After
+/// [`MAX_RESPACINGS`] tries the last seeds are taken.)
+fn capped_seeds(
+    arrangement: &Arrangement,
+    origin: Point,
+    model: &Model,
+    rng: &mut Random,
+) -> (f64, Vec<Point2<f64>>) {
+    let cap = model.max_dice_pieces as usize;
+    let mut s = spacing(model, arrangement);
+    for tries in 1.. {
+        let mut drawn = rng.clone();
+        let seeds = seed_points(arrangement, origin, model, s, &mut drawn);
+        if seeds.len() <= cap || tries == MAX_RESPACINGS {
+            *rng = drawn;
+            return (s, seeds);
+        }
+        s *= (seeds.len() as f64 / cap as f64).sqrt() * 1.01;
+    }
+    unreachable!("the loop returns on its last try")
+}
+
+/// Most times [`capped_seeds`] draws the seeds.
+const MAX_RESPACINGS: u32 = 8;
 
 /// The careful path, for the rare pane the bulk path refuses (a Voronoi
 /// corner within two tolerances of the frame, a crossing near a pane

@@ -81,13 +81,3 @@ pub(crate) fn check_range(
     }
     Ok(())
 }
-
-/// Checks that `value` is finite and strictly within `(min, max]`.
-pub(crate) fn check_positive(
-    what: &'static str,
-    value: f64,
-    max: f64,
-    allowed: &'static str,
-) -> Result<(), Error> {
-    check_range(what, value, f64::MIN_POSITIVE, max, allowed)
-}

@@ -60,7 +60,8 @@ pub(crate) fn grow(
             let points: Vec<Point> = distances.iter().map(|&d| centre + dir * d).collect();
             let edge = arrangement.last_edge();
             let made = arrangement.subdivide(edge, &points);
-            rings.extend(distances.into_iter().zip(made));
+            let placed = distances.into_iter().zip(made);
+            rings.extend(placed.filter_map(|(d, v)| Some((d, v?))));
         }
         ring_vertices.push(rings);
         tails.push(if open { end } else { None });

@@ -51,7 +51,8 @@ pub use model::{
 };
 pub use pane::{
     Pane, Strike, MAX_ASPECT_RATIO, MAX_PANE_SIDE, MAX_THICKNESS, MAX_VELOCITY, MIN_PANE_SIDE,
+    MIN_THICKNESS,
 };
 pub use rng::Random;
 pub use solid::{MassProperties, Shard, ShardMesh, GLASS_DENSITY};
-pub use triangulate::Triangles;
+pub use triangulate::{Triangles, COVERAGE_TOLERANCE};

@@ -1,6 +1,6 @@
 //! The glass pane and the strike that hits it.
 
-use crate::error::{check_positive, check_range, Error};
+use crate::error::{check_range, Error};
 use crate::geometry::Point;
 use crate::glass::Glass;
 
@@ -32,6 +32,13 @@ pub const MIN_PANE_SIDE: f64 = 0.01;
 /// Beyond it the one length tolerance (a fraction of the diagonal) grows
 /// coarse against the short side.
 pub const MAX_ASPECT_RATIO: f64 = 100.0;
+/// Smallest accepted pane thickness, metres: 0.5 mm. The thinnest window
+/// and picture glass is about 2 mm and tempered glass is made from 3 mm;
+/// thinner sheets (display glass, 0.1–0.4 mm) bend rather than crack the
+/// way this model describes. It also keeps every shard's mass and inertia
+/// far inside normal floating point: a thickness of 1e-308 m gave
+/// subnormal masses.
+pub const MIN_THICKNESS: f64 = 0.0005;
 /// Largest accepted pane thickness, metres.
 pub const MAX_THICKNESS: f64 = 0.1;
 /// Largest accepted impact velocity, m/s.
@@ -72,11 +79,12 @@ impl Pane {
             MAX_ASPECT_RATIO,
             "the longer side may be at most 100 times the shorter",
         )?;
-        check_positive(
+        check_range(
             "pane thickness",
             self.thickness,
+            MIN_THICKNESS,
             MAX_THICKNESS,
-            "thickness must be more than 0 and at most 0.1 metres",
+            "thickness must be between 0.0005 and 0.1 metres (0.5 to 100 mm)",
         )
     }
 
@@ -166,6 +174,8 @@ mod tests {
             (-1.0, 1.0, 0.006),
             (1.0, 1.0, 0.0),
             (1.0, 1.0, -0.006),
+            (1.0, 1.0, 0.000_499),
+            (1.0, 1.0, 2.2e-308),
             (1e9, 1.0, 0.006),
             (100.0, 0.5, 0.006),
         ] {

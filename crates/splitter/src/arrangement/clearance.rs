@@ -39,6 +39,27 @@ pub(super) fn fan_crowds(d: Point, e: Point, o: f64, tol: f64) -> bool {
     near_line && (d.dot(e) > 0.0 || dd <= behind * behind)
 }
 
+/// True when the edge from `a` to `other` and the new segment from `a`
+/// to `p` (with `o = orient(a, p, other)`) run along each other within the
+/// tolerance `tol`: they leave `a` on the same side, and the far end of one
+/// lies within `tol` of the other. Points that close are one point, so the
+/// new segment would double the edge: [`Arrangement::extend`] refuses it
+/// as it refuses a segment exactly along an edge. (Added, it would leave a
+/// sliver thinner than the tolerance, and subdividing it could put a
+/// rounded point across the edge.) Rarely called, so out of line.
+#[cold]
+#[inline(never)]
+pub(super) fn fan_overlaps(a: Point, other: Point, p: Point, o: f64, tol: f64) -> bool {
+    let (d, e) = (other - a, p - a);
+    let forward = d.dot(e) > 0.0;
+    // |o| is the distance of each far end from the other's line times the
+    // other's length: a cheap bound before the exact distances.
+    let bound = tol * d.length().max(e.length());
+    forward
+        && o.abs() <= bound
+        && (closest_on_segment(a, p, other).1 <= tol || closest_on_segment(a, other, p).1 <= tol)
+}
+
 impl Arrangement {
     /// After a crack edge `from → to` was added that ends where
     /// `self.close` was gathered: if a vertex of another edge there lies
@@ -100,7 +121,7 @@ mod tests {
     use crate::pane::Pane;
 
     #[test]
-    fn a_short_crack_beside_an_edge_at_its_start_drops_the_claim() {
+    fn a_short_crack_ending_within_the_tolerance_of_an_edge_at_its_start_is_refused() {
         // Unit pane: the tolerance is 1.41e-7 m.
         let pane = Pane::new(1.0, 1.0, 0.006);
         let mut arr = Arrangement::new(&pane, 0.1, BroadPhase::Grid).unwrap();
@@ -108,10 +129,18 @@ mod tests {
         assert!(matches!(arr.extend(a, Point::new(0.9, 0.5)), Step::Open(_)));
         assert!(arr.is_well_separated());
         // Three tolerances long, ending 5e-8 m (a third of the tolerance)
-        // beside the first crack: it hits nothing, but its end crowds it.
+        // beside the first crack: it would run along it, one point with
+        // it, and crowd it.
         let end = Point::new(0.5 + 4e-7, 0.5 + 5e-8);
-        assert!(matches!(arr.extend(a, end), Step::Open(_)));
-        assert!(!arr.is_well_separated());
+        assert_eq!(arr.extend(a, end), Step::Blocked);
+        // Likewise a long crack at so small an angle that the first one's
+        // far end lies within the tolerance of it.
+        let far = Point::new(0.95, 0.5 + 1e-7);
+        assert_eq!(arr.extend(a, far), Step::Blocked);
+        // Just over the tolerance it goes in, and keeps the claim.
+        let clear = Point::new(0.5 + 4e-7, 0.5 + 1.5e-7);
+        assert!(matches!(arr.extend(a, clear), Step::Open(_)));
+        assert!(arr.is_well_separated());
         arr.validate().unwrap();
     }
 

@@ -1,6 +1,6 @@
 //! Growing a crack by one straight segment.
 
-use super::clearance::{fan_crowds, FAN_END, FAN_REACH};
+use super::clearance::{fan_crowds, fan_overlaps, FAN_END, FAN_REACH};
 use super::{Arrangement, EdgeId, EdgeKind, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
 
@@ -77,11 +77,15 @@ impl Arrangement {
         for &Near { id, edge, u, v } in &self.near {
             let e = EdgeId(id);
             if edge.a == from || edge.b == from {
-                // An edge at `from` can only be met by running along it.
+                // An edge at `from` can only be met by running along it:
+                // exactly, or within the tolerance (the nearer far end
+                // within the tolerance of the other edge; both bounds on
+                // |o| then hold, as both lengths are at most `w + h`).
                 let other = if edge.a == from { v } else { u };
                 let o = orient(a, p, other);
-                if o.abs() <= fan_bound {
+                if o.abs() <= fan_bound.max(tol * span) {
                     runs_along |= o == 0.0 && (other - a).dot(p - a) > 0.0;
+                    runs_along |= fan_overlaps(a, other, p, o, tol);
                     fan_close |= fan_crowds(other - a, p - a, o, tol);
                 }
                 continue;
@@ -227,19 +231,31 @@ impl Arrangement {
     }
 
     /// True when the segment `a q` from vertex `from` would cross no
-    /// candidate edge and pass through no vertex. `ignore` is an edge that
-    /// is about to be split at `q`.
+    /// edge and pass through no vertex. `ignore` is an edge that is about
+    /// to be split at `q`.
     ///
-    /// `q` is the first hit on `a → p`, moved by at most the tolerance onto
-    /// the vertex or edge it hit. Anything crossing `a q` but not `a p`
-    /// before the hit must pass within the tolerance of `q`, so only edges
-    /// near `q` (`self.close`, filled around `q`) are tested.
-    fn is_clear(&self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
+    /// `q` is the first hit on the segment last gathered from `a`, moved
+    /// onto the vertex or edge it hit: by at most the tolerance, or up to
+    /// [`SNAP_REACH`] tolerances when a crowded split point was moved to a
+    /// vertex. Every edge that crosses `a q` comes within the candidate
+    /// reach of the gathered segment when `q` lies within two tolerances
+    /// of it (distance to a segment is convex along `a q`); otherwise the
+    /// candidates are gathered again along `a q`. All candidates are
+    /// tested: one crossing `a q` near `a` need not come near `q` (a
+    /// vertex within the tolerance of `a` but not `a`, or one hit no
+    /// earlier than `q` because it lies within the tolerance of `a` along
+    /// the segment).
+    fn is_clear(&mut self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
         if a.distance(q) <= self.tolerance {
             return false;
         }
-        self.close.iter().all(|&Near { id, edge, u, v }| {
-            if Some(EdgeId(id)) == ignore {
+        let [g0, g1] = self.gathered;
+        if g0 != a || closest_on_segment(g0, g1, q).1 > 2.0 * self.tolerance {
+            self.gather_near(a, q);
+        }
+        let span = Bounds::of(a, q);
+        self.near.iter().all(|&Near { id, edge, u, v }| {
+            if Some(EdgeId(id)) == ignore || !span.overlaps(&Bounds::of(u, v)) {
                 return true;
             }
             let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);

@@ -9,6 +9,7 @@
 //! Geometry lives here; the face structure (half-edges, rings) is built from
 //! it afterwards by [`crate::fragments`].
 
+mod buckets;
 mod clearance;
 mod extend;
 mod grid;
@@ -73,6 +74,8 @@ pub struct Arrangement {
     /// The edges near the last segment looked at, with their endpoints
     /// (scratch, reused between insertions).
     near: Vec<Near>,
+    /// The segment `near` was gathered along.
+    gathered: [Point; 2],
     /// The part of `near` within two tolerances of where the last segment
     /// ends.
     close: Vec<Near>,
@@ -119,6 +122,7 @@ impl Arrangement {
             stamp: 0,
             segs: Vec::new(),
             near: Vec::new(),
+            gathered: [Point::default(); 2],
             close: Vec::new(),
             separated: true,
             cracks: 0,
@@ -339,37 +343,50 @@ impl Arrangement {
     }
 
     /// Puts vertices on edge `e` at `points`, in order from its first
-    /// endpoint; returns them. The points must lie on the edge (up to
-    /// rounding), in order, and more than the tolerance from each other and
-    /// from the edge's ends. Used for the points along a crack just grown by
-    /// [`Arrangement::extend`], which has already checked that nothing
-    /// crosses it or has a vertex within the tolerance of it. The first piece keeps the id `e`; each
+    /// endpoint; returns each one's vertex, or `None` where none was put.
+    /// The points must lie on the edge (up to rounding), in order, and more
+    /// than the tolerance from each other and from the edge's ends. Used
+    /// for the points along a crack just grown by [`Arrangement::extend`],
+    /// which has already checked that nothing crosses it or has a vertex
+    /// within the tolerance of it. The first piece keeps the id `e`; each
     /// piece is listed in the grid once, along its own extent.
-    pub(crate) fn subdivide(&mut self, e: EdgeId, points: &[Point]) -> Vec<VertexId> {
+    ///
+    /// A point is left out when it lies farther than the tolerance from the
+    /// edge (its end was moved onto a vertex well off the line it was aimed
+    /// along), or within half the tolerance of another edge. Only an edge
+    /// sharing an end of `e` at a small angle can come that near: nothing
+    /// else has a vertex near `e`, and the distance to an edge at one end
+    /// grows along `e` away from that end. So points are tested from the
+    /// first until one is clear, and from the last back until one is clear;
+    /// the points between them are clear too. A point that near an edge
+    /// would make a vertex that rounding to the triangulator's grid puts
+    /// on the edge, or across it.
+    pub(crate) fn subdivide(&mut self, e: EdgeId, points: &[Point]) -> Vec<Option<VertexId>> {
         let Edge { b, kind, .. } = self.edges[e.0 as usize];
-        // Nothing crosses `e` or has a vertex near it, but an edge sharing
-        // one of its ends at a small angle can pass close to a point near
-        // that end. Its distance grows with the point's distance from that
-        // end, so the first and the last point are the ones to check.
-        let limit = 0.5 * self.tolerance;
-        for &q in [points.first(), points.last()].into_iter().flatten() {
-            self.gather_near(q, q);
-            self.gather_close(q);
-            let crowded = self
-                .close
-                .iter()
-                .any(|n| n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, q).1 < limit);
-            self.separated &= !crowded;
+        let [u, v] = self.segment(e);
+        let mut keep: Vec<bool> = points
+            .iter()
+            .map(|&q| crate::geometry::closest_on_segment(u, v, q).1 <= self.tolerance)
+            .collect();
+        let forward = (0..points.len()).find(|&i| keep[i] && !self.crowds(e, points[i]));
+        let first = forward.unwrap_or(points.len());
+        let backward = (first..points.len())
+            .rev()
+            .find(|&i| keep[i] && !self.crowds(e, points[i]));
+        let last = backward.map_or(first, |i| i + 1);
+        for (i, k) in keep.iter_mut().enumerate() {
+            *k &= (first..last).contains(&i);
         }
         let mut made = Vec::with_capacity(points.len());
         let mut piece = e;
-        for &at in points {
+        for (&at, keep) in points.iter().zip(keep) {
+            if !keep {
+                made.push(None);
+                continue;
+            }
             debug_assert!({
                 let [u, v] = self.segment(piece);
-                let (_, d) = crate::geometry::closest_on_segment(u, v, at);
-                d <= self.tolerance
-                    && u.distance(at) > self.tolerance
-                    && v.distance(at) > self.tolerance
+                u.distance(at) > self.tolerance && v.distance(at) > self.tolerance
             });
             let m = self.push_vertex(at);
             self.shorten(piece, m);
@@ -381,12 +398,23 @@ impl Arrangement {
             self.segs.push([at, self.position(b)]);
             self.stamps.push(0);
             piece = self.last_edge();
-            made.push(m);
+            made.push(Some(m));
         }
         if piece != e {
             self.index_edge(piece.0);
         }
         made
+    }
+
+    /// True when an edge other than `e` passes within half the tolerance of
+    /// `q`.
+    fn crowds(&mut self, e: EdgeId, q: Point) -> bool {
+        let limit = 0.5 * self.tolerance;
+        self.gather_near(q, q);
+        self.gather_close(q);
+        self.close
+            .iter()
+            .any(|n| n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, q).1 < limit)
     }
 
     /// Splits edge `e` at `at` (a point on it, away from its ends); returns
@@ -407,6 +435,7 @@ impl Arrangement {
         self.list_unlisted();
         let mut near = std::mem::take(&mut self.near);
         near.clear();
+        self.gathered = [a, b];
         let reach = CANDIDATE_REACH * self.tolerance;
         let bounds = extend::Bounds::of(a, b).grown(reach);
         let (edges, segs) = (&self.edges, &self.segs);

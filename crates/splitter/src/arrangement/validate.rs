@@ -1,5 +1,6 @@
 //! The arrangement's invariants, checked from scratch (no grid involved).
 
+use super::buckets::for_each_candidate;
 use super::{Arrangement, EdgeKind};
 use crate::geometry::{closest_on_segment, on_segment, segments_cross, Point};
 use crate::invalid::{ensure, Invalid};
@@ -9,7 +10,8 @@ impl Arrangement {
     /// grid: endpoints valid and distinct, vertices on the pane, frame edges
     /// on the border, no duplicate edges, no two edges crossing, no vertex
     /// inside an edge, the cached endpoint positions up to date.
-    /// O(n log n + k) by a sweep over x.
+    /// About O(n log n): pairs are tested only where they share a cell
+    /// of a grid cut finer where it is crowded.
     pub fn validate(&self) -> Result<(), Invalid> {
         let cracks = self
             .edges
@@ -54,70 +56,59 @@ impl Arrangement {
             }
             pairs.push((e.a.min(e.b), e.a.max(e.b)));
         }
-        pairs.sort();
+        pairs.sort_unstable();
         ensure!(
             pairs.windows(2).all(|w| w[0] != w[1]),
             "two edges join the same vertices"
         );
 
-        // Sweep: edges sorted by their left end; compare only overlapping x.
-        let boxes: Vec<(f64, f64, usize)> = (0..self.edges.len())
-            .map(|i| {
-                let [p, q] = self.segment(super::EdgeId(i as u32));
-                (p.x.min(q.x), p.x.max(q.x), i)
-            })
-            .collect();
-        let mut order = boxes.clone();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (k, &(_, x_max, i)) in order.iter().enumerate() {
-            let [p, q] = self.segment(super::EdgeId(i as u32));
-            for &(x_min_j, _, j) in &order[k + 1..] {
-                if x_min_j > x_max {
-                    break;
-                }
-                let [r, s] = self.segment(super::EdgeId(j as u32));
-                ensure!(
-                    !segments_cross(p, q, r, s),
-                    "edges {i} {p:?}-{q:?} and {j} {r:?}-{s:?} cross"
-                );
-            }
-        }
-        // Vertices inside edges, and (when claimed) vertices closer than
-        // half the tolerance to an edge: sweep vertices against edges by x.
+        // Crossings, vertices inside edges, and (when claimed) vertices
+        // closer than half the tolerance to an edge, among the candidates
+        // of a broad phase of its own.
         let clearance = if self.separated {
             0.5 * self.tolerance
         } else {
             0.0
         };
-        let mut vertex_order: Vec<(f64, usize)> = self
-            .vertices
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (p.x, i))
+        let segments: Vec<[Point; 2]> = (0..self.edges.len())
+            .map(|i| self.segment(super::EdgeId(i as u32)))
             .collect();
-        vertex_order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for &(x_min, x_max, i) in &boxes {
-            let e = self.edges[i];
-            let [p, q] = self.segment(super::EdgeId(i as u32));
-            let start = vertex_order.partition_point(|&(x, _)| x < x_min - clearance);
-            for &(x, v) in &vertex_order[start..] {
-                if x > x_max + clearance {
-                    break;
+        let (mut crossing, mut inside): (Option<String>, Option<String>) = (None, None);
+        let corner = Point::new(w, h);
+        for_each_candidate(
+            Point::default(),
+            corner,
+            &segments,
+            &self.vertices,
+            clearance,
+            &mut |i, j| {
+                let ([p, q], [r, s]) = (segments[i as usize], segments[j as usize]);
+                if crossing.is_none() && segments_cross(p, q, r, s) {
+                    let (i, j) = (i.min(j), i.max(j));
+                    crossing = Some(format!("edges {i} {p:?}-{q:?} and {j} {r:?}-{s:?} cross"));
                 }
-                if v as u32 == e.a.0 || v as u32 == e.b.0 {
-                    continue;
+            },
+            &mut |i, v| {
+                let e = self.edges[i as usize];
+                if inside.is_some() || v == e.a.0 || v == e.b.0 {
+                    return;
                 }
-                let r: Point = self.vertices[v];
-                ensure!(
-                    !on_segment(p, q, r),
-                    "vertex {v} at {r:?} lies inside edge {i}"
-                );
-                let d = closest_on_segment(p, q, r).1;
-                ensure!(
-                    d >= clearance,
-                    "vertex {v} at {r:?} is {d:e} m from edge {i}, though the arrangement claims to be well separated"
-                );
-            }
+                let [p, q] = segments[i as usize];
+                let r = self.vertices[v as usize];
+                if on_segment(p, q, r) {
+                    inside = Some(format!("vertex {v} at {r:?} lies inside edge {i}"));
+                } else if clearance > 0.0 {
+                    let d = closest_on_segment(p, q, r).1;
+                    if d < clearance {
+                        inside = Some(format!(
+                            "vertex {v} at {r:?} is {d:e} m from edge {i}, though the arrangement claims to be well separated"
+                        ));
+                    }
+                }
+            },
+        );
+        if let Some(what) = crossing.or(inside) {
+            return Err(Invalid(what));
         }
         Ok(())
     }

@@ -130,12 +130,18 @@ impl Fracture {
                     fragment: fragment.id,
                 };
                 let cracked = self.is_cracked().then(|| fragment.area / pane.area());
+                let punches = self.punched.len();
                 let (decision, radials, broke, built) = self.break_glass(strike, cracked)?;
                 outcome.decision = Some(decision);
                 outcome.radials = radials;
                 outcome.broke = broke;
                 if broke {
                     self.rebuild_fragments(built);
+                } else if self.punched.len() > punches {
+                    // A punch over glass cracked before, whose outline
+                    // runs only along old cracks and the frame, cuts
+                    // nothing new, but the pieces inside it fall.
+                    self.update_loose();
                 }
             }
         }
@@ -263,6 +269,14 @@ impl Fracture {
                 triangulator.triangulate(&mut face, separated);
                 self.fallen[i] = face;
             }
+        }
+    }
+
+    /// Sets each piece in place loose by its glass's rule again.
+    fn update_loose(&mut self) {
+        let loose: Vec<bool> = self.fragments.iter().map(|f| self.falls(f)).collect();
+        for (f, loose) in self.fragments.iter_mut().zip(loose) {
+            f.loose = loose;
         }
     }
 

@@ -4,6 +4,8 @@ use super::Fragment;
 use crate::geometry::{point_in_ring, ring_area};
 use crate::invalid::{ensure, Invalid};
 use crate::pane::Pane;
+use crate::solid::{MassProperties, GLASS_DENSITY};
+use crate::triangulate::coverage_slack;
 
 /// Checks every piece of `pane` (in place or knocked out): rings simple and oriented, areas
 /// consistent and summing to the pane's, triangles covering each fragment.
@@ -11,7 +13,11 @@ use crate::pane::Pane;
 /// `quantum` (metres) is the triangulator's integer grid step: triangles are
 /// exact on the quantised rings, and mapping their corners back to the exact
 /// vertices moves each by at most `quantum`, which can tip a sliver's signed
-/// area by up to `quantum` times its perimeter. That, and no more, is allowed.
+/// area by up to `quantum` times its perimeter. That, and no more, is allowed
+/// for one triangle. Their sum, and the shard's mass, must match the
+/// fragment's own area to [`COVERAGE_TOLERANCE`] of it (and rounding).
+///
+/// [`COVERAGE_TOLERANCE`]: crate::triangulate::COVERAGE_TOLERANCE
 pub(crate) fn validate(pane: &Pane, fragments: &[&Fragment], quantum: f64) -> Result<(), Invalid> {
     let pane_area = pane.area();
     let mut total = 0.0;
@@ -45,7 +51,7 @@ pub(crate) fn validate(pane: &Pane, fragments: &[&Fragment], quantum: f64) -> Re
         }
         let area = ring_area(&f.outer) + f.holes.iter().map(|h| ring_area(h)).sum::<f64>();
         ensure!(
-            (area - f.area).abs() <= 1e-12 * pane_area,
+            (area - f.area).abs() <= coverage_slack(f, 0),
             "fragment {id}: area {} but rings give {area}",
             f.area
         );
@@ -68,10 +74,21 @@ pub(crate) fn validate(pane: &Pane, fragments: &[&Fragment], quantum: f64) -> Re
                 ensure!(inside, "fragment {id}: a triangle lies outside it");
             }
         }
+        // Relative to the fragment's own area: the triangles use its exact
+        // vertices, so only rounding may separate the sums.
+        let slack = coverage_slack(f, f.triangles.len());
         ensure!(
-            (covered - f.area).abs() <= 1e-6 * f.area.max(1e-6 * pane_area),
-            "fragment {id}: triangles cover {covered} of {}",
+            (covered - f.area).abs() <= slack,
+            "fragment {id}: triangles cover {covered} of {} m²",
             f.area
+        );
+        // The shard's mass comes from the same triangles, summed apart.
+        let mass = MassProperties::of_slab(&f.triangles, pane.thickness, GLASS_DENSITY).mass;
+        let per_area = pane.thickness * GLASS_DENSITY;
+        ensure!(
+            (mass - f.area * per_area).abs() <= slack * per_area,
+            "fragment {id}: shard mass {mass:e} kg, but area × thickness × density is {:e} kg",
+            f.area * per_area
         );
         total += f.area;
     }
