@@ -9,7 +9,7 @@ use std::path::PathBuf;
 /// Lengths are in metres and velocities in m/s. The origin is the pane's
 /// lower-left corner, x to the right, y up.
 #[derive(Parser, Debug)]
-#[command(name = "splitter", version, about, long_about = None)]
+#[command(name = "splitter", version, about, long_about = None, after_help = LIMITS_AND_EXIT_CODES)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -18,12 +18,26 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Strike a pane (once, or with each --strike in order) and write the fracture (JSON, SVG, PNG or glTF).
+    #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Break(BreakArgs),
     /// Draw the report's gallery: patterns at 10, 13, 16, 19, 22, 25, 30 and 40 m/s.
+    #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Gallery(GalleryArgs),
     /// Time the pipeline (break decision to triangles) over many strikes; prints one JSON line.
+    #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Bench(BenchArgs),
 }
+
+/// The limits and exit codes, shown under every command's `--help`.
+pub const LIMITS_AND_EXIT_CODES: &str = "\
+Limits: pane sides 0.01 to 100 m, the longer at most 100 times the shorter; thickness
+0.5 to 100 mm (thinner sheets bend rather than crack as modelled); velocity 0 to 2000
+m/s. A strike makes at most 250 000 pieces (tempered dicing coarsens beyond that;
+annealed and laminated strikes make a few thousand at most).
+
+Exit codes: 0 success; 1 a file could not be written (I/O failure: disk full, no
+permission, a closed pipe; no half-written file is left); 2 bad input (one line on
+stderr, nothing written).";
 
 /// The pane's size.
 #[derive(Args, Debug, Clone)]
@@ -44,7 +58,7 @@ pub struct PaneArgs {
         allow_negative_numbers = true
     )]
     pub height: f64,
-    /// Pane thickness, metres (more than 0, at most 0.1).
+    /// Pane thickness, metres (0.0005 to 0.1).
     #[arg(
         long,
         default_value_t = 0.006,
@@ -68,7 +82,7 @@ impl PaneArgs {
 #[derive(Args, Debug, Clone)]
 pub struct HitArgs {
     /// Impact point "X,Y", metres from the lower-left corner (default: the pane's centre).
-    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_negative_numbers = true)]
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
     pub at: Option<Point>,
     /// Impact velocity, m/s (0 to 2000; about 10 breaks the default pane at its centre).
     #[arg(
@@ -89,7 +103,7 @@ pub struct BreakArgs {
     /// A strike "X,Y,V" (metres, metres, m/s); repeat it for several strikes, applied in
     /// order (they replace --at and --velocity). Each lands on one piece: held glass may
     /// break, a loose piece is knocked out, a hole is a miss.
-    #[arg(long = "strike", value_name = "X,Y,V", value_parser = parse_strike, allow_negative_numbers = true)]
+    #[arg(long = "strike", value_name = "X,Y,V", value_parser = parse_strike, allow_hyphen_values = true)]
     pub strikes: Vec<(Point, f64)>,
     /// Seed of the strikes' randomness (same seed, same fracture); strike i uses N + i.
     #[arg(long, default_value_t = 0, value_name = "N")]

@@ -1,6 +1,7 @@
 //! `splitter`: break glass panes from the command line.
 //!
-//! Exit codes: 0 success, 1 an I/O failure, 2 bad input (one line on stderr).
+//! Exit codes: 0 success, 1 an I/O failure (a file or stdout could not be
+//! written), 2 bad input (one line on stderr). `--help` says so too.
 
 mod args;
 mod bench;
@@ -8,7 +9,7 @@ mod break_pane;
 mod gallery;
 mod output;
 
-use clap::Parser;
+use clap::Parser as _;
 
 /// mimalloc: fragments are many small allocations, and the system
 /// allocator is measurably slower at them (see `splitter bench`).
@@ -17,7 +18,10 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = args::Cli::parse();
+    let cli = match args::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(e),
+    };
     let result = match cli.command {
         args::Command::Break(a) => break_pane::run(&a),
         args::Command::Gallery(a) => gallery::run(&a),
@@ -30,6 +34,43 @@ fn main() -> ExitCode {
             ExitCode::from(e.exit_code())
         }
     }
+}
+
+/// Prints clap's verdict on the arguments: help and version as clap
+/// renders them (exit 0), a usage error as one line on stderr (exit 2),
+/// with clap's tips kept on that line.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            // Help goes to stdout; a closed pipe is not worth a panic.
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            eprintln!(
+                "error: a command is required: break, gallery or bench (see 'splitter --help')"
+            );
+            return ExitCode::from(2);
+        }
+        _ => {}
+    }
+    eprintln!("{}", one_line(&e.to_string()));
+    ExitCode::from(2)
+}
+
+/// clap's multi-line error as one line: the `error:` line and any `tip:`
+/// lines, without the usage block, and a pointer to `--help`.
+fn one_line(rendered: &str) -> String {
+    let mut parts: Vec<&str> = rendered
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("error:") || l.starts_with("tip:"))
+        .collect();
+    if parts.is_empty() {
+        parts.push(rendered.lines().next().unwrap_or("error: bad arguments"));
+    }
+    format!("{} (see --help)", parts.join("; "))
 }
 
 /// A command's failure: bad input (exit 2) or failed I/O (exit 1).

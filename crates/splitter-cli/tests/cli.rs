@@ -111,6 +111,8 @@ fn bad_input_exits_2_with_one_line_and_writes_nothing() {
         &["break", "--width", "0", "-o", t],
         &["break", "--height", "-1", "-o", t],
         &["break", "--thickness", "0", "-o", t],
+        &["break", "--thickness", "0.0004", "-o", t],
+        &["break", "--thickness", "2.2e-308", "-o", t],
         &["break", "--width", "100", "--height", "0.5", "-o", t],
         &["break", "--at", "2,0.5", "-o", t],
         &["break", "--at", "0.5", "-o", t],
@@ -141,6 +143,62 @@ fn bad_input_exits_2_with_one_line_and_writes_nothing() {
         0,
         "a file was written"
     );
+}
+
+#[test]
+fn clap_errors_are_one_line_too() {
+    let cases: &[&[&str]] = &[
+        &["break", "--velocity", "fast"],
+        &["break", "--width"],
+        &["break", "--colour", "red"],
+        &["brake"],
+        &[],
+        &["bench", "--strikes", "-1"],
+        &["break", "--at", "0.1,0.2", "extra"],
+    ];
+    for args in cases {
+        let out = splitter(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: "), "{args:?}: {err}");
+    }
+    // clap's suggestion stays on the line.
+    assert!(stderr(&splitter(&["brake"])).contains("'break'"));
+}
+
+#[test]
+fn negative_zero_is_a_point_on_the_frame() {
+    for args in [
+        ["break", "--strike", "-0.0,0.5,20"],
+        ["break", "--at", "-0.0,0.5"],
+    ] {
+        let out = splitter(&args);
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(json["strikes"][0]["at"][0].as_f64(), Some(0.0), "{args:?}");
+    }
+    // Truly negative is still off the pane.
+    let out = splitter(&["break", "--at", "-0.1,0.5"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("off the pane"));
+}
+
+#[test]
+fn help_states_the_limits_and_the_exit_codes() {
+    for cmd in [&["--help"][..], &["break", "--help"], &["bench", "--help"]] {
+        let out = splitter(cmd);
+        assert!(out.status.success());
+        let text = String::from_utf8(out.stdout).unwrap();
+        for needle in [
+            "0.5 to 100 mm",
+            "250 000 pieces",
+            "1 a file could not be written",
+            "2 bad input",
+        ] {
+            assert!(text.contains(needle), "{cmd:?}: no '{needle}' in {text}");
+        }
+    }
 }
 
 #[test]
