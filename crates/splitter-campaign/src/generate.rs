@@ -10,23 +10,31 @@ use splitter::{
 /// Most strikes in one case.
 pub const MAX_STRIKES: u32 = 10;
 
-/// Tempered panes that dice into more pieces than this are drawn again
-/// nine times in ten, to keep the campaign's pace: each check of a pane at
-/// the piece cap takes most of a second.
-const BIG_DICING: f64 = 20_000.0;
+/// Tempered panes that dice into more pieces than this are drawn again but
+/// one time in fifty, and take at most [`BIG_DICING_STRIKES`] strikes, to
+/// keep the campaign's pace: each check of a pane at the piece cap (250 000
+/// pieces) takes most of a second.
+const BIG_DICING: f64 = 5_000.0;
 
-/// A random pane: any glass, sides log-uniform over the accepted range
-/// with aspect ratios up to the limit (often exactly at a limit), and a
-/// thickness log-uniform over the accepted range (often at a limit).
-/// Tempered panes that dice into many pieces are rarer (see
-/// [`BIG_DICING`]), but every size still comes.
-pub fn pane(rng: &mut Random) -> Pane {
+/// Most strikes on a tempered pane that dices into more than
+/// [`BIG_DICING`] pieces.
+const BIG_DICING_STRIKES: u32 = 3;
+
+/// A random pane and the most strikes to make on it: any glass, sides
+/// log-uniform over the accepted range with aspect ratios up to the limit
+/// (often exactly at a limit), and a thickness log-uniform over the
+/// accepted range (often at a limit). Tempered panes that dice into many
+/// pieces are rarer (see [`BIG_DICING`]), but every size still comes.
+pub fn pane(rng: &mut Random) -> (Pane, u32) {
     loop {
         let pane = any_pane(rng);
         let dice = splitter::Model::splitter_2004().dice_size * pane.thickness;
-        let pieces = pane.area() / (dice * dice);
-        if pane.glass != Glass::Tempered || pieces <= BIG_DICING || rng.chance(0.1) {
-            return pane;
+        let big = pane.glass == Glass::Tempered && pane.area() / (dice * dice) > BIG_DICING;
+        if !big {
+            return (pane, MAX_STRIKES);
+        }
+        if rng.chance(0.02) {
+            return (pane, BIG_DICING_STRIKES);
         }
     }
 }

@@ -115,7 +115,7 @@ pub struct Run {
 /// checking after every action.
 pub fn run(seed: u64, index: u64) -> Run {
     let mut rng = Random::new(seed ^ index.wrapping_mul(0x9e37_79b9_7f4a_7c15));
-    let pane = generate::pane(&mut rng);
+    let (pane, most) = generate::pane(&mut rng);
     let mut run = Run {
         case: Case {
             title: format!("campaign seed {seed} case {index}"),
@@ -139,7 +139,7 @@ pub fn run(seed: u64, index: u64) -> Run {
         }
     };
     let mut earlier = Vec::new();
-    for n in 0..1 + rng.below(generate::MAX_STRIKES) {
+    for n in 0..1 + rng.below(most) {
         if n > 0 && generate::knock_out(&mut rng) {
             if let Err(failure) = run.play(&mut fracture, Action::KnockOut) {
                 run.failure = Some(failure);

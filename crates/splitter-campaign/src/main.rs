@@ -5,6 +5,9 @@
 //! cargo run --release -p splitter-campaign -- --strikes 1000000 [--threads 2] [--seed 1] [--out failures.txt]
 //! ```
 //!
+//! `--replay FILE` replays the cases in FILE instead, and `--case N` runs
+//! case N alone and prints it.
+//!
 //! Failing cases are minimised and written in the case format of
 //! `tests/data/failing-cases.txt` (to stderr, and appended to `--out`).
 //! Prints a progress line a minute and a JSON summary at the end; exits
@@ -26,6 +29,8 @@ struct Settings {
     out: Option<String>,
     /// Run only this case and print it.
     case: Option<u64>,
+    /// Replay the cases in this file instead.
+    replay: Option<String>,
 }
 
 fn settings() -> Result<Settings, String> {
@@ -35,6 +40,7 @@ fn settings() -> Result<Settings, String> {
         seed: 1,
         out: None,
         case: None,
+        replay: None,
     };
     let mut args = std::env::args().skip(1);
     while let Some(flag) = args.next() {
@@ -46,8 +52,9 @@ fn settings() -> Result<Settings, String> {
             "--seed" => s.seed = number(value()?)?,
             "--out" => s.out = Some(value()?),
             "--case" => s.case = Some(number(value()?)?),
+            "--replay" => s.replay = Some(value()?),
             "--help" | "-h" => {
-                return Err("usage: splitter-campaign [--strikes N (1000000)] [--threads N (all cores)] [--seed N (1)] [--out FILE] [--case INDEX]".into())
+                return Err("usage: splitter-campaign [--strikes N (1000000)] [--threads N (all cores)] [--seed N (1)] [--out FILE] [--case INDEX] [--replay FILE]".into())
             }
             other => return Err(format!("unknown argument '{other}' (see --help)")),
         }
@@ -111,6 +118,9 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if let Some(path) = &settings.replay {
+        return replay_file(path);
+    }
     if let Some(index) = settings.case {
         let started = Instant::now();
         let r = run(settings.seed, index);
@@ -179,6 +189,29 @@ fn main() -> ExitCode {
     } else {
         ExitCode::from(1)
     }
+}
+
+/// Replays every case in the file at `path`; prints each failure.
+fn replay_file(path: &str) -> ExitCode {
+    let cases = match std::fs::read_to_string(path)
+        .map_err(|e| e.to_string())
+        .and_then(|t| splitter_campaign::parse(&t))
+    {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("{path}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut failed = 0;
+    for case in &cases {
+        if let Err(f) = splitter_campaign::replay(case) {
+            failed += 1;
+            println!("{}: after action {:?}: {}", case.title, f.after, f.what);
+        }
+    }
+    println!("{failed} of {} cases fail", cases.len());
+    ExitCode::from(u8::from(failed > 0))
 }
 
 /// Prints a failing case to stderr and appends it to `--out`.

@@ -710,3 +710,256 @@ fn a_punch_whose_outline_crosses_an_old_hole_does_not_cut_across_it() {
 fn fallen_area(f: &Fracture) -> f64 {
     f.fallen().iter().map(|p| p.area).sum()
 }
+
+// --------------------------------------------------------------------------
+// Found by an independent random campaign (issue 15; every case is in
+// crates/splitter-campaign/tests/data/failing-cases.txt) and by our own
+// (`splitter-campaign`). Panes thinner than half a millimetre were accepted
+// then; they are replayed here at 0.5 mm (the thickness changes only
+// masses).
+
+/// Strikes `pane` with each `(x, y, velocity, seed)` in order, knocking the
+/// loose pieces out after the strikes listed in `knock_out_after`, and
+/// validates after every step.
+fn replay(pane: Pane, strikes: &[(f64, f64, f64, u64)], knock_out_after: &[usize]) -> Fracture {
+    let mut f = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
+    for (i, &(x, y, v, seed)) in strikes.iter().enumerate() {
+        f.strike(&Strike::new(Point::new(x, y), v, seed)).unwrap();
+        f.validate()
+            .unwrap_or_else(|e| panic!("after strike {i}: {e}"));
+        if knock_out_after.contains(&i) {
+            f.knock_out_loose();
+            f.validate()
+                .unwrap_or_else(|e| panic!("after knocking out after strike {i}: {e}"));
+        }
+    }
+    f
+}
+
+// A second strike on a crack vertex of the first, with the same seed, grew
+// a radial at a hair's angle beside an old one from that vertex: within
+// the tolerance of it all along, it could not be told from it, and the
+// ring vertices put along it crossed it by rounding. A crack that runs
+// along an edge at its start within the tolerance is now refused, as one
+// exactly along it always was (`fan_overlaps` in arrangement/clearance.rs).
+#[test]
+fn a_radial_within_the_tolerance_of_an_old_one_from_the_same_vertex_is_refused() {
+    let pane = Pane::new(
+        0.052244748381573454,
+        0.04577745311394728,
+        0.0017706785102342439,
+    );
+    let seed = 5907123245575655448;
+    replay(
+        pane,
+        &[
+            (
+                0.02805676908513766,
+                0.028845185851066112,
+                1846.4657957058164,
+                seed,
+            ),
+            (
+                0.02802473812293276,
+                0.028856968232772194,
+                781.6115283700208,
+                seed,
+            ),
+        ],
+        &[],
+    );
+}
+
+// A crack from a vertex with another vertex 1.006 tolerances beside it
+// ran to a vertex it hit 5 tolerances on and crossed that vertex's edge:
+// the check that the new edge crosses nothing looked only at edges near
+// its far end. It now looks at every edge gathered along it.
+#[test]
+fn a_crack_from_beside_an_old_vertex_does_not_cross_its_edges() {
+    let pane = Pane::new(0.01, 1.0, 0.0006414827724212374);
+    replay(
+        pane,
+        &[
+            (0.005, 0.5, 1061.1996578454873, 5259766673066901652),
+            (
+                0.0051214389465100915,
+                0.5000102507076608,
+                921.9446108657734,
+                3313328365229997004,
+            ),
+        ],
+        &[],
+    );
+}
+
+// A strike on a pane corner sent a radial down at 1e-8 rad beside the
+// frame: its ring vertices lay a twentieth of the tolerance from the frame,
+// the triangulator's grid put them on it, and the sliver between lost 1.7 %
+// of its area. Ring vertices within half the tolerance of another edge are
+// now left out (`Arrangement::subdivide`).
+#[test]
+fn ring_vertices_are_not_put_beside_an_edge_at_a_small_angle() {
+    let side = 1.6772226314148164;
+    let pane = Pane::new(side, side, 0.013783527377142885).with_glass(splitter::Glass::Laminated);
+    let f = replay(
+        pane,
+        &[(side, side, 1792.559363030763, 9623760797635796469)],
+        &[],
+    );
+    // The claim holds: nothing sits within half the tolerance of an edge.
+    assert!(f.arrangement().is_well_separated());
+}
+
+// A laminated punch at 1e-9 m from a pane corner, beside an old hole: a
+// vertex of its outline lay 1/18 of a tolerance from the frame, rounding
+// to the triangulator's grid made a triangle of the ring degenerate, and
+// i_triangle's repair dropped it (the fragment lost 8e-5 of its area). A
+// shape the repair would change is now triangulated on a grid of its own.
+#[test]
+fn a_shape_the_panes_grid_collapses_is_triangulated_on_its_own_grid() {
+    let pane = Pane::new(0.04953926527533561, 0.04035507321937084, 0.0005)
+        .with_glass(splitter::Glass::Laminated);
+    replay(
+        pane,
+        &[
+            (
+                0.024769632637667804,
+                0.02017753660968542,
+                734.7349496319329,
+                10955018455746687150,
+            ),
+            (7.681511546919328e-10, 5e-10, 2000.0, 9954924221379080879),
+        ],
+        &[0],
+    );
+}
+
+// A second hard strike at the same point and seed on a small laminated
+// pane: every radial ran along an old one and the punched disc (larger
+// than the pane) only along old cracks and the frame, so nothing new was
+// cut, the strike did not count as a break, and the pieces inside the
+// disc were never set loose. They now are.
+#[test]
+fn a_punch_that_cuts_nothing_new_still_lets_its_pieces_fall() {
+    let pane = Pane::new(0.010900931860288897, 0.011697677289686948, 0.0005)
+        .with_glass(splitter::Glass::Laminated);
+    let (x, y, seed) = (
+        0.0011967850872228116,
+        0.004964697724134354,
+        6918014613706040269,
+    );
+    let f = replay(
+        pane,
+        &[
+            (x, y, 22.87571417529986, seed),
+            (x, y, 863.6383108298569, seed),
+        ],
+        &[],
+    );
+    assert!(!f.strikes()[1].broke);
+    assert!(
+        f.fragments().iter().all(|p| p.loose),
+        "the disc covers the pane"
+    );
+}
+
+// Found by our campaign (seed 2, case 418): a punch whose first side was
+// refused left its first corner a vertex on no edge. The grid lists only
+// edges, so the last side, ending at that very corner, did not see it and
+// put a second vertex on top of it. Vertices on no edge are now met like
+// any other.
+#[test]
+fn a_crack_ending_at_a_vertex_on_no_edge_joins_it() {
+    let pane = Pane::new(100.0, 31.949636373792977, 0.004005520564641219)
+        .with_glass(splitter::Glass::Laminated);
+    let (x, y) = (34.83142560454351, 15.161660982616013);
+    replay(
+        pane,
+        &[
+            (x, y, 23.461222361251753, 600229935576517793),
+            (x, y, 2000.0, 0),
+        ],
+        &[],
+    );
+}
+
+// Found by our campaign (seed 2, case 2542): a crack whose first hit was
+// crowded was moved onto a vertex four tolerances away, and the edge to it
+// passed 4e-19 m from another vertex: a fragment of 4e-23 m² whose one
+// triangle's centre fell outside it. An edge that would pass that near a
+// vertex is now refused.
+#[test]
+fn a_crack_moved_onto_a_vertex_does_not_pass_beside_another() {
+    let pane = Pane::new(39.25159907067792, 0.3925159907067792, 0.0006491477814069757);
+    let f = replay(
+        pane,
+        &[
+            (
+                0.0,
+                0.3925159907067792,
+                23.423151143198766,
+                12663771776745507694,
+            ),
+            (
+                0.0,
+                0.22617642177628883,
+                25.3569162520973,
+                11782559747347981193,
+            ),
+            (
+                2.9027362476280313e-5,
+                0.22619504470603186,
+                26.966042549716782,
+                0,
+            ),
+        ],
+        &[],
+    );
+    let tol = f.arrangement().tolerance();
+    let smallest = f
+        .fragments()
+        .iter()
+        .map(|p| p.area)
+        .fold(f64::INFINITY, f64::min);
+    assert!(smallest > tol * tol, "a sliver of {smallest:e} m²");
+}
+
+// The independent campaign's panes went down to 2.2e-308 m thick, giving
+// subnormal shard masses and inertias that were not positive definite.
+#[test]
+fn panes_thinner_than_half_a_millimetre_are_refused() {
+    for thickness in [0.000_499_999, 1e-4, 2.2250738585072014e-308, 5e-324] {
+        let pane = Pane::new(1.0, 1.0, thickness);
+        let e = Fracture::new(&pane, &Model::splitter_2004()).unwrap_err();
+        assert!(e.to_string().contains("0.5 to 100 mm"), "{e}");
+    }
+    let thinnest = Pane::new(0.01, 0.01, splitter::MIN_THICKNESS);
+    let f = Fracture::of(
+        &thinnest,
+        &Strike::new(Point::new(0.005, 0.005), 60.0, 1),
+        &Model::splitter_2004(),
+    )
+    .unwrap();
+    f.validate().unwrap();
+    assert!(f
+        .shards()
+        .all(|s| s.mass.mass.is_normal() && s.mass.inertia[2][2].is_normal()));
+}
+
+// Tempered dicing aimed its spacing at `max_dice_pieces`, but the denser
+// pieces around the origin overshot it by up to a tenth (272 535 pieces on
+// a 1 m × 15.8 m × 1.25 mm pane). The cap now holds.
+#[test]
+fn tempered_dicing_makes_no_more_pieces_than_the_cap() {
+    let mut model = Model::splitter_2004();
+    model.max_dice_pieces = 2_000;
+    let pane = Pane::new(0.3, 0.4, 0.0005).with_glass(splitter::Glass::Tempered);
+    let mut f = Fracture::new(&pane, &model).unwrap();
+    let outcome = f
+        .strike(&Strike::new(Point::new(0.1, 0.1), 150.0, 3))
+        .unwrap();
+    assert!(outcome.broke);
+    f.validate().unwrap();
+    let pieces = f.fragments().len();
+    assert!((1_500..=2_000).contains(&pieces), "{pieces} pieces");
+}

@@ -120,6 +120,17 @@ impl Arrangement {
             }
         }
 
+        // Vertices on no edge are in no grid cell: each is met like an
+        // edge's end.
+        for &w in &self.lone {
+            let wp = self.vertices[w.0 as usize];
+            if w != from && orient(a, p, wp).abs() <= lim {
+                let (t, d) = closest_on_segment(a, p, wp);
+                if d <= tol && t * len > tol {
+                    consider(t, Hit::Vertex(w), &mut best);
+                }
+            }
+        }
         if runs_along {
             return Step::Blocked;
         }
@@ -231,7 +242,8 @@ impl Arrangement {
     }
 
     /// True when the segment `a q` from vertex `from` would cross no
-    /// edge and pass through no vertex. `ignore` is an edge that is about
+    /// edge, pass through no vertex, and pass no vertex closer than half
+    /// the tolerance away from its ends. `ignore` is an edge that is about
     /// to be split at `q`.
     ///
     /// `q` is the first hit on the segment last gathered from `a`, moved
@@ -245,21 +257,41 @@ impl Arrangement {
     /// vertex within the tolerance of `a` but not `a`, or one hit no
     /// earlier than `q` because it lies within the tolerance of `a` along
     /// the segment).
+    ///
+    /// A vertex near the segment would have been its first hit had the
+    /// segment been aimed along `a q`; only a snapped end swings the edge
+    /// onto one, which would leave a sliver thinner than the tolerance:
+    /// refused. (Vertices within the tolerance of `a` or `q` are those
+    /// points themselves.)
     fn is_clear(&mut self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
-        if a.distance(q) <= self.tolerance {
+        let tol = self.tolerance;
+        if a.distance(q) <= tol {
             return false;
         }
         let [g0, g1] = self.gathered;
-        if g0 != a || closest_on_segment(g0, g1, q).1 > 2.0 * self.tolerance {
+        if g0 != a || closest_on_segment(g0, g1, q).1 > 2.0 * tol {
             self.gather_near(a, q);
         }
-        let span = Bounds::of(a, q);
+        let limit = 0.5 * tol;
+        let span = Bounds::of(a, q).grown(limit);
+        let in_the_way = |w: VertexId, wp: Point| {
+            w != from
+                && wp != q
+                && (on_segment(a, q, wp)
+                    || (wp.distance(a) > tol
+                        && wp.distance(q) > tol
+                        && span.overlaps(&Bounds::of(wp, wp))
+                        && closest_on_segment(a, q, wp).1 < limit))
+        };
+        let position = |w: VertexId| self.vertices[w.0 as usize];
+        if self.lone.iter().any(|&w| in_the_way(w, position(w))) {
+            return false;
+        }
         self.near.iter().all(|&Near { id, edge, u, v }| {
             if Some(EdgeId(id)) == ignore || !span.overlaps(&Bounds::of(u, v)) {
                 return true;
             }
-            let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);
-            !segments_cross(a, q, u, v) && !through(edge.a, u) && !through(edge.b, v)
+            !segments_cross(a, q, u, v) && !in_the_way(edge.a, u) && !in_the_way(edge.b, v)
         })
     }
 

@@ -81,6 +81,10 @@ pub struct Arrangement {
     close: Vec<Near>,
     /// No vertex lies within half the tolerance of an edge it is not on.
     separated: bool,
+    /// Vertices on no edge yet ([`Arrangement::insert_point`] in open
+    /// glass): the grid lists edges only, so these are looked at apart.
+    /// Usually empty or one (a strike's origin, until its first crack).
+    lone: Vec<VertexId>,
     /// How many of `edges` are cracks.
     cracks: usize,
 }
@@ -126,6 +130,7 @@ impl Arrangement {
             close: Vec::new(),
             separated: true,
             cracks: 0,
+            lone: Vec::new(),
         };
         let corners = pane.corners().map(|c| arrangement.push_vertex(c));
         for i in 0..4 {
@@ -197,6 +202,9 @@ impl Arrangement {
 
     fn push_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind) -> EdgeId {
         self.list_unlisted();
+        if !self.lone.is_empty() {
+            self.lone.retain(|&v| v != a && v != b);
+        }
         let id = self.push_unlisted_edge(a, b, kind);
         self.index_edge(id.0);
         id
@@ -482,6 +490,13 @@ impl Arrangement {
         }
         self.gather_near(p, p);
         let tol = self.tolerance;
+        if let Some(&w) = self
+            .lone
+            .iter()
+            .find(|&&w| self.position(w).distance(p) <= tol)
+        {
+            return Some(w);
+        }
         let mut nearest_edge: Option<(f64, EdgeId)> = None;
         for &Near { id, edge, u, v } in &self.near {
             for (w, wp) in [(edge.a, u), (edge.b, v)] {
@@ -506,7 +521,11 @@ impl Arrangement {
                 self.separated &= !crowded;
                 Some(self.split_edge(e, x))
             }
-            None => Some(self.push_vertex(p)),
+            None => {
+                let w = self.push_vertex(p);
+                self.lone.push(w);
+                Some(w)
+            }
         }
     }
 }
