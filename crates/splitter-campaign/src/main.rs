@@ -10,7 +10,8 @@
 //!
 //! Failing cases are minimised and written in the case format of
 //! `tests/data/failing-cases.txt` (to stderr, and appended to `--out`).
-//! Prints a progress line a minute and a JSON summary at the end; exits
+//! Prints a progress line a minute (with the slowest strike and
+//! `validate()` so far) and a JSON summary at the end; exits
 //! with 1 when anything failed.
 
 use splitter_campaign::{minimise, run, Action, Case, Run};
@@ -167,12 +168,17 @@ fn main() -> ExitCode {
                 if last.elapsed() >= Duration::from_secs(60) {
                     last = Instant::now();
                     let t = totals.lock().expect("no panics");
+                    let ms = |s: &Option<(Duration, Case)>| {
+                        s.as_ref().map_or(0.0, |(d, _)| d.as_secs_f64() * 1e3)
+                    };
                     eprintln!(
-                        "{:.1} min: {} strikes in {} cases, {} failures",
+                        "{:.1} min: {} strikes in {} cases, {} failures; slowest strike {:.1} ms, validate {:.1} ms",
                         started.elapsed().as_secs_f64() / 60.0,
                         t.strikes,
                         t.cases,
-                        t.failures.len()
+                        t.failures.len(),
+                        ms(&t.slowest_strike),
+                        ms(&t.slowest_validate)
                     );
                 }
             }

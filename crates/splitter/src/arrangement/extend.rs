@@ -274,14 +274,16 @@ impl Arrangement {
         }
         let limit = 0.5 * tol;
         let span = Bounds::of(a, q).grown(limit);
+        // Cheapest test first: most ends lie outside the span (a vertex on
+        // `a q` lies inside it too).
         let in_the_way = |w: VertexId, wp: Point| {
-            w != from
+            span.overlaps(&Bounds::of(wp, wp))
+                && w != from
                 && wp != q
                 && (on_segment(a, q, wp)
-                    || (wp.distance(a) > tol
-                        && wp.distance(q) > tol
-                        && span.overlaps(&Bounds::of(wp, wp))
-                        && closest_on_segment(a, q, wp).1 < limit))
+                    || (closest_on_segment(a, q, wp).1 < limit
+                        && wp.distance(a) > tol
+                        && wp.distance(q) > tol))
         };
         let position = |w: VertexId| self.vertices[w.0 as usize];
         if self.lone.iter().any(|&w| in_the_way(w, position(w))) {
