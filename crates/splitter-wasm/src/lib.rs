@@ -3,14 +3,16 @@
 //!
 //! Thin newtypes over the core; the JS contract is `docs/wasm-api.md`.
 //! Every fallible method returns `Err(JsValue)` holding a JS `Error` with
-//! the engine's message, and every argument is checked (NaN, infinities,
-//! seeds, indices) so that nothing panics into the page.
+//! the engine's message, and every argument is checked: its type first (a
+//! `TypeError` naming it, see `args`), then its value (NaN, infinities,
+//! seeds, indices), so that nothing panics or traps into the page.
 //!
 //! - [`Pane`]: a pane and its fracture (strikes, cracks, fragments, glTF).
 //! - [`ShardMesh`]: one fragment as a solid (mesh, mass properties).
 //! - [`World`], [`RoomLayout`]: the physics of the window (rapier3d).
 #![warn(missing_docs)]
 
+mod args;
 mod error;
 mod mesh;
 mod pane;

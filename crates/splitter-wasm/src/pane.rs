@@ -1,5 +1,6 @@
 //! `Pane`: a glass pane and its fracture (the engine, no physics).
 
+use crate::args;
 use crate::error::{self, js_error};
 use crate::mesh::ShardMesh;
 use splitter::{Fracture, Glass, Hit, Model, Point, Shard, Strike, StrikeOutcome};
@@ -75,26 +76,25 @@ impl StrikeReport {
 #[wasm_bindgen]
 impl Pane {
     /// An intact pane, metres, of `glass` (`"annealed"`, the default,
-    /// `"tempered"` or `"laminated"`, any case). Throws when a size is not
-    /// finite or out of range (sides 0.01–100 m, aspect at most 100:1,
-    /// thickness up to 0.1 m) or the glass is unknown.
+    /// `"tempered"` or `"laminated"`, any case). Throws a `TypeError` when
+    /// a size is not a number or the glass not a string (or undefined),
+    /// and an `Error` when a size is not finite or out of range (sides
+    /// 0.01–100 m, aspect at most 100:1, thickness 0.0005–0.1 m) or the
+    /// glass is unknown.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        width: f64,
-        height: f64,
-        thickness: f64,
-        glass: Option<String>,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] thickness: &JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "string | null")] glass: &JsValue,
     ) -> Result<Pane, JsValue> {
-        let glass = match glass {
-            Some(name) => name.parse::<Glass>().map_err(js_error)?,
-            None => Glass::default(),
-        };
-        let pane = splitter::Pane::new(width, height, thickness).with_glass(glass);
-        let intact = Fracture::new(&pane, &Model::splitter_2004()).map_err(js_error)?;
-        Ok(Pane {
-            fracture: intact.clone(),
-            intact,
-        })
+        let glass = args::optional_string("glass", glass)?;
+        Pane::create(
+            args::number("width", width)?,
+            args::number("height", height)?,
+            args::number("thickness", thickness)?,
+            glass.as_deref(),
+        )
     }
 
     /// Strikes the pane at (`x`, `y`) (pane frame, metres) with `velocity`
@@ -102,19 +102,19 @@ impl Pane {
     /// one piece: held glass may break (new cracks stop at old ones; an
     /// already cracked pane breaks more easily), a loose piece still in
     /// place is knocked out (it moves to the fallen), a hole is a miss.
-    /// Throws on NaN, off the pane, or a bad seed; the pane is unchanged
-    /// then.
-    pub fn strike(
+    /// Throws a `TypeError` when an argument is not a number, an `Error`
+    /// on NaN, off the pane, or a bad seed; the pane is unchanged then.
+    #[wasm_bindgen(js_name = strike)]
+    pub fn strike_js(
         &mut self,
-        x: f64,
-        y: f64,
-        velocity: f64,
-        seed: f64,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] velocity: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: &JsValue,
     ) -> Result<StrikeReport, JsValue> {
-        let seed = error::seed(seed).map_err(js_error)?;
-        let strike = Strike::new(Point::new(x, y), velocity, seed);
-        let outcome = self.fracture.strike(&strike).map_err(js_error)?;
-        Ok(StrikeReport(outcome.clone()))
+        let (x, y) = (args::number("x", x)?, args::number("y", y)?);
+        let velocity = args::number("velocity", velocity)?;
+        self.strike(x, y, velocity, args::number("seed", seed)?)
     }
 
     /// The intact pane again (same size).
@@ -199,13 +199,11 @@ impl Pane {
     /// pieces still in place). Throws
     /// when `index` is not an integer in range.
     #[wasm_bindgen(js_name = shardMesh)]
-    pub fn shard_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
-        let fragments = self.fracture.fragments();
-        let i = error::index("shard index", index, fragments.len()).map_err(js_error)?;
-        Ok(ShardMesh::new(Shard::of(
-            &fragments[i],
-            self.fracture.pane(),
-        )))
+    pub fn shard_mesh_js(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] index: &JsValue,
+    ) -> Result<ShardMesh, JsValue> {
+        self.shard_mesh(args::number("index", index)?)
     }
 
     /// Knocks every loose piece still in place out of the pane (they move
@@ -231,10 +229,11 @@ impl Pane {
     /// The solid of fallen piece `index` (0-based, in the order they fell).
     /// Throws when `index` is not an integer in range.
     #[wasm_bindgen(js_name = fallenMesh)]
-    pub fn fallen_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
-        let fallen = self.fracture.fallen();
-        let i = error::index("fallen index", index, fallen.len()).map_err(js_error)?;
-        Ok(ShardMesh::new(Shard::of(&fallen[i], self.fracture.pane())))
+    pub fn fallen_mesh_js(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] index: &JsValue,
+    ) -> Result<ShardMesh, JsValue> {
+        self.fallen_mesh(args::number("index", index)?)
     }
 
     /// Every fragment as a solid shard in one glTF 2.0 binary (`.glb`),
@@ -254,6 +253,56 @@ impl Pane {
 }
 
 impl Pane {
+    /// An intact pane (see the constructor), from typed arguments.
+    pub fn create(
+        width: f64,
+        height: f64,
+        thickness: f64,
+        glass: Option<&str>,
+    ) -> Result<Pane, JsValue> {
+        let glass = match glass {
+            Some(name) => name.parse::<Glass>().map_err(js_error)?,
+            None => Glass::default(),
+        };
+        let pane = splitter::Pane::new(width, height, thickness).with_glass(glass);
+        let intact = Fracture::new(&pane, &Model::splitter_2004()).map_err(js_error)?;
+        Ok(Pane {
+            fracture: intact.clone(),
+            intact,
+        })
+    }
+
+    /// A strike (see `strike`), from typed arguments.
+    pub fn strike(
+        &mut self,
+        x: f64,
+        y: f64,
+        velocity: f64,
+        seed: f64,
+    ) -> Result<StrikeReport, JsValue> {
+        let seed = error::seed(seed).map_err(js_error)?;
+        let strike = Strike::new(Point::new(x, y), velocity, seed);
+        let outcome = self.fracture.strike(&strike).map_err(js_error)?;
+        Ok(StrikeReport(outcome.clone()))
+    }
+
+    /// The solid of fragment `index` (see `shardMesh`).
+    pub fn shard_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
+        let fragments = self.fracture.fragments();
+        let i = error::index("shard index", index, fragments.len()).map_err(js_error)?;
+        Ok(ShardMesh::new(Shard::of(
+            &fragments[i],
+            self.fracture.pane(),
+        )))
+    }
+
+    /// The solid of fallen piece `index` (see `fallenMesh`).
+    pub fn fallen_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
+        let fallen = self.fracture.fallen();
+        let i = error::index("fallen index", index, fallen.len()).map_err(js_error)?;
+        Ok(ShardMesh::new(Shard::of(&fallen[i], self.fracture.pane())))
+    }
+
     /// The wrapped fracture.
     pub fn fracture(&self) -> &Fracture {
         &self.fracture
@@ -271,7 +320,7 @@ mod tests {
 
     #[test]
     fn strikes_break_and_reset_restores() {
-        let mut pane = Pane::new(1.4, 1.4, 0.006, None).unwrap();
+        let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
         assert_eq!(pane.fragment_count(), 1);
         let report = pane.strike(0.7, 0.7, 20.0, 1.0).unwrap();
         assert!(report.broke() && report.radials() > 0);
@@ -297,7 +346,7 @@ mod tests {
 
     #[test]
     fn fingerprint_matches_the_engine() {
-        let mut pane = Pane::new(1.4, 1.4, 0.006, None).unwrap();
+        let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
         pane.strike(0.7, 0.7, 40.0, 1.0).unwrap();
         let native = Fracture::of(
             &splitter::Pane::default(),

@@ -1,6 +1,7 @@
 //! `World` and `RoomLayout`: the physics of one window (rapier3d via
 //! `splitter_sim`).
 
+use crate::args;
 use crate::error::{self, js_error};
 use crate::pane::Pane;
 use wasm_bindgen::prelude::*;
@@ -60,13 +61,12 @@ impl World {
     pub fn knock_out(
         &mut self,
         pane: &mut Pane,
-        push_x: f64,
-        push_y: f64,
-        push_z: f64,
+        #[wasm_bindgen(unchecked_param_type = "number")] push_x: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] push_y: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] push_z: &JsValue,
     ) -> Result<u32, JsValue> {
-        self.check(pane)?;
         let push = push(push_x, push_y, push_z)?;
-        Ok(self.world.knock_out(pane.fracture_mut(), push) as u32)
+        self.knock_out_with(pane, push)
     }
 
     /// Each piece of `pane`'s fallen list (`fallenIds`) that is not a body
@@ -82,13 +82,12 @@ impl World {
     pub fn drop_fallen(
         &mut self,
         pane: &Pane,
-        push_x: f64,
-        push_y: f64,
-        push_z: f64,
+        #[wasm_bindgen(unchecked_param_type = "number")] push_x: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] push_y: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] push_z: &JsValue,
     ) -> Result<u32, JsValue> {
-        self.check(pane)?;
         let push = push(push_x, push_y, push_z)?;
-        Ok(self.world.drop_fallen(pane.fracture(), push) as u32)
+        self.drop_fallen_with(pane, push)
     }
 
     /// Advances the simulation by one fixed step of 1/60 s.
@@ -133,6 +132,18 @@ impl World {
 }
 
 impl World {
+    /// `knockOut` with a push already read (m/s, world frame).
+    pub fn knock_out_with(&mut self, pane: &mut Pane, push: [f64; 3]) -> Result<u32, JsValue> {
+        self.check(pane)?;
+        Ok(self.world.knock_out(pane.fracture_mut(), push) as u32)
+    }
+
+    /// `dropFallen` with a push already read (m/s, world frame).
+    pub fn drop_fallen_with(&mut self, pane: &Pane, push: [f64; 3]) -> Result<u32, JsValue> {
+        self.check(pane)?;
+        Ok(self.world.drop_fallen(pane.fracture(), push) as u32)
+    }
+
     /// The wrapped simulation.
     pub fn sim(&self) -> &splitter_sim::World {
         &self.world
@@ -157,13 +168,18 @@ impl World {
     }
 }
 
-/// A push from JS numbers, each finite.
-fn push(x: f64, y: f64, z: f64) -> Result<[f64; 3], JsValue> {
-    Ok([
-        error::finite("push x", x).map_err(js_error)?,
-        error::finite("push y", y).map_err(js_error)?,
-        error::finite("push z", z).map_err(js_error)?,
-    ])
+/// A push from JS values: three numbers (else a `TypeError`), each
+/// finite (else an `Error`).
+fn push(x: &JsValue, y: &JsValue, z: &JsValue) -> Result<[f64; 3], JsValue> {
+    let mut push = [0.0; 3];
+    for ((slot, value), what) in push
+        .iter_mut()
+        .zip([x, y, z])
+        .zip(["push x", "push y", "push z"])
+    {
+        *slot = error::finite(what, args::number(what, value)?).map_err(js_error)?;
+    }
+    Ok(push)
 }
 
 #[wasm_bindgen]
@@ -209,7 +225,7 @@ mod tests {
 
     #[test]
     fn knocked_out_shards_fall() {
-        let mut pane = Pane::new(1.4, 1.4, 0.006, None).unwrap();
+        let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
         pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
         let mut world = World::new(&pane).unwrap();
         world.sync(&pane).unwrap();
@@ -227,15 +243,18 @@ mod tests {
         let report = pane.strike(at.x, at.y, 20.0, 2.0).unwrap();
         assert_eq!(report.hit(), "loose");
         // Only it falls at a drop; the others stay in place.
-        assert_eq!(world.drop_fallen(&pane, 0.0, 0.0, -1.5).unwrap(), 1);
+        assert_eq!(world.drop_fallen_with(&pane, [0.0, 0.0, -1.5]).unwrap(), 1);
         assert_eq!(world.body_fragment_ids(), vec![piece_id]);
         assert_eq!(pane.loose_count(), loose - 1);
-        assert_eq!(world.drop_fallen(&pane, 0.0, 0.0, -1.5).unwrap(), 0);
-        let n = 1 + world.knock_out(&mut pane, 0.0, 0.0, -1.5).unwrap();
+        assert_eq!(world.drop_fallen_with(&pane, [0.0, 0.0, -1.5]).unwrap(), 0);
+        let n = 1 + world.knock_out_with(&mut pane, [0.0, 0.0, -1.5]).unwrap();
         assert_eq!(n, loose);
         assert_eq!(pane.loose_count(), 0);
         assert_eq!(pane.fallen_count(), loose);
-        assert_eq!(world.knock_out(&mut pane, 0.0, 0.0, -1.5).unwrap(), 0);
+        assert_eq!(
+            world.knock_out_with(&mut pane, [0.0, 0.0, -1.5]).unwrap(),
+            0
+        );
         assert_eq!(world.body_count(), n);
         assert_eq!(world.body_fragment_ids().len(), n as usize);
         let before = world.body_transforms();

@@ -1,0 +1,155 @@
+// Every exported function's arguments are checked (issue 15): a value of
+// the wrong type is a TypeError naming the argument, a number out of range
+// an Error; nothing traps, and after each bad call a valid strike gives the
+// same fracture as before. Build first:
+//   scripts/build-wasm.sh && node --test web/tests-node/
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import api from './wasm-module.mjs';
+
+const { Pane, World } = api;
+
+/** A valid strike on a fresh small pane: its fingerprint. */
+function validStrike() {
+  const pane = new Pane(0.3, 0.25, 0.006);
+  const report = pane.strike(0.15, 0.1, 20, 7);
+  assert.ok(report.broke);
+  const fingerprint = pane.fingerprint();
+  pane.free();
+  return fingerprint;
+}
+
+const reference = validStrike();
+
+/** Values that are not numbers (nor strings), each with a label. */
+const notNumbers = [
+  ['undefined', undefined],
+  ['null', null],
+  ["'1.4'", '1.4'],
+  ['true', true],
+  ['{}', {}],
+  ['[]', []],
+  ['[0.5]', [0.5]],
+  ['Symbol()', Symbol('s')],
+  ['5n', 5n],
+  ['new Number(0.5)', new Number(0.5)],
+  ['() => 0.5', () => 0.5],
+  ['Object.create(null)', Object.create(null)],
+  [
+    'a Proxy that throws',
+    new Proxy({}, { get() { throw new Error('trap'); } }),
+  ],
+];
+
+/** Values that are not strings, each with a label. */
+const notStrings = [
+  ['42', 42],
+  ['NaN', NaN],
+  ['true', true],
+  ['{}', {}],
+  ['Symbol()', Symbol('glass')],
+  ['5n', 5n],
+  ["new String('tempered')", new String('tempered')],
+  ["['tempered']", ['tempered']],
+];
+
+/** Every malformed call: [what, call, the error class, message pattern]. */
+function malformedCalls() {
+  const calls = [];
+  const pane = new Pane(1.4, 1.4, 0.006);
+  pane.strike(0.7, 0.7, 30, 1);
+  const world = new World(pane);
+  const freed = new Pane(0.3, 0.3, 0.006);
+  freed.free();
+
+  for (const [label, v] of notNumbers) {
+    calls.push([`new Pane(${label}, 1, 0.006)`, () => new Pane(v, 1, 0.006), TypeError, /width must be a number/]);
+  }
+  for (const [label, v] of notNumbers.slice(0, 5)) {
+    calls.push([`new Pane(1, ${label}, 0.006)`, () => new Pane(1, v, 0.006), TypeError, /height must be a number/]);
+    calls.push([`new Pane(1, 1, ${label})`, () => new Pane(1, 1, v), TypeError, /thickness must be a number/]);
+  }
+  for (const [label, v] of notStrings) {
+    calls.push([`new Pane(1, 1, 0.006, ${label})`, () => new Pane(1, 1, 0.006, v), TypeError, /glass must be a string/]);
+  }
+  calls.push(['new Pane()', () => new Pane(), TypeError, /width must be a number, got undefined/]);
+  calls.push(['new Pane(1, 1, 0.0001)', () => new Pane(1, 1, 0.0001), Error, /thickness .*out of range/]);
+  calls.push(['new Pane(1, 1, 2.2e-308)', () => new Pane(1, 1, 2.2e-308), Error, /thickness .*out of range/]);
+  calls.push(['new Pane(Infinity, 1, 0.006)', () => new Pane(Infinity, 1, 0.006), Error, /width must be a finite number/]);
+  calls.push(["new Pane(1, 1, 0.006, '')", () => new Pane(1, 1, 0.006, ''), Error, /unknown glass/]);
+
+  for (const [label, v] of notNumbers.slice(0, 9)) {
+    calls.push([`strike(${label}, 0.7, 20, 1)`, () => pane.strike(v, 0.7, 20, 1), TypeError, /^x must be a number/]);
+  }
+  calls.push(['strike(0.7, null, 20, 1)', () => pane.strike(0.7, null, 20, 1), TypeError, /^y must be a number/]);
+  calls.push(["strike(0.7, 0.7, '20', 1)", () => pane.strike(0.7, 0.7, '20', 1), TypeError, /velocity must be a number/]);
+  calls.push(['strike(0.7, 0.7, 20, 1n)', () => pane.strike(0.7, 0.7, 20, 1n), TypeError, /seed must be a number, got a bigint/]);
+  calls.push(["strike(0.7, 0.7, 20, '1')", () => pane.strike(0.7, 0.7, 20, '1'), TypeError, /seed must be a number/]);
+  calls.push(['strike()', () => pane.strike(), TypeError, /^x must be a number, got undefined/]);
+  calls.push(['strike(0.7, 0.7, -5, 1)', () => pane.strike(0.7, 0.7, -5, 1), Error, /velocity/]);
+  calls.push(['strike(-1e-300, 0.7, 20, 1)', () => pane.strike(-1e-300, 0.7, 20, 1), Error, /off the pane/]);
+
+  for (const [label, v] of notNumbers.slice(0, 6)) {
+    calls.push([`shardMesh(${label})`, () => pane.shardMesh(v), TypeError, /index must be a number/]);
+    calls.push([`fallenMesh(${label})`, () => pane.fallenMesh(v), TypeError, /index must be a number/]);
+  }
+  calls.push(['shardMesh(2 ** 32)', () => pane.shardMesh(2 ** 32), Error, /out of range/]);
+
+  for (const [label, v] of notNumbers.slice(0, 6)) {
+    calls.push([`knockOut(pane, ${label}, 0, 0)`, () => world.knockOut(pane, v, 0, 0), TypeError, /push x must be a number/]);
+    calls.push([`dropFallen(pane, 0, 0, ${label})`, () => world.dropFallen(pane, 0, 0, v), TypeError, /push z must be a number/]);
+  }
+  calls.push(['knockOut(pane, 0, NaN, 0)', () => world.knockOut(pane, 0, NaN, 0), Error, /push y must be a finite number/]);
+
+  // Pane arguments: wasm-bindgen's own class check (an Error), or a freed
+  // pane's null pointer (an Error); neither reaches the engine.
+  for (const [label, v] of [['42', 42], ['{}', {}], ['null', null], ['undefined', undefined], ['a World', world]]) {
+    calls.push([`new World(${label})`, () => new World(v), Error, /expected instance of Pane/]);
+    calls.push([`world.sync(${label})`, () => world.sync(v), Error, /expected instance of Pane/]);
+  }
+  calls.push(['knockOut({}, 0, 0, 0)', () => world.knockOut({}, 0, 0, 0), Error, /expected instance of Pane/]);
+  calls.push(['new World(a freed pane)', () => new World(freed), Error, /null pointer/]);
+  calls.push(['a freed pane.strike(...)', () => freed.strike(0.1, 0.1, 20, 1), Error, /null pointer/]);
+  return calls;
+}
+
+test('at least 50 malformed calls each throw cleanly, and a valid strike after each gives the same fracture', () => {
+  const calls = malformedCalls();
+  assert.ok(calls.length >= 50, `${calls.length} calls`);
+  console.log(`${calls.length} malformed calls`);
+  for (const [what, call, kind, pattern] of calls) {
+    assert.throws(call, (e) => {
+      assert.ok(e instanceof kind, `${what}: ${e} is not a ${kind.name}`);
+      if (kind === Error) assert.ok(!(e instanceof TypeError), `${what}: a TypeError for a bad value`);
+      assert.match(e.message, pattern, what);
+      return true;
+    }, what);
+    assert.equal(validStrike(), reference, `after ${what}`);
+  }
+});
+
+test('a TypeError says what it got', () => {
+  const said = (fn) => {
+    try {
+      fn();
+    } catch (e) {
+      return e.message;
+    }
+    assert.fail('no throw');
+  };
+  assert.equal(said(() => new Pane('1', 1, 0.006)), "width must be a number, got the string '1'");
+  assert.equal(said(() => new Pane(1, 1, 0.006, 42)), 'glass must be a string, got the number 42');
+  assert.equal(
+    said(() => new Pane(1, 1, 0.006, new String('tempered'))),
+    'glass must be a string, got a String object (pass the primitive value)',
+  );
+  assert.equal(said(() => new Pane(true, 1, 0.006)), 'width must be a number, got the boolean true');
+  assert.equal(said(() => new Pane(Symbol('s'), 1, 0.006)), 'width must be a number, got a symbol');
+});
+
+test('the glass may be undefined or null (annealed), or a string in any case', () => {
+  assert.equal(new Pane(1, 1, 0.006, undefined).glass, 'annealed');
+  assert.equal(new Pane(1, 1, 0.006, null).glass, 'annealed');
+  assert.equal(new Pane(1, 1, 0.006, 'TEMPERED').glass, 'tempered');
+  assert.equal(new Pane(0.01, 0.01, 0.0005).thickness, 0.0005);
+});
