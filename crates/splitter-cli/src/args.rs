@@ -33,7 +33,8 @@ pub const LIMITS_AND_EXIT_CODES: &str = "\
 Limits: pane sides 0.01 to 100 m, the longer at most 100 times the shorter; thickness
 0.5 to 100 mm (thinner sheets bend rather than crack as modelled); velocity 0 to 2000
 m/s. A strike makes at most 250 000 pieces (tempered dicing coarsens beyond that;
-annealed and laminated strikes make a few thousand at most).
+annealed and laminated strikes make a few thousand at most): the worst case, a
+100 m x 100 m tempered pane, takes up to about a second (README: Limits).
 
 Exit codes: 0 success; 1 a file could not be written (I/O failure: disk full, no
 permission, a closed pipe; no half-written file is left); 2 bad input (one line on
