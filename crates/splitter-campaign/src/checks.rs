@@ -6,7 +6,7 @@ use splitter::{Fracture, Fragment, MassProperties, GLASS_DENSITY};
 
 /// How far a shard's mass may be from area × thickness × density, as a
 /// fraction of it (besides the rounding of the two sums, see
-/// [`rounding`]). The triangles use the ring's exact vertices, so only
+/// `rounding`). The triangles use the ring's exact vertices, so only
 /// floating-point rounding separates the two sums.
 pub const MASS_TOLERANCE: f64 = 1e-9;
 

@@ -24,7 +24,7 @@ const BIG_DICING_STRIKES: u32 = 3;
 /// log-uniform over the accepted range with aspect ratios up to the limit
 /// (often exactly at a limit), and a thickness log-uniform over the
 /// accepted range (often at a limit). Tempered panes that dice into many
-/// pieces are rarer (see [`BIG_DICING`]), but every size still comes.
+/// pieces are rarer (see `BIG_DICING`), but every size still comes.
 pub fn pane(rng: &mut Random) -> (Pane, u32) {
     loop {
         let pane = any_pane(rng);
