@@ -964,15 +964,13 @@ fn tempered_dicing_makes_no_more_pieces_than_the_cap() {
     assert!((1_500..=2_000).contains(&pieces), "{pieces} pieces");
 }
 
-// OPEN (found by our campaign, seed 16 case 8893, not fixed yet): a hard
-// laminated strike 1.03 tolerances from an old crack vertex. Two radials
-// from the new origin: one ends on that vertex (a crack 1.03 tolerances
-// long), the other, at about 23° to it, passes 0.41 tolerances from the
-// vertex, which `validate()` reports since the arrangement still claims to
-// be well separated. Ignored until its cause is found (see
-// /work/notes/hardening.md); `cargo test -- --ignored` runs it.
+// Found by our campaign (seed 16, case 8893): a hard laminated strike
+// 1.03 tolerances from an old crack vertex. A radial from the new origin
+// passed 0.41 tolerances beside that vertex, too near its start along the
+// segment to count as its hit, and was added as clear, while the
+// arrangement kept claiming to be well separated. `extend` now drops the
+// claim there (the triangles then go through i_triangle's repair).
 #[test]
-#[ignore = "open: campaign seed 16 case 8893"]
 fn a_strike_just_over_the_tolerance_from_a_crack_vertex_keeps_the_separation_claim() {
     let side = 1.432175346372299;
     let pane = Pane::new(side, side, 0.1).with_glass(splitter::Glass::Laminated);

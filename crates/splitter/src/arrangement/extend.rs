@@ -103,6 +103,12 @@ impl Arrangement {
                     let (t, d) = closest_on_segment(a, p, wp);
                     if d <= tol && t * len > tol {
                         consider(t, Hit::Vertex(w), &mut best);
+                    } else if d < 0.5 * tol && w != from && wp.distance(a) > tol {
+                        // Too near the start along the segment to be its
+                        // hit, yet beside it: the segment passes closer
+                        // than half the tolerance to a vertex (campaign
+                        // seed 16, case 8893). The claim no longer holds.
+                        self.separated = false;
                     }
                 }
             }
