@@ -1,6 +1,6 @@
 //! Growing a crack by one straight segment.
 
-use super::clearance::{fan_crowds, FAN_END, FAN_REACH};
+use super::clearance::{fan_crowds, fan_overlaps, FAN_END, FAN_REACH};
 use super::{Arrangement, EdgeId, EdgeKind, Formation, Front, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
 
@@ -87,11 +87,15 @@ impl Arrangement {
         for &Near { id, edge, u, v } in &self.near {
             let e = EdgeId(id);
             if edge.a == from || edge.b == from {
-                // An edge at `from` can only be met by running along it.
+                // An edge at `from` can only be met by running along it:
+                // exactly, or within the tolerance (the nearer far end
+                // within the tolerance of the other edge; both bounds on
+                // |o| then hold, as both lengths are at most `w + h`).
                 let other = if edge.a == from { v } else { u };
                 let o = orient(a, p, other);
-                if o.abs() <= fan_bound {
+                if o.abs() <= fan_bound.max(tol * span) {
                     runs_along |= o == 0.0 && (other - a).dot(p - a) > 0.0;
+                    runs_along |= fan_overlaps(a, other, p, o, tol);
                     fan_close |= fan_crowds(other - a, p - a, o, tol);
                 }
                 continue;
@@ -109,6 +113,12 @@ impl Arrangement {
                     let (t, d) = closest_on_segment(a, p, wp);
                     if d <= tol && t * len > tol {
                         consider(t, Hit::Vertex(w), &mut best);
+                    } else if d < 0.5 * tol && w != from && wp.distance(a) > tol {
+                        // Too near the start along the segment to be its
+                        // hit, yet beside it: the segment passes closer
+                        // than half the tolerance to a vertex (campaign
+                        // seed 16, case 8893). The claim no longer holds.
+                        self.separated = false;
                     }
                 }
             }
@@ -126,6 +136,17 @@ impl Arrangement {
             }
         }
 
+        // Vertices on no edge are in no grid cell: each is met like an
+        // edge's end.
+        for &w in &self.lone {
+            let wp = self.vertices[w.0 as usize];
+            if w != from && orient(a, p, wp).abs() <= lim {
+                let (t, d) = closest_on_segment(a, p, wp);
+                if d <= tol && t * len > tol {
+                    consider(t, Hit::Vertex(w), &mut best);
+                }
+            }
+        }
         if runs_along {
             return Step::Blocked;
         }
@@ -239,23 +260,58 @@ impl Arrangement {
     }
 
     /// True when the segment `a q` from vertex `from` would cross no
-    /// candidate edge and pass through no vertex. `ignore` is an edge that
-    /// is about to be split at `q`.
+    /// edge, pass through no vertex, and pass no vertex closer than half
+    /// the tolerance away from its ends. `ignore` is an edge that is about
+    /// to be split at `q`.
     ///
-    /// `q` is the first hit on `a → p`, moved by at most the tolerance onto
-    /// the vertex or edge it hit. Anything crossing `a q` but not `a p`
-    /// before the hit must pass within the tolerance of `q`, so only edges
-    /// near `q` (`self.close`, filled around `q`) are tested.
-    fn is_clear(&self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
-        if a.distance(q) <= self.tolerance {
+    /// `q` is the first hit on the segment last gathered from `a`, moved
+    /// onto the vertex or edge it hit: by at most the tolerance, or up to
+    /// [`SNAP_REACH`] tolerances when a crowded split point was moved to a
+    /// vertex. Every edge that crosses `a q` comes within the candidate
+    /// reach of the gathered segment when `q` lies within two tolerances
+    /// of it (distance to a segment is convex along `a q`); otherwise the
+    /// candidates are gathered again along `a q`. All candidates are
+    /// tested: one crossing `a q` near `a` need not come near `q` (a
+    /// vertex within the tolerance of `a` but not `a`, or one hit no
+    /// earlier than `q` because it lies within the tolerance of `a` along
+    /// the segment).
+    ///
+    /// A vertex near the segment would have been its first hit had the
+    /// segment been aimed along `a q`; only a snapped end swings the edge
+    /// onto one, which would leave a sliver thinner than the tolerance:
+    /// refused. (Vertices within the tolerance of `a` or `q` are those
+    /// points themselves.)
+    fn is_clear(&mut self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
+        let tol = self.tolerance;
+        if a.distance(q) <= tol {
             return false;
         }
-        self.close.iter().all(|&Near { id, edge, u, v }| {
-            if Some(EdgeId(id)) == ignore {
+        let [g0, g1] = self.gathered;
+        if g0 != a || closest_on_segment(g0, g1, q).1 > 2.0 * tol {
+            self.gather_near(a, q);
+        }
+        let limit = 0.5 * tol;
+        let span = Bounds::of(a, q).grown(limit);
+        // Cheapest test first: most ends lie outside the span (a vertex on
+        // `a q` lies inside it too).
+        let in_the_way = |w: VertexId, wp: Point| {
+            span.overlaps(&Bounds::of(wp, wp))
+                && w != from
+                && wp != q
+                && (on_segment(a, q, wp)
+                    || (closest_on_segment(a, q, wp).1 < limit
+                        && wp.distance(a) > tol
+                        && wp.distance(q) > tol))
+        };
+        let position = |w: VertexId| self.vertices[w.0 as usize];
+        if self.lone.iter().any(|&w| in_the_way(w, position(w))) {
+            return false;
+        }
+        self.near.iter().all(|&Near { id, edge, u, v }| {
+            if Some(EdgeId(id)) == ignore || !span.overlaps(&Bounds::of(u, v)) {
                 return true;
             }
-            let through = |w: VertexId, wp: Point| w != from && wp != q && on_segment(a, q, wp);
-            !segments_cross(a, q, u, v) && !through(edge.a, u) && !through(edge.b, v)
+            !segments_cross(a, q, u, v) && !in_the_way(edge.a, u) && !in_the_way(edge.b, v)
         })
     }
 
