@@ -67,7 +67,11 @@ pub(crate) fn cut(
                 },
             };
             let front = Front::new(strike, arrangement.position(from).distance(centre));
-            let end = run(arrangement, (from, front), target, reach);
+            let end = if on_frame(arrangement, a, b) {
+                reach_along_frame(arrangement, from, target, reach)
+            } else {
+                run(arrangement, (from, front), target, reach)
+            };
             if t1 == 1.0 {
                 reached = end;
             }
@@ -99,6 +103,35 @@ fn run(
         front = front.ahead(arrangement.position(from).distance(start));
     }
     Some(from)
+}
+
+/// True when the side `a b` lies along one edge of the pane: its corners
+/// were moved onto the frame, and the frame is already a crack's end there.
+fn on_frame(arrangement: &Arrangement, a: Point, b: Point) -> bool {
+    let pane = arrangement.pane();
+    let border = |u: f64, v: f64, far: f64| u == v && (u == 0.0 || u == far);
+    border(a.x, b.x, pane.width) || border(a.y, b.y, pane.height)
+}
+
+/// A side along the frame cuts nothing: the outline goes on from its far
+/// corner, put on the frame. Returns the vertex there (`from` when within
+/// `reach` metres of `target`), or `None` when it cannot be put in.
+///
+/// The side is not cut even when `from` (the vertex the last side reached,
+/// within `reach` of this side's start) lies a little off the frame: a
+/// tear from there would run within a few tolerances of the frame for the
+/// whole side, through whatever lies along it, a hole's piece included.
+fn reach_along_frame(
+    arrangement: &mut Arrangement,
+    from: VertexId,
+    target: Point,
+    reach: f64,
+) -> Option<VertexId> {
+    if arrangement.position(from).distance(target) <= reach {
+        return Some(from);
+    }
+    let end = arrangement.insert_point(target)?;
+    Some(end)
 }
 
 /// The parts of the side `a b` that lie over glass, outside every piece in

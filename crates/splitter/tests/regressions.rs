@@ -988,3 +988,85 @@ fn a_strike_just_over_the_tolerance_from_a_crack_vertex_keeps_the_separation_cla
         &[],
     );
 }
+
+// Found by our campaign (seed 16, cases 43808 and 57721; seed 17, cases
+// 7214 and 14377; seed 16, case 73061): a laminated punch at or within
+// 1e-8 m of a corner or an edge of a small pane, after an earlier punch
+// whose piece fell. The disc's corners off the pane are moved onto the
+// frame, so some of its sides lie along the frame. Each side's cut starts
+// from the vertex the last one reached, which may be up to the reach (two
+// tolerances) off this side's start: from a corner just off the frame, the
+// tear along a side on the frame ran a few nanometres inside the pane for
+// the whole side, through the fallen piece lying along the frame, and cut
+// slivers off it. The hole's face then changed, was taken for a new piece
+// in place, and its area counted twice. A side along the frame now cuts
+// nothing (`punch::cut`).
+#[test]
+fn a_punch_side_along_the_frame_cuts_nothing_even_from_a_corner_just_off_it() {
+    let laminated =
+        |w: f64, h: f64, t: f64| Pane::new(w, h, t).with_glass(splitter::Glass::Laminated);
+    let side = 0.033043982544196354;
+    let cases = [
+        // Along the top edge, from 8.2e-9 m below the top right corner.
+        (
+            laminated(0.03907896878490954, 0.02748891934899439, 0.0005),
+            vec![
+                (
+                    0.0020264871209057112,
+                    0.025838809503877076,
+                    41.544015945351276,
+                    673919935593021260,
+                ),
+                (
+                    0.03907896862666985,
+                    0.027488911163946635,
+                    48.702676756256935,
+                    0,
+                ),
+            ],
+            vec![0],
+        ),
+        // Across the bottom left corner, from 8.0e-9 m above it.
+        (
+            laminated(side, side, 0.0013861835513355606),
+            vec![
+                (
+                    0.0,
+                    0.02444100165983986,
+                    701.7961133446489,
+                    15497156786986852418,
+                ),
+                (0.013635101972875529, 0.003969088235719047, 2000.0, u64::MAX),
+                (
+                    0.025179806980927484,
+                    8.03442652244442e-9,
+                    32.81985176754605,
+                    u64::MAX,
+                ),
+            ],
+            vec![],
+        ),
+    ];
+    for (pane, strikes, knock_out_after) in cases {
+        let (last, earlier) = strikes.split_last().unwrap();
+        let mut f = replay(pane, earlier, &knock_out_after);
+        let hole: f64 = f.fallen().iter().map(|p| p.area).sum();
+        assert!(hole > 0.5 * pane.area(), "the earlier punch's piece fell");
+        let (x, y, v, seed) = *last;
+        let outcome = f.strike(&Strike::new(Point::new(x, y), v, seed)).unwrap();
+        assert!(
+            matches!(outcome.hit, Hit::Glass { .. }),
+            "{:?}",
+            outcome.hit
+        );
+        f.validate().unwrap();
+        let still: f64 = f.fallen().iter().map(|p| p.area).sum();
+        assert!(
+            (still - hole).abs() <= 1e-9 * pane.area(),
+            "the hole's pieces lost {:e} m²",
+            hole - still
+        );
+        let in_place: f64 = f.fragments().iter().map(|p| p.area).sum();
+        assert!((in_place + still - pane.area()).abs() <= 1e-9 * pane.area());
+    }
+}
