@@ -447,12 +447,7 @@ impl Arrangement {
             if piece != e {
                 self.index_edge(piece.0);
             }
-            self.edges.push(Edge { a: m, b, kind });
-            self.formations.push(after);
-            self.cracks += (kind == EdgeKind::Crack) as usize;
-            self.segs.push([at, self.position(b)]);
-            self.stamps.push(0);
-            piece = self.last_edge();
+            piece = self.push_unlisted_edge(m, b, kind, after);
             made.push(Some(m));
         }
         if piece != e {
