@@ -2,7 +2,7 @@
 # Builds the browser module: crates/splitter-wasm → web/src/wasm/
 #   1. cargo build --release --target wasm32-unknown-unknown -p splitter-wasm
 #   2. wasm-bindgen --target web (CLI pinned to the crate's 0.2.130; installed
-#      into $SPLITTER_TOOLS/wasm-bindgen-0.2.130 when missing, ~3.5 min once)
+#      by scripts/wasm-bindgen-cli.sh when missing, ~3.5 min once)
 #   3. wasm-opt from the npm `binaryen` package (web/node_modules; binaryen
 #      compiled to JS/wasm, single-threaded). Level $WASM_OPT_LEVEL, default
 #      -O2: measured here, -O3 took 4× the CPU (194 s against 48 s) for a
@@ -15,10 +15,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-WBG_VERSION=0.2.130
-TOOLS="${SPLITTER_TOOLS:-$HOME/.cache/splitter-tools}"
-WBG_ROOT="$TOOLS/wasm-bindgen-$WBG_VERSION"
-WBG="$WBG_ROOT/bin/wasm-bindgen"
 TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
 OUT=web/src/wasm
 WASM_OPT=web/node_modules/.bin/wasm-opt
@@ -28,11 +24,7 @@ started=$SECONDS
 
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
 
-if ! "$WBG" --version 2>/dev/null | grep -qx "wasm-bindgen $WBG_VERSION"; then
-    step "installing wasm-bindgen-cli $WBG_VERSION into $WBG_ROOT (once, a few minutes)"
-    # Not --locked: the CLI's lock file does not build with this toolchain.
-    cargo install wasm-bindgen-cli --version "$WBG_VERSION" --root "$WBG_ROOT" --force
-fi
+WBG=$(bash scripts/wasm-bindgen-cli.sh)
 
 step "cargo build (wasm32-unknown-unknown, release)"
 cargo build --release --target wasm32-unknown-unknown -p splitter-wasm

@@ -2,7 +2,7 @@
 //! not check itself (seeds, indices).
 //!
 //! The checks return `Result<_, String>` so that they are plain Rust and
-//! testable natively; [`js_error`] turns any message into a JS `Error` at the
+//! testable natively; [`js_error`] turns any message into a JS `RangeError` at the
 //! boundary.
 
 use core::fmt::Display;
@@ -12,9 +12,12 @@ use wasm_bindgen::JsValue;
 /// exactly.
 pub const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
-/// A JS `Error` carrying `message` (the engine's error text).
+/// A JS `RangeError` (a kind of `Error`) carrying `message`: what the
+/// engine and these checks refuse is a value of the right type outside
+/// its range or set (NaN, a size out of range, a point off the pane, an
+/// unknown glass name), as JS's own functions throw `RangeError` for.
 pub(crate) fn js_error(message: impl Display) -> JsValue {
-    js_sys::Error::new(&message.to_string()).into()
+    js_sys::RangeError::new(&message.to_string()).into()
 }
 
 /// A seed from a JS number: a non-negative integer no larger than 2^53.
@@ -42,6 +45,7 @@ pub(crate) fn index(what: &str, value: f64, len: usize) -> Result<usize, String>
 }
 
 /// A finite number, named `what` in the message.
+#[cfg(feature = "physics")]
 pub(crate) fn finite(what: &str, value: f64) -> Result<f64, String> {
     if value.is_finite() {
         Ok(value)
@@ -76,6 +80,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "physics")]
     fn finite_numbers() {
         assert_eq!(finite("push x", 1.5), Ok(1.5));
         assert!(finite("push x", f64::NAN).unwrap_err().contains("push x"));

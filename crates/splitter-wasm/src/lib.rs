@@ -9,16 +9,25 @@
 //!
 //! - [`Pane`]: a pane and its fracture (strikes, cracks, fragments, glTF).
 //! - [`ShardMesh`]: one fragment as a solid (mesh, mass properties).
-//! - [`World`], [`RoomLayout`]: the physics of the window (rapier3d).
+//! - [`ShardBuffers`]: every shard of a pane in one set of flat arrays
+//!   (`Pane.shardBuffers()`, `Pane.fallenBuffers()`), and the pane's
+//!   JSON document (`Pane.exportJson()`): the npm package's bulk readouts.
+//! - [`World`], [`RoomLayout`]: the physics of the window (rapier3d), with
+//!   the cargo feature `physics` (on by default; off for the npm package's
+//!   core module, which is then the engine alone).
 #![warn(missing_docs)]
 
 mod args;
+mod bulk;
 mod error;
 mod mesh;
 mod pane;
+#[cfg(feature = "physics")]
 mod world;
 
+pub use bulk::ShardBuffers;
 pub use error::MAX_SEED;
 pub use mesh::ShardMesh;
 pub use pane::{Pane, StrikeReport};
+#[cfg(feature = "physics")]
 pub use world::{RoomLayout, World};

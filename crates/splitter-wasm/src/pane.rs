@@ -336,6 +336,7 @@ impl Pane {
     }
 
     /// The wrapped fracture, to knock pieces out of.
+    #[cfg(feature = "physics")]
     pub(crate) fn fracture_mut(&mut self) -> &mut Fracture {
         &mut self.fracture
     }

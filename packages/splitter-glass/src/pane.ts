@@ -1,0 +1,241 @@
+// `Pane`: a glass pane and every strike it took (the engine, no physics).
+/// <reference lib="esnext.disposable" preserve="true" />
+import { RawPane } from './engine.js';
+import type { RawShardBuffers, RawShardMesh } from './engine.js';
+import { optionsObject, orDefault } from './options.js';
+import { Shards } from './shards.js';
+import type { Cracks, Glass, PaneOptions, Shard, StrikeOptions, StrikeReport } from './types.js';
+
+const PANE_OPTIONS = ['width', 'height', 'thickness', 'glass'] as const;
+const STRIKE_OPTIONS = ['x', 'y', 'velocity', 'seed'] as const;
+
+/**
+ * A glass pane and every strike it took, under the engine's default model
+ * (the 2004 report's). Pane frame: metres, origin at the lower-left
+ * corner, x right, y up, z through the thickness (front at +thickness/2).
+ *
+ * Bad options throw: a `TypeError` for a value of the wrong type or an
+ * unknown option, a `RangeError` for a value out of range (the message
+ * names it and what is allowed); the pane is unchanged then and keeps
+ * working. Its memory (inside the WebAssembly module) is freed by
+ * `free()`, by `using pane = new Pane(…)`, or by the garbage collector
+ * some time after the pane is unreachable.
+ *
+ * ```js
+ * const pane = new Pane({ width: 1.4, height: 1.4, thickness: 0.006, glass: 'annealed' });
+ * const report = pane.strike({ x: 0.7, y: 0.7, velocity: 30, seed: 2 });
+ * const shards = pane.shards(); // every piece in place, in bulk
+ * ```
+ */
+export class Pane {
+  #raw: RawPane | undefined;
+
+  /** An intact pane; see `PaneOptions` for the options, their units and
+   * defaults (1.4 m × 1.4 m × 6 mm of annealed glass). */
+  constructor(options?: PaneOptions) {
+    const o = optionsObject('Pane options', options, PANE_OPTIONS, true);
+    this.#raw = new RawPane(
+      orDefault(o.width, 1.4) as number,
+      orDefault(o.height, 1.4) as number,
+      orDefault(o.thickness, 0.006) as number,
+      o.glass as string | undefined,
+    );
+  }
+
+  /** The live engine pane; throws once freed. */
+  get #pane(): RawPane {
+    if (this.#raw === undefined) throw new Error('this Pane has been freed');
+    return this.#raw;
+  }
+
+  /** Width, metres. */
+  get width(): number {
+    return this.#pane.width;
+  }
+
+  /** Height, metres. */
+  get height(): number {
+    return this.#pane.height;
+  }
+
+  /** Thickness, metres. */
+  get thickness(): number {
+    return this.#pane.thickness;
+  }
+
+  /** The kind of glass. */
+  get glass(): Glass {
+    return this.#pane.glass as Glass;
+  }
+
+  /** The speed of the break's front along the cracks, m/s (1500). */
+  get crackSpeed(): number {
+    return this.#pane.crackSpeed;
+  }
+
+  /** Strikes since it was made or reset, misses included. */
+  get strikeCount(): number {
+    return this.#pane.strikeCount();
+  }
+
+  /** Pieces still in place, held or loose (1 while intact). */
+  get fragmentCount(): number {
+    return this.#pane.fragmentCount();
+  }
+
+  /** Pieces still in place that the frame does not hold. */
+  get looseCount(): number {
+    return this.#pane.looseCount();
+  }
+
+  /** Pieces knocked out of the pane so far. */
+  get fallenCount(): number {
+    return this.#pane.fallenCount();
+  }
+
+  /**
+   * Strikes the pane (see `StrikeOptions` for the units). It lands on one
+   * piece: held glass may break (new cracks stop at old ones, and cracked
+   * glass breaks more easily), a loose piece still in place is knocked
+   * out (it moves to `fallen()`), a hole is a miss.
+   */
+  strike(options: StrikeOptions): StrikeReport {
+    const o = optionsObject('strike options', options, STRIKE_OPTIONS, false);
+    const raw = this.#pane.strike(
+      o.x as number,
+      o.y as number,
+      o.velocity as number,
+      orDefault(o.seed, 0) as number,
+    );
+    try {
+      return {
+        hit: raw.hit as StrikeReport['hit'],
+        fragment: raw.fragment ?? null,
+        broke: raw.broke,
+        radials: raw.radials,
+        limit: raw.limit,
+        energy: raw.energy,
+      };
+    } finally {
+      raw.free();
+    }
+  }
+
+  /** Every piece still in place, held or loose, as a solid, in one call. */
+  shards(): Shards {
+    return bulk(this.#pane.shardBuffers());
+  }
+
+  /** Every piece knocked out of the pane, as a solid, in the order they
+   * fell, in one call. */
+  fallen(): Shards {
+    return bulk(this.#pane.fallenBuffers());
+  }
+
+  /** Piece `index` still in place (0 to `fragmentCount` − 1, the order of
+   * `shards()`) on its own: one call per piece, so read many with
+   * `shards()`. Throws a RangeError for an index out of range. */
+  shard(index: number): Shard {
+    return single(this.#pane.shardMesh(index));
+  }
+
+  /** Fallen piece `index` (0 to `fallenCount` − 1, the order of
+   * `fallen()`) on its own. */
+  fallenShard(index: number): Shard {
+    return single(this.#pane.fallenMesh(index));
+  }
+
+  /** Knocks every loose piece still in place out of the pane (they move to
+   * `fallen()`); returns their ids in the order they fell. */
+  knockOutLoose(): Uint32Array {
+    return this.#pane.knockOutLoose();
+  }
+
+  /** Every crack segment once, with when it formed and which strike grew
+   * it. */
+  cracks(): Cracks {
+    const pane = this.#pane;
+    const segments = pane.crackSegments();
+    return {
+      count: segments.length / 4,
+      segments,
+      times: pane.crackTimes(),
+      strikes: pane.crackStrikes(),
+    };
+  }
+
+  /** The intact pane again (same size and glass). */
+  reset(): void {
+    this.#pane.reset();
+  }
+
+  /** The engine's bit-exact fingerprint of the fracture (strikes, cracks,
+   * fragments, triangles), 16 hex digits: the native engine's for the
+   * same strikes, on every platform. */
+  fingerprint(): string {
+    return this.#pane.fingerprint();
+  }
+
+  /** The `splitter.fracture/1` JSON document as text: the same bytes, in
+   * UTF-8, as the CLI's `splitter break … -o out.json` for the same
+   * strikes. (`JSON.stringify(pane)` therefore gives it as one JSON
+   * string; `JSON.parse(pane.toJSON())` gives the document.) */
+  toJSON(): string {
+    return this.#pane.exportJson();
+  }
+
+  /** Every piece in place as glTF 2.0 binary (`.glb`): one node and mesh per
+   * fragment, pane frame, metres; the CLI's `.glb` bytes. */
+  toGLB(): Uint8Array {
+    return this.#pane.exportGlb();
+  }
+
+  /** Frees the pane's memory now; using it afterwards throws. Calling it
+   * again does nothing. */
+  free(): void {
+    this.#raw?.free();
+    this.#raw = undefined;
+  }
+}
+
+export interface Pane {
+  /** `free()`, for `using pane = new Pane(…)` (where the runtime has
+   * `Symbol.dispose`: Node 20, current browsers). */
+  [Symbol.dispose](): void;
+}
+
+// Set only where the runtime has the symbol (else a method keyed
+// "undefined" would appear), as wasm-bindgen does for its classes.
+if (typeof Symbol.dispose === 'symbol') {
+  Pane.prototype[Symbol.dispose] = Pane.prototype.free;
+}
+
+/** A `Shards` set copied out of the engine's buffers, which are freed. */
+function bulk(raw: RawShardBuffers): Shards {
+  try {
+    return new Shards(raw);
+  } finally {
+    raw.free();
+  }
+}
+
+/** One shard copied out of the engine's mesh, which is freed. */
+function single(raw: RawShardMesh): Shard {
+  try {
+    const i = raw.inertia; // row by row
+    return {
+      id: raw.id,
+      loose: raw.loose,
+      area: raw.area,
+      mass: raw.mass,
+      center: raw.center,
+      inertia: Float64Array.of(i[0]!, i[4]!, i[8]!, i[1]!, i[2]!, i[5]!),
+      positions: raw.positions,
+      normals: raw.normals,
+      uvs: raw.uvs,
+      indices: raw.indices,
+    };
+  } finally {
+    raw.free();
+  }
+}

@@ -1,0 +1,109 @@
+// Many solids in one set of flat arrays: the bulk layout of the engine's
+// `ShardBuffers` (docs/bulk-shards.md), as typed arrays.
+/** One shard's part of a `Shards` set: views (no copies) into its arrays. */
+export interface ShardMeshView {
+  /** x y z per vertex, metres. */
+  readonly positions: Float32Array;
+  /** Unit outward normal per vertex. */
+  readonly normals: Float32Array;
+  /** u v per vertex. */
+  readonly uvs: Float32Array;
+  /** Three indices per triangle, counted from this shard's first vertex. */
+  readonly indices: Uint32Array;
+}
+
+/** The arrays of a `Shards` set (see there). */
+export interface ShardArrays {
+  readonly count: number;
+  readonly positions: Float32Array;
+  readonly normals: Float32Array;
+  readonly uvs: Float32Array;
+  readonly indices: Uint32Array;
+  readonly vertexOffsets: Uint32Array;
+  readonly indexOffsets: Uint32Array;
+  readonly ids: Uint32Array;
+  readonly loose: Uint8Array;
+  readonly area: Float64Array;
+  readonly mass: Float64Array;
+  readonly center: Float64Array;
+  readonly inertia: Float64Array;
+}
+
+/**
+ * Every shard of a set (the pieces in place, or those that fell), shard
+ * after shard, in the pane frame (metres, kg).
+ *
+ * Shard `i` owns vertices `vertexOffsets[i] .. vertexOffsets[i + 1]` of
+ * `positions` (3 floats each), `normals` (3) and `uvs` (2), and indices
+ * `indexOffsets[i] .. indexOffsets[i + 1]` of `indices`, which count from
+ * its own first vertex, so each range is a mesh of its own (`mesh(i)`).
+ * To draw everything as one mesh, add `vertexOffsets[i]` to shard `i`'s
+ * indices. The arrays are copies owned by JS: nothing here needs freeing.
+ */
+export class Shards implements ShardArrays {
+  /** Number of shards, n. */
+  readonly count: number;
+  /** x y z per vertex, metres (3V floats). */
+  readonly positions: Float32Array;
+  /** Unit outward normal per vertex, flat shaded (3V). */
+  readonly normals: Float32Array;
+  /** u v per vertex (2V): faces u = x / width, v = y / height; side walls
+   * u along the outline (metres / the longer side), v across the
+   * thickness (0 back, 1 front). */
+  readonly uvs: Float32Array;
+  /** Three per triangle, counter-clockwise seen from outside, counted from
+   * the shard's own first vertex (I in all). */
+  readonly indices: Uint32Array;
+  /** Shard `i`'s first vertex; n + 1 entries, the last is V. */
+  readonly vertexOffsets: Uint32Array;
+  /** Shard `i`'s first index; n + 1 entries, the last is I. */
+  readonly indexOffsets: Uint32Array;
+  /** The fragment id of each shard. */
+  readonly ids: Uint32Array;
+  /** 1 where the shard is loose (it falls), 0 where the frame holds it. */
+  readonly loose: Uint8Array;
+  /** Face area of each shard, m². */
+  readonly area: Float64Array;
+  /** Mass of each shard, kg (2500 kg/m³). */
+  readonly mass: Float64Array;
+  /** Centre of mass, x y z per shard, metres (3n). */
+  readonly center: Float64Array;
+  /** Inertia tensor about the centre of mass along the pane's axes, kg·m²,
+   * `Ixx, Iyy, Izz, Ixy, Ixz, Iyz` per shard (6n): the tensor's entries,
+   * so `Ixy` is minus the product of inertia. */
+  readonly inertia: Float64Array;
+
+  /** A set from its arrays (`Pane.shards()` and `Pane.fallen()` make
+   * them; the arrays are kept, not copied). */
+  constructor(raw: ShardArrays) {
+    this.count = raw.count;
+    this.positions = raw.positions;
+    this.normals = raw.normals;
+    this.uvs = raw.uvs;
+    this.indices = raw.indices;
+    this.vertexOffsets = raw.vertexOffsets;
+    this.indexOffsets = raw.indexOffsets;
+    this.ids = raw.ids;
+    this.loose = raw.loose;
+    this.area = raw.area;
+    this.mass = raw.mass;
+    this.center = raw.center;
+    this.inertia = raw.inertia;
+  }
+
+  /** Shard `index`'s mesh, as views into the arrays. Throws a RangeError
+   * when `index` is not an integer from 0 to count − 1. */
+  mesh(index: number): ShardMeshView {
+    if (!Number.isInteger(index) || index < 0 || index >= this.count) {
+      throw new RangeError(`shard index ${String(index)} is out of range: ${this.count} shards`);
+    }
+    const [v0, v1] = [this.vertexOffsets[index]!, this.vertexOffsets[index + 1]!];
+    const [i0, i1] = [this.indexOffsets[index]!, this.indexOffsets[index + 1]!];
+    return {
+      positions: this.positions.subarray(3 * v0, 3 * v1),
+      normals: this.normals.subarray(3 * v0, 3 * v1),
+      uvs: this.uvs.subarray(2 * v0, 2 * v1),
+      indices: this.indices.subarray(i0, i1),
+    };
+  }
+}

@@ -1,0 +1,36 @@
+// Step 4 of scripts/npm.sh: node scripts/npm-inline.mjs BINDGEN_DIR WASM OUT_DIR
+// Writes into OUT_DIR the wasm-bindgen glue (splitter_wasm.js, .d.ts) with
+// its default module URL taken out, and inline.js (+ .d.ts): the module's
+// bytes as one base64 string, which src/engine.ts instantiates on import.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+const [bindgen, wasm, out] = process.argv.slice(2);
+if (!out) throw new Error('usage: npm-inline.mjs BINDGEN_DIR WASM OUT_DIR');
+
+// The glue's `init()` falls back to fetching splitter_wasm_bg.wasm beside
+// itself; bundlers see that `new URL(…, import.meta.url)` and look for the
+// file. The package always passes the inlined bytes, so the fallback goes.
+const fallback = /module_or_path = new URL\('splitter_wasm_bg\.wasm', import\.meta\.url\);/g;
+const glue = readFileSync(join(bindgen, 'splitter_wasm.js'), 'utf8');
+const found = glue.match(fallback)?.length ?? 0;
+if (found !== 1) {
+  throw new Error(`expected the glue's default module URL once, found it ${found} times`);
+}
+const patched = glue.replace(
+  fallback,
+  "throw new Error('splitter-glass: the WebAssembly module is inlined; pass its bytes');",
+);
+writeFileSync(join(out, 'splitter_wasm.js'), patched);
+writeFileSync(join(out, 'splitter_wasm.d.ts'), readFileSync(join(bindgen, 'splitter_wasm.d.ts')));
+
+const bytes = readFileSync(wasm);
+writeFileSync(
+  join(out, 'inline.js'),
+  `// The engine's WebAssembly module (${bytes.length} bytes), base64.\n` +
+    `export const base64 = '${bytes.toString('base64')}';\n`,
+);
+writeFileSync(
+  join(out, 'inline.d.ts'),
+  '/** The engine\'s WebAssembly module, base64. */\nexport declare const base64: string;\n',
+);

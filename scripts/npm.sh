@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Builds the npm package splitter-glass (packages/splitter-glass) into
+# target/npm/splitter-glass-<version>.tgz, the output of `npm pack`:
+#   1. cargo build --release --target wasm32-unknown-unknown -p splitter-wasm
+#      --no-default-features: the engine alone, without the physics World
+#      (rapier3d), which the simulator's module (scripts/build-wasm.sh) has
+#   2. wasm-bindgen --target web --weak-refs (a FinalizationRegistry frees
+#      what the garbage collector takes); CLI from scripts/wasm-bindgen-cli.sh
+#   3. wasm-opt -O2 (npm `binaryen`, a devDependency of the package)
+#   4. scripts/npm-inline.mjs: the module's bytes inlined as base64 into
+#      wasm/inline.js, and the glue's default `new URL(…wasm, import.meta.url)`
+#      taken out (bundlers would look for a file that is not there)
+#   5. tsc: src/*.ts → dist/*.js + .d.ts; the glue copied into dist/wasm/
+#   6. npm pack
+# Everything is staged in target/npm/package; the source tree is not
+# written to except packages/splitter-glass/node_modules (npm ci, once).
+# Prints the sizes of the module (raw and gzipped) and of the tarball.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+ROOT=$PWD
+PKG=packages/splitter-glass
+TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
+OUT="$ROOT/target/npm"
+STAGE="$OUT/package"
+BINDGEN="$OUT/bindgen"
+
+step() { printf '==> %s\n' "$*" >&2; }
+started=$SECONDS
+
+rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
+WBG=$(bash scripts/wasm-bindgen-cli.sh)
+
+if [ ! -x "$PKG/node_modules/.bin/tsc" ] || [ ! -x "$PKG/node_modules/.bin/wasm-opt" ]; then
+    step "installing the package's build tools (npm ci: typescript, binaryen)"
+    (cd "$PKG" && npm ci --no-audit --no-fund)
+fi
+
+step "cargo build (wasm32-unknown-unknown, release, no physics)"
+cargo build --release --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
+RAW="$TARGET_DIR/wasm32-unknown-unknown/release/splitter_wasm.wasm"
+
+step "wasm-bindgen --target web --weak-refs"
+rm -rf "$BINDGEN" "$STAGE"
+mkdir -p "$BINDGEN" "$STAGE"
+"$WBG" --target web --weak-refs --out-dir "$BINDGEN" "$RAW"
+
+step "wasm-opt -O2"
+# The post-MVP features rustc targets by default, as in scripts/build-wasm.sh.
+"$PKG/node_modules/.bin/wasm-opt" -O2 \
+    --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+    --enable-reference-types \
+    "$BINDGEN/splitter_wasm_bg.wasm" -o "$BINDGEN/splitter_wasm_bg.opt.wasm"
+
+step "staging $STAGE"
+cp "$PKG/package.json" "$PKG/tsconfig.json" "$PKG/README.md" "$PKG/LICENSE-MIT" \
+    "$PKG/LICENSE-APACHE" "$STAGE/"
+cp -r "$PKG/src" "$STAGE/src"
+mkdir -p "$STAGE/src/wasm"
+node scripts/npm-inline.mjs "$BINDGEN" "$BINDGEN/splitter_wasm_bg.opt.wasm" "$STAGE/src/wasm"
+
+step "tsc"
+(cd "$STAGE" && "$ROOT/$PKG/node_modules/.bin/tsc" -p tsconfig.json)
+mkdir -p "$STAGE/dist/wasm"
+cp "$STAGE"/src/wasm/*.js "$STAGE"/src/wasm/*.d.ts "$STAGE/dist/wasm/"
+
+step "npm pack"
+(cd "$STAGE" && npm pack --pack-destination "$OUT" --silent >/dev/null)
+version=$(node -p "require('$ROOT/$PKG/package.json').version")
+TGZ="$OUT/splitter-glass-$version.tgz"
+
+wasm_bytes=$(wc -c <"$BINDGEN/splitter_wasm_bg.opt.wasm")
+wasm_gz=$(gzip -9 -c "$BINDGEN/splitter_wasm_bg.opt.wasm" | wc -c)
+js_bytes=$(cat "$STAGE"/dist/*.js "$STAGE"/dist/wasm/*.js | wc -c)
+js_gz=$(cat "$STAGE"/dist/*.js "$STAGE"/dist/wasm/*.js | gzip -9 -c | wc -c)
+step "done in $((SECONDS - started)) s: $TGZ ($(wc -c <"$TGZ") bytes)"
+step "  wasm module: $wasm_bytes bytes, $wasm_gz gzipped (-9)"
+step "  all JS loaded on import (wasm inlined as base64): $js_bytes bytes, $js_gz gzipped"
