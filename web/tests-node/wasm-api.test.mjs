@@ -2,9 +2,8 @@
 //   scripts/build-wasm.sh && node --test web/tests-node/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import api from './wasm-module.mjs';
+import { nativeGoldens } from '../../scripts/native-goldens.mjs';
 
 const { Pane, World } = api;
 
@@ -199,56 +198,10 @@ test('a slow strike does not break; reset gives the intact pane', () => {
   assert.equal(pane.fingerprint(), intact);
 });
 
-// The native determinism goldens, read from the engine's own test so the two
-// can never drift apart: the same strikes give the same fingerprint in wasm.
-function nativeGoldens() {
-  const path = fileURLToPath(new URL('../../crates/splitter/tests/goldens.rs', import.meta.url));
-  const source = readFileSync(path, 'utf8');
-  const num = String.raw`-?[\d.]+(?:e-?\d+)?`;
-  const panes = {};
-  // `Pane { width: .., height: .., thickness: .. }` or `Pane::new(w, h, t)`,
-  // the latter maybe `.with_glass(Glass::Kind)`.
-  const paneConst = new RegExp(
-    String.raw`const (\w+): Pane = Pane(?: \{\s*width: (${num}),\s*height: (${num}),\s*thickness: (${num}),?\s*\}|::new\((${num}), (${num}), (${num})\)(?:\.with_glass\(Glass::(\w+)\))?)`,
-    'g',
-  );
-  for (const m of source.matchAll(paneConst)) {
-    const size = (m[2] === undefined ? [m[5], m[6], m[7]] : [m[2], m[3], m[4]]).map(Number);
-    panes[m[1]] = [...size, (m[8] ?? 'Annealed').toLowerCase()];
-  }
-  const points = {};
-  for (const m of source.matchAll(new RegExp(String.raw`const (\w+): Point = Point::new\((${num}), (${num})\)`, 'g'))) {
-    points[m[1]] = [Number(m[2]), Number(m[3])];
-  }
-  const hit = new RegExp(String.raw`\((?:Point::new\((${num}), (${num})\)|(\w+)), (${num}), (\d+)\)`, 'g');
-  const entry = /Golden \{\s*name: "(\w+)",\s*pane: (\w+),\s*hits: &\[([^\]]*)\],\s*knock_out_after: (?:None|Some\((\d+)\)),\s*fingerprint: 0x([0-9a-f_]+),\s*cracks: (\d+),\s*fragments: (\d+),?\s*(?:times: 0x[0-9a-f_]+,?\s*)?\}/g;
-  const goldens = [];
-  for (const m of source.matchAll(entry)) {
-    goldens.push({
-      name: m[1],
-      pane: panes[m[2]],
-      hits: [...m[3].matchAll(hit)].map((h) => ({
-        at: h[3] ? points[h[3]] : [Number(h[1]), Number(h[2])],
-        velocity: Number(h[4]),
-        seed: Number(h[5]),
-      })),
-      knockOutAfter: m[4] === undefined ? null : Number(m[4]),
-      fingerprint: m[5].replaceAll('_', ''),
-      cracks: Number(m[6]),
-      fragments: Number(m[7]),
-    });
-  }
-  return goldens;
-}
-
 test('fingerprints equal the native goldens (determinism native = wasm)', () => {
-  const goldens = nativeGoldens();
-  assert.ok(goldens.length >= 6, `parsed only ${goldens.length} goldens from goldens.rs (has its format changed?)`);
-  for (const g of goldens) {
-    assert.ok(g.pane && g.hits.length > 0, `${g.name}: pane or strikes not parsed`);
+  for (const g of nativeGoldens()) {
     const pane = new Pane(...g.pane);
     g.hits.forEach(({ at, velocity, seed }, i) => {
-      assert.ok(at, `${g.name}: strike point not parsed`);
       if (g.knockOutAfter === i) pane.knockOutLoose();
       pane.strike(at[0], at[1], velocity, seed);
     });

@@ -1,0 +1,245 @@
+// The packed tarball, installed into a fresh project as a user would:
+//   bash scripts/npm.sh && node --test packages/splitter-glass/tests/
+// (SPLITTER_GLASS_TGZ points at another tarball). Needs Node 20 and npm;
+// the toJSON test runs the CLI through cargo.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { nativeGoldens } from '../../../scripts/native-goldens.mjs';
+
+const here = fileURLToPath(new URL('.', import.meta.url));
+const repo = resolve(here, '../../..');
+const version = JSON.parse(readFileSync(join(here, '../package.json'), 'utf8')).version;
+const tarball = resolve(process.env.SPLITTER_GLASS_TGZ ?? join(repo, `target/npm/splitter-glass-${version}.tgz`));
+const tsc = join(here, '../node_modules/.bin/tsc');
+
+let project; // the fresh project's directory
+let api; // the package, imported from there by its name
+
+before(async () => {
+  assert.ok(existsSync(tarball), `no tarball at ${tarball}: run scripts/npm.sh first`);
+  project = mkdtempSync(join(tmpdir(), 'splitter-glass-user-'));
+  writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'user', private: true, type: 'module' }));
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--loglevel=error', tarball], { cwd: project, stdio: 'inherit' });
+  writeFileSync(join(project, 'entry.mjs'), "export * from 'splitter-glass';\n");
+  api = await import(pathToFileURL(join(project, 'entry.mjs')).href);
+});
+
+after(() => {
+  if (project) rmSync(project, { recursive: true, force: true });
+});
+
+/** `fn` throws an instance of `kind` (exactly that class) whose message matches `pattern`. */
+function throwsKind(fn, kind, pattern, what) {
+  assert.throws(fn, (e) => {
+    assert.equal(e?.constructor, kind, `${what}: ${e} is not a ${kind.name}`);
+    assert.match(e.message, pattern, what);
+    return true;
+  });
+}
+
+test('the tarball installs with no dependencies and imports from Node ESM with no init call', () => {
+  const installed = JSON.parse(readFileSync(join(project, 'node_modules/splitter-glass/package.json'), 'utf8'));
+  assert.equal(installed.type, 'module');
+  assert.deepEqual(installed.dependencies ?? {}, {});
+  assert.ok(installed.exports['.'].types && installed.exports['.'].default);
+  // The wasm is inlined: no .wasm file ships.
+  const files = execFileSync('tar', ['-tzf', tarball], { encoding: 'utf8' }).split('\n');
+  assert.ok(!files.some((f) => f.endsWith('.wasm')), files.join(' '));
+  assert.ok(files.includes('package/dist/index.d.ts'));
+  const pane = new api.Pane();
+  assert.equal(pane.fragmentCount, 1);
+  pane.free();
+});
+
+test('a TypeScript file using the whole API type-checks with tsc --strict and runs', async () => {
+  cpSync(join(here, 'consumer'), join(project, 'consumer'), { recursive: true });
+  execFileSync(tsc, ['-p', join(project, 'consumer/tsconfig.json')], { stdio: 'inherit' });
+  const { run } = await import(pathToFileURL(join(project, 'consumer/out/everything.js')).href);
+  const s = run();
+  assert.equal(s.report.hit, 'glass');
+  assert.ok(s.report.broke && s.fragments > 1 && s.cracks > 0);
+  assert.ok(s.loose > 0 && s.fallen === s.loose && s.fallenShards === s.loose);
+  assert.ok(Math.abs(s.massKg - 2500 * 1.4 * 1.4 * 0.006) < 1e-9, `mass ${s.massKg}`);
+  assert.match(s.fingerprint, /^[0-9a-f]{16}$/);
+  assert.ok(s.jsonBytes > 1000 && s.glbBytes > 1000);
+  assert.equal(s.disposed, true, '`using` freed the pane at the end of its block');
+});
+
+/** Every per-shard value of `one` (pane.shard(i)) against shard `i` of `bulk`. */
+function assertSameShard(bulk, i, one, what) {
+  assert.equal(bulk.ids[i], one.id, `${what}: id`);
+  assert.equal(bulk.loose[i], one.loose ? 1 : 0, `${what}: loose`);
+  assert.equal(bulk.area[i], one.area, `${what}: area`);
+  assert.equal(bulk.mass[i], one.mass, `${what}: mass`);
+  assert.deepEqual(bulk.center.subarray(3 * i, 3 * i + 3), one.center, `${what}: center`);
+  assert.deepEqual(bulk.inertia.subarray(6 * i, 6 * i + 6), one.inertia, `${what}: inertia`);
+  const mesh = bulk.mesh(i);
+  for (const key of ['positions', 'normals', 'uvs', 'indices']) {
+    assert.deepEqual(mesh[key], one[key], `${what}: ${key}`);
+  }
+}
+
+test('bulk readout equals the per-shard data, in place and fallen', () => {
+  const cases = [
+    { options: {}, strikes: [{ x: 0.7, y: 0.7, velocity: 30, seed: 3 }] },
+    { options: { glass: 'laminated' }, strikes: [{ x: 0.7, y: 0.7, velocity: 45, seed: 40 }] },
+    { options: { glass: 'tempered', width: 0.4, height: 0.3 }, strikes: [{ x: 0.15, y: 0.1, velocity: 100, seed: 30 }] },
+  ];
+  for (const { options, strikes } of cases) {
+    const what = options.glass ?? 'annealed';
+    const pane = new api.Pane(options);
+    for (const s of strikes) pane.strike(s);
+    const bulk = pane.shards();
+    assert.equal(bulk.count, pane.fragmentCount, what);
+    assert.ok(bulk.count > 10, `${what}: ${bulk.count} shards`);
+    assert.equal(bulk.vertexOffsets.length, bulk.count + 1);
+    assert.equal(bulk.vertexOffsets[bulk.count], bulk.positions.length / 3);
+    assert.equal(bulk.indexOffsets[bulk.count], bulk.indices.length);
+    for (let i = 0; i < bulk.count; i++) assertSameShard(bulk, i, pane.shard(i), `${what} shard ${i}`);
+    const ids = pane.knockOutLoose();
+    assert.ok(ids.length > 0, `${what}: something falls`);
+    const fallen = pane.fallen();
+    assert.deepEqual(fallen.ids, ids);
+    for (let i = 0; i < fallen.count; i++) assertSameShard(fallen, i, pane.fallenShard(i), `${what} fallen ${i}`);
+    pane.free();
+  }
+});
+
+test('fingerprints equal the native goldens (crates/splitter/tests/goldens.rs)', () => {
+  for (const g of nativeGoldens()) {
+    const [width, height, thickness, glass] = g.pane;
+    const pane = new api.Pane({ width, height, thickness, glass });
+    g.hits.forEach(({ at: [x, y], velocity, seed }, i) => {
+      if (g.knockOutAfter === i) pane.knockOutLoose();
+      pane.strike({ x, y, velocity, seed });
+    });
+    assert.equal(pane.cracks().count, g.cracks, `${g.name}: cracks`);
+    assert.equal(pane.fragmentCount, g.fragments, `${g.name}: fragments`);
+    assert.equal(pane.fingerprint(), g.fingerprint, `${g.name}: fingerprint`);
+    pane.free();
+  }
+});
+
+test("toJSON() is the CLI's JSON, byte for byte", () => {
+  const cases = [
+    { args: ['--velocity', '25', '--seed', '7'], options: {}, strikes: [[0.7, 0.7, 25]], seed: 7 },
+    {
+      args: ['--strike', '0.7,0.7,30', '--strike', '0.3,1.1,8', '--strike', '0.7,0.7,10', '--seed', '12'],
+      options: {},
+      strikes: [[0.7, 0.7, 30], [0.3, 1.1, 8], [0.7, 0.7, 10]],
+      seed: 12,
+    },
+    {
+      args: ['--glass', 'laminated', '--width', '1', '--height', '1.2', '--thickness', '0.0068', '--at', '0.5,0.6', '--velocity', '45', '--seed', '40'],
+      options: { glass: 'laminated', width: 1, height: 1.2, thickness: 0.0068 },
+      strikes: [[0.5, 0.6, 45]],
+      seed: 40,
+    },
+    {
+      args: ['--glass', 'tempered', '--width', '0.4', '--height', '0.3', '--at', '0.15,0.1', '--velocity', '100', '--seed', '30'],
+      options: { glass: 'tempered', width: 0.4, height: 0.3 },
+      strikes: [[0.15, 0.1, 100]],
+      seed: 30,
+    },
+  ];
+  for (const [n, c] of cases.entries()) {
+    const file = join(project, `cli-${n}.json`);
+    execFileSync('cargo', ['run', '--release', '-q', '-p', 'splitter-cli', '--', 'break', ...c.args, '-o', file], {
+      cwd: repo,
+      stdio: ['ignore', 'ignore', 'inherit'],
+    });
+    const pane = new api.Pane(c.options);
+    // Strike i uses seed N + i, as the CLI does.
+    c.strikes.forEach(([x, y, velocity], i) => pane.strike({ x, y, velocity, seed: c.seed + i }));
+    const ours = Buffer.from(pane.toJSON(), 'utf8');
+    assert.ok(ours.equals(readFileSync(file)), `case ${n} (${c.args.join(' ')}): the bytes differ`);
+    pane.free();
+  }
+});
+
+test('bad options throw TypeError or RangeError with a clear message, and the module keeps working', () => {
+  const { Pane } = api;
+  const pane = new Pane();
+  const before = pane.fingerprint();
+  const bad = [
+    [() => new Pane(5), TypeError, /Pane options must be an object/],
+    [() => new Pane(null), TypeError, /Pane options must be an object/],
+    [() => new Pane({ widht: 1 }), TypeError, /unknown option 'widht'/],
+    [() => new Pane({ width: '1.4' }), TypeError, /width must be a number, got the string '1.4'/],
+    [() => new Pane({ height: null }), TypeError, /height must be a number, got null/],
+    [() => new Pane({ glass: 42 }), TypeError, /glass must be a string, got the number 42/],
+    [() => new Pane({ width: 0 }), RangeError, /pane width = 0 is out of range/],
+    [() => new Pane({ thickness: -0.006 }), RangeError, /thickness/],
+    [() => new Pane({ width: 1e9 }), RangeError, /out of range/],
+    [() => new Pane({ width: NaN }), RangeError, /finite/],
+    [() => new Pane({ width: 10, height: 0.05 }), RangeError, /aspect ratio/],
+    [() => new Pane({ glass: 'plexiglass' }), RangeError, /unknown glass 'plexiglass'/],
+    [() => pane.strike(), TypeError, /strike options must be an object/],
+    [() => pane.strike({ x: 0.7, y: 0.7 }), TypeError, /velocity must be a number, got undefined/],
+    [() => pane.strike({ x: 0.7, y: 0.7, velocity: 20, speed: 3 }), TypeError, /unknown option 'speed'/],
+    [() => pane.strike({ x: 7n, y: 0.7, velocity: 20 }), TypeError, /x must be a number/],
+    [() => pane.strike({ x: 2, y: 0.7, velocity: 20 }), RangeError, /off the pane/],
+    [() => pane.strike({ x: 0.7, y: Infinity, velocity: 20 }), RangeError, /finite/],
+    [() => pane.strike({ x: 0.7, y: 0.7, velocity: 5000 }), RangeError, /velocity/],
+    [() => pane.strike({ x: 0.7, y: 0.7, velocity: 20, seed: -1 }), RangeError, /seed must be a non-negative integer/],
+    [() => pane.strike({ x: 0.7, y: 0.7, velocity: 20, seed: 0.5 }), RangeError, /seed/],
+    [() => pane.shard(1), RangeError, /out of range/],
+    [() => pane.shard('0'), TypeError, /index must be a number/],
+    [() => pane.fallenShard(0), RangeError, /there are none/],
+  ];
+  for (const [fn, kind, pattern] of bad) throwsKind(fn, kind, pattern, fn.toString());
+  // Nothing changed, and the module works on.
+  assert.equal(pane.fingerprint(), before);
+  assert.equal(pane.strikeCount, 0);
+  const report = pane.strike({ x: 0.7, y: 0.7, velocity: 20, seed: 1 });
+  assert.ok(report.broke);
+  const fresh = new Pane();
+  fresh.strike({ x: 0.7, y: 0.7, velocity: 20, seed: 1 });
+  assert.equal(fresh.fingerprint(), pane.fingerprint());
+  fresh.free();
+  pane.free();
+});
+
+test('free() and Symbol.dispose release a pane; using it afterwards throws', () => {
+  const pane = new api.Pane();
+  pane.strike({ x: 0.7, y: 0.7, velocity: 20 });
+  assert.equal(api.Pane.prototype[Symbol.dispose], api.Pane.prototype.free);
+  pane.free();
+  pane.free(); // twice is fine
+  throwsKind(() => pane.fingerprint(), Error, /freed/, 'fingerprint after free');
+  throwsKind(() => pane.shards(), Error, /freed/, 'shards after free');
+});
+
+test('the FinalizationRegistry frees panes the garbage collector takes', () => {
+  // In a child with --expose-gc: 400 broken panes dropped unfreed leave the
+  // wasm memory where 40 of them left it, as freed ones do; without the
+  // registry it would grow by about ten times that.
+  const script = join(project, 'gc.mjs');
+  writeFileSync(
+    script,
+    `import { Pane } from 'splitter-glass';
+const glue = await import(new URL('./node_modules/splitter-glass/dist/wasm/splitter_wasm.js', import.meta.url));
+const memory = () => glue.initSync().memory.buffer.byteLength;
+const tick = () => new Promise((r) => setTimeout(r, 0));
+async function churn(n) {
+  for (let i = 0; i < n; i++) {
+    new Pane().strike({ x: 0.7, y: 0.7, velocity: 40, seed: i });
+    if (i % 20 === 19) { globalThis.gc(); await tick(); }
+  }
+  globalThis.gc(); await tick();
+}
+await churn(40);
+const warm = memory();
+await churn(400);
+process.stdout.write(JSON.stringify({ warm, after: memory() }));
+`,
+  );
+  const out = execFileSync(process.execPath, ['--expose-gc', script], { cwd: project, encoding: 'utf8' });
+  const { warm, after } = JSON.parse(out);
+  assert.ok(after <= 2 * warm, `wasm memory grew from ${warm} to ${after} bytes`);
+});
