@@ -6,10 +6,11 @@
 #   make gallery - the CLI's pictures: out/gallery.png, out/fracture.{svg,json,glb}
 #   make bench   - criterion benchmarks of the engine and the physics
 #   make wheel   - the Python package: target/wheels/splitter_glass-*.whl
+#   make npm     - the npm package: target/npm/splitter-glass-<version>.tgz
 
 PORT ?= 8080
 
-.PHONY: demo web test gallery bench wheel clean
+.PHONY: demo web test gallery bench wheel npm clean
 
 demo: web
 	@echo ""
@@ -42,6 +43,9 @@ bench:
 
 wheel:
 	bash scripts/wheel.sh
+
+npm:
+	bash scripts/npm.sh
 
 clean:
 	cargo clean

@@ -19,6 +19,8 @@ cargo fmt --all -- --check
 
 step "lint"
 cargo clippy --workspace --all-targets -- -D warnings
+# The npm package's core module: splitter-wasm without its physics.
+cargo clippy -p splitter-wasm --no-default-features --all-targets -- -D warnings
 
 step "docs"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
@@ -52,6 +54,10 @@ bash scripts/build-wasm.sh
 
 step "wasm API under Node"
 node --test web/tests-node/
+
+step "npm package splitter-glass (make npm): the tarball installed into a fresh project (Node ESM, tsc --strict, goldens, the CLI's JSON bytes, errors, memory)"
+bash scripts/npm.sh
+node --test packages/splitter-glass/tests/
 
 step "web app builds and passes its browser tests (Chromium headless, software WebGL)"
 (cd web && npm test)

@@ -5,7 +5,7 @@
 
 use crate::pane::Pane;
 use js_sys::{Float32Array, Float64Array, Uint32Array, Uint8Array};
-use splitter::Shard;
+use splitter::solid::ShardBuffers as Buffers;
 use wasm_bindgen::prelude::*;
 
 /// Every shard of a set (the pieces in place, or the fallen ones) in flat
@@ -13,7 +13,7 @@ use wasm_bindgen::prelude::*;
 /// in `docs/bulk-shards.md`. Pane frame, metres, kg. Each getter returns a
 /// fresh copy, owned by JS.
 #[wasm_bindgen]
-pub struct ShardBuffers(splitter::solid::ShardBuffers);
+pub struct ShardBuffers(Buffers);
 
 #[wasm_bindgen]
 impl ShardBuffers {
@@ -104,7 +104,8 @@ impl Pane {
     /// order, in one set of flat arrays.
     #[wasm_bindgen(js_name = shardBuffers)]
     pub fn shard_buffers(&self) -> ShardBuffers {
-        ShardBuffers(self.fracture().shards().collect())
+        let fracture = self.fracture();
+        ShardBuffers(Buffers::of(fracture.fragments(), fracture.pane()))
     }
 
     /// Every piece knocked out of the pane as a solid, in the order they
@@ -112,14 +113,7 @@ impl Pane {
     #[wasm_bindgen(js_name = fallenBuffers)]
     pub fn fallen_buffers(&self) -> ShardBuffers {
         let fracture = self.fracture();
-        let pane = fracture.pane();
-        ShardBuffers(
-            fracture
-                .fallen()
-                .iter()
-                .map(|f| Shard::of(f, pane))
-                .collect(),
-        )
+        ShardBuffers(Buffers::of(fracture.fallen(), fracture.pane()))
     }
 
     /// The `splitter.fracture/1` JSON document: the same text as the CLI's

@@ -2,7 +2,9 @@
 //! package and the npm package hand out (documented in
 //! `docs/bulk-shards.md`).
 
-use super::Shard;
+use super::{mass_of, MassProperties, Shard, ShardMesh};
+use crate::fragments::Fragment;
+use crate::pane::Pane;
 
 /// Every shard of a set, concatenated into flat arrays, shard after shard.
 ///
@@ -99,6 +101,57 @@ impl ShardBuffers {
         self.positions.len() / 3
     }
 
+    /// The solids of `fragments`, extruded to `pane`'s thickness, built
+    /// straight into the flat arrays: equal to collecting [`Shard::of`] of
+    /// each (as `fracture.shards().collect()`), without a mesh per shard
+    /// in between, so several times faster for many small pieces.
+    pub fn of(fragments: &[Fragment], pane: &Pane) -> ShardBuffers {
+        let (vertices, indices) = fragments
+            .iter()
+            .map(ShardMesh::counts)
+            .fold((0, 0), |(v, i), (fv, fi)| (v + fv, i + fi));
+        let mut mesh = ShardMesh {
+            positions: Vec::with_capacity(3 * vertices),
+            normals: Vec::with_capacity(3 * vertices),
+            uvs: Vec::with_capacity(2 * vertices),
+            indices: Vec::with_capacity(indices),
+        };
+        let n = fragments.len();
+        let starting_at_zero = || {
+            let mut offsets = Vec::with_capacity(n + 1);
+            offsets.push(0);
+            offsets
+        };
+        let mut buffers = ShardBuffers {
+            positions: Vec::new(),
+            normals: Vec::new(),
+            uvs: Vec::new(),
+            indices: Vec::new(),
+            vertex_offsets: starting_at_zero(),
+            index_offsets: starting_at_zero(),
+            ids: Vec::with_capacity(n),
+            loose: Vec::with_capacity(n),
+            area: Vec::with_capacity(n),
+            mass: Vec::with_capacity(n),
+            center: Vec::with_capacity(3 * n),
+            inertia: Vec::with_capacity(6 * n),
+        };
+        for fragment in fragments {
+            mesh.append(fragment, pane);
+            buffers.vertex_offsets.push(mesh.vertex_count() as u32);
+            buffers.index_offsets.push(mesh.indices.len() as u32);
+            let mass = mass_of(fragment, pane);
+            buffers.push_properties(fragment.id, fragment.loose, fragment.area, &mass);
+        }
+        ShardBuffers {
+            positions: mesh.positions,
+            normals: mesh.normals,
+            uvs: mesh.uvs,
+            indices: mesh.indices,
+            ..buffers
+        }
+    }
+
     /// Appends `shard` after the others. Counts are kept in `u32`, as the
     /// GPU buffers they feed: at most 2³² − 1 vertices and indices in all.
     pub fn push(&mut self, shard: &Shard) {
@@ -109,10 +162,14 @@ impl ShardBuffers {
         self.indices.extend_from_slice(&mesh.indices);
         self.vertex_offsets.push(self.vertex_count() as u32);
         self.index_offsets.push(self.indices.len() as u32);
-        self.ids.push(shard.id);
-        self.loose.push(shard.loose as u8);
-        self.area.push(shard.area);
-        let mass = &shard.mass;
+        self.push_properties(shard.id, shard.loose, shard.area, &shard.mass);
+    }
+
+    /// Appends one shard's id, looseness, area and mass properties.
+    fn push_properties(&mut self, id: u32, loose: bool, area: f64, mass: &MassProperties) {
+        self.ids.push(id);
+        self.loose.push(loose as u8);
+        self.area.push(area);
         self.mass.push(mass.mass);
         self.center.extend_from_slice(&mass.center);
         let i = &mass.inertia;
@@ -128,5 +185,55 @@ impl FromIterator<Shard> for ShardBuffers {
             buffers.push(&shard);
         }
         buffers
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Fracture, Glass, Model, Point, Strike};
+
+    #[test]
+    fn built_in_place_equals_collected_shard_by_shard() {
+        let cases = [
+            (Pane::default(), Point::new(0.7, 0.7), 30.0, 3),
+            (
+                Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated),
+                Point::new(0.5, 0.6),
+                45.0,
+                40,
+            ),
+            (
+                Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered),
+                Point::new(0.15, 0.1),
+                100.0,
+                30,
+            ),
+        ];
+        let mut holes = false;
+        for (pane, at, velocity, seed) in cases {
+            let mut fracture = Fracture::of(
+                &pane,
+                &Strike::new(at, velocity, seed),
+                &Model::splitter_2004(),
+            )
+            .unwrap();
+            assert!(fracture.fragments().len() > 10);
+            holes |= fracture.fragments().iter().any(|f| !f.holes.is_empty());
+            let collected: ShardBuffers = fracture.shards().collect();
+            assert_eq!(ShardBuffers::of(fracture.fragments(), &pane), collected);
+            fracture.knock_out_loose();
+            let fallen: ShardBuffers = fracture
+                .fallen()
+                .iter()
+                .map(|f| Shard::of(f, &pane))
+                .collect();
+            assert!(!fallen.is_empty());
+            assert_eq!(ShardBuffers::of(fracture.fallen(), &pane), fallen);
+        }
+        assert_eq!(
+            ShardBuffers::of(&[], &Pane::default()),
+            ShardBuffers::default()
+        );
     }
 }

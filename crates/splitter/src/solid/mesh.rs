@@ -37,19 +37,48 @@ impl ShardMesh {
 
     /// The closed surface of `fragment` extruded to `pane.thickness`.
     pub fn extrude(fragment: &Fragment, pane: &Pane) -> ShardMesh {
-        let mut mesh = ShardMesh::default();
-        let half = 0.5 * pane.thickness;
-        mesh.add_face(fragment, pane, half, 1.0);
-        mesh.add_face(fragment, pane, -half, -1.0);
-        let along_scale = 1.0 / pane.width.max(pane.height);
-        for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
-            mesh.add_walls(ring, half, along_scale);
-        }
+        let (vertices, indices) = ShardMesh::counts(fragment);
+        let mut mesh = ShardMesh {
+            positions: Vec::with_capacity(3 * vertices),
+            normals: Vec::with_capacity(3 * vertices),
+            uvs: Vec::with_capacity(2 * vertices),
+            indices: Vec::with_capacity(indices),
+        };
+        mesh.append(fragment, pane);
         mesh
     }
 
-    fn push_vertex(&mut self, p: Point, z: f64, normal: [f64; 3], uv: [f64; 2]) -> u32 {
-        let index = self.vertex_count() as u32;
+    /// The number of vertices and of indices of `fragment`'s mesh: each
+    /// face has the triangulation's vertices, each outline edge a wall of
+    /// four vertices and two triangles.
+    pub(crate) fn counts(fragment: &Fragment) -> (usize, usize) {
+        let t = &fragment.triangles;
+        let edges: usize =
+            fragment.outer.len() + fragment.holes.iter().map(Vec::len).sum::<usize>();
+        (
+            2 * t.vertices.len() + 4 * edges,
+            2 * t.indices.len() + 6 * edges,
+        )
+    }
+
+    /// Appends `fragment`'s closed surface (as [`ShardMesh::extrude`])
+    /// after the vertices already here, its indices counted from its own
+    /// first vertex: [`super::ShardBuffers`] builds many shards this way
+    /// into one set of arrays.
+    pub(crate) fn append(&mut self, fragment: &Fragment, pane: &Pane) {
+        let first = self.vertex_count() as u32;
+        let half = 0.5 * pane.thickness;
+        self.add_face(fragment, pane, first, half, 1.0);
+        self.add_face(fragment, pane, first, -half, -1.0);
+        let along_scale = 1.0 / pane.width.max(pane.height);
+        for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
+            self.add_walls(ring, first, half, along_scale);
+        }
+    }
+
+    /// Appends a vertex; returns its index counted from vertex `first`.
+    fn push_vertex(&mut self, first: u32, p: Point, z: f64, normal: [f64; 3], uv: [f64; 2]) -> u32 {
+        let index = self.vertex_count() as u32 - first;
         self.positions
             .extend_from_slice(&[p.x as f32, p.y as f32, z as f32]);
         self.normals.extend(normal.iter().map(|&n| n as f32));
@@ -58,12 +87,12 @@ impl ShardMesh {
     }
 
     /// One flat face at height `z`, facing `side` (+1 front, −1 back).
-    fn add_face(&mut self, fragment: &Fragment, pane: &Pane, z: f64, side: f64) {
+    fn add_face(&mut self, fragment: &Fragment, pane: &Pane, first: u32, z: f64, side: f64) {
         let triangles = &fragment.triangles;
-        let base = self.vertex_count() as u32;
+        let base = self.vertex_count() as u32 - first;
         for &p in &triangles.vertices {
             let uv = [p.x / pane.width, p.y / pane.height];
-            self.push_vertex(p, z, [0.0, 0.0, side], uv);
+            self.push_vertex(first, p, z, [0.0, 0.0, side], uv);
         }
         for t in triangles.indices.chunks_exact(3) {
             // The triangles are counter-clockwise seen from +z; the back
@@ -81,7 +110,7 @@ impl ShardMesh {
     /// One wall per edge of `ring`. Rings keep the material on their left
     /// (outer counter-clockwise, holes clockwise), so the outward normal of
     /// the edge a → b points to its right.
-    fn add_walls(&mut self, ring: &[Point], half: f64, along_scale: f64) {
+    fn add_walls(&mut self, ring: &[Point], first: u32, half: f64, along_scale: f64) {
         let mut along = 0.0;
         for (i, &a) in ring.iter().enumerate() {
             let b = ring[(i + 1) % ring.len()];
@@ -90,10 +119,10 @@ impl ShardMesh {
             let normal = [d.y / length, -d.x / length, 0.0];
             let (u0, u1) = (along * along_scale, (along + length) * along_scale);
             along += length;
-            let a0 = self.push_vertex(a, -half, normal, [u0, 0.0]);
-            let b0 = self.push_vertex(b, -half, normal, [u1, 0.0]);
-            let b1 = self.push_vertex(b, half, normal, [u1, 1.0]);
-            let a1 = self.push_vertex(a, half, normal, [u0, 1.0]);
+            let a0 = self.push_vertex(first, a, -half, normal, [u0, 0.0]);
+            let b0 = self.push_vertex(first, b, -half, normal, [u1, 0.0]);
+            let b1 = self.push_vertex(first, b, half, normal, [u1, 1.0]);
+            let a1 = self.push_vertex(first, a, half, normal, [u0, 1.0]);
             self.indices.extend_from_slice(&[a0, b0, b1, a0, b1, a1]);
         }
     }

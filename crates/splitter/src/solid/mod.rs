@@ -42,7 +42,12 @@ impl Shard {
             loose: fragment.loose,
             area: fragment.area,
             mesh: ShardMesh::extrude(fragment, pane),
-            mass: MassProperties::of_slab(&fragment.triangles, pane.thickness, GLASS_DENSITY),
+            mass: mass_of(fragment, pane),
         }
     }
+}
+
+/// The mass properties of `fragment` as a slab of `pane`'s thickness.
+fn mass_of(fragment: &Fragment, pane: &Pane) -> MassProperties {
+    MassProperties::of_slab(&fragment.triangles, pane.thickness, GLASS_DENSITY)
 }
