@@ -231,6 +231,10 @@ mod tests {
             assert!(!fallen.is_empty());
             assert_eq!(ShardBuffers::of(fracture.fallen(), &pane), fallen);
         }
+        assert!(
+            holes,
+            "no case has a piece with a hole (whose walls are built too)"
+        );
         assert_eq!(
             ShardBuffers::of(&[], &Pane::default()),
             ShardBuffers::default()
