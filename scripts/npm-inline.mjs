@@ -1,9 +1,13 @@
 // Step 4 of scripts/npm.sh: node scripts/npm-inline.mjs BINDGEN_DIR WASM OUT_DIR
 // Writes into OUT_DIR the wasm-bindgen glue (splitter_wasm.js, .d.ts) with
-// its default module URL taken out, and inline.js (+ .d.ts): the module's
-// bytes as one base64 string, which src/engine.ts instantiates on import.
+// its default module URL taken out, and inline.js (+ .d.ts): the module
+// gzipped, as one base64 string, which src/engine.ts inflates and
+// instantiates on import. Gzipped first, the string is about a third of
+// the module's size (base64 of the raw module gzips only to half of it),
+// so what a page downloads is close to the module's own gzipped size.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
 
 const [bindgen, wasm, out] = process.argv.slice(2);
 if (!out) throw new Error('usage: npm-inline.mjs BINDGEN_DIR WASM OUT_DIR');
@@ -25,12 +29,13 @@ writeFileSync(join(out, 'splitter_wasm.js'), patched);
 writeFileSync(join(out, 'splitter_wasm.d.ts'), readFileSync(join(bindgen, 'splitter_wasm.d.ts')));
 
 const bytes = readFileSync(wasm);
+const gzipped = gzipSync(bytes, { level: 9 });
 writeFileSync(
   join(out, 'inline.js'),
-  `// The engine's WebAssembly module (${bytes.length} bytes), base64.\n` +
-    `export const base64 = '${bytes.toString('base64')}';\n`,
+  `// The engine's WebAssembly module (${bytes.length} bytes), gzipped (${gzipped.length}), base64.\n` +
+    `export const gzipBase64 = '${gzipped.toString('base64')}';\n`,
 );
 writeFileSync(
   join(out, 'inline.d.ts'),
-  '/** The engine\'s WebAssembly module, base64. */\nexport declare const base64: string;\n',
+  '/** The engine\'s WebAssembly module, gzipped, base64. */\nexport declare const gzipBase64: string;\n',
 );

@@ -7,7 +7,7 @@
 #   2. wasm-bindgen --target web --weak-refs (a FinalizationRegistry frees
 #      what the garbage collector takes); CLI from scripts/wasm-bindgen-cli.sh
 #   3. wasm-opt -O2 (npm `binaryen`, a devDependency of the package)
-#   4. scripts/npm-inline.mjs: the module's bytes inlined as base64 into
+#   4. scripts/npm-inline.mjs: the module gzipped and inlined as base64 into
 #      wasm/inline.js, and the glue's default `new URL(…wasm, import.meta.url)`
 #      taken out (bundlers would look for a file that is not there)
 #   5. tsc: src/*.ts → dist/*.js + .d.ts; the glue copied into dist/wasm/
@@ -76,4 +76,4 @@ js_bytes=$(cat "$STAGE"/dist/*.js "$STAGE"/dist/wasm/*.js | wc -c)
 js_gz=$(cat "$STAGE"/dist/*.js "$STAGE"/dist/wasm/*.js | gzip -9 -c | wc -c)
 step "done in $((SECONDS - started)) s: $TGZ ($(wc -c <"$TGZ") bytes)"
 step "  wasm module: $wasm_bytes bytes, $wasm_gz gzipped (-9)"
-step "  all JS loaded on import (wasm inlined as base64): $js_bytes bytes, $js_gz gzipped"
+step "  all JS loaded on import (the module inlined gzipped, base64): $js_bytes bytes, $js_gz gzipped"

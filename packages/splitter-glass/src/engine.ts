@@ -1,11 +1,27 @@
 // The engine's WebAssembly module, instantiated once, when this package is
 // first imported (a top-level await): no init call, no bundler setup. The
-// module's bytes are inlined in ./wasm/inline.js as base64, as in rapier's
-// -compat builds; the glue in ./wasm/splitter_wasm.js is wasm-bindgen's
+// module is inlined in ./wasm/inline.js, gzipped and base64-encoded (as in
+// rapier's -compat builds, which inline it ungzipped), and inflated with
+// the web's DecompressionStream (Node 18+, Chrome 80+, Firefox 113+,
+// Safari 16.4+). The glue in ./wasm/splitter_wasm.js is wasm-bindgen's
 // (`--target web --weak-refs`: a FinalizationRegistry frees what the
 // garbage collector takes). Both are written by scripts/npm.sh.
 import init from './wasm/splitter_wasm.js';
-import { base64 } from './wasm/inline.js';
+import { gzipBase64 } from './wasm/inline.js';
+
+// The web APIs used here, which the ES2022 library does not declare (the
+// package's types need neither the DOM's nor Node's).
+declare class DecompressionStream {
+  constructor(format: 'gzip');
+}
+declare class Blob {
+  constructor(parts: Uint8Array[]);
+  stream(): { pipeThrough(transform: DecompressionStream): unknown };
+}
+declare class Response {
+  constructor(body: unknown);
+  arrayBuffer(): Promise<ArrayBuffer>;
+}
 
 export {
   Pane as RawPane,
@@ -35,4 +51,13 @@ export function decodeBase64(text: string): Uint8Array {
   return bytes;
 }
 
-await init({ module_or_path: decodeBase64(base64) });
+/** The bytes that `gzipped` inflates to. */
+async function gunzip(gzipped: Uint8Array): Promise<ArrayBuffer> {
+  if (typeof DecompressionStream !== 'function') {
+    throw new Error('splitter-glass needs DecompressionStream (Node 18+, current browsers)');
+  }
+  const inflated = new Blob([gzipped]).stream().pipeThrough(new DecompressionStream('gzip'));
+  return new Response(inflated).arrayBuffer();
+}
+
+await init({ module_or_path: await gunzip(decodeBase64(gzipBase64)) });
