@@ -31,8 +31,10 @@ started=$SECONDS
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
 WBG=$(bash scripts/wasm-bindgen-cli.sh)
 
-if [ ! -x "$PKG/node_modules/.bin/tsc" ] || [ ! -x "$PKG/node_modules/.bin/wasm-opt" ]; then
-    step "installing the package's build tools (npm ci: typescript, binaryen)"
+# node_modules/.package-lock.json is npm's record of what it installed.
+if [ ! -f "$PKG/node_modules/.package-lock.json" ] ||
+    [ "$PKG/package-lock.json" -nt "$PKG/node_modules/.package-lock.json" ]; then
+    step "installing the package's build and test tools (npm ci: typescript, binaryen, vite, playwright-core)"
     (cd "$PKG" && npm ci --no-audit --no-fund)
 fi
 
