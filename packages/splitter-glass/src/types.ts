@@ -11,13 +11,13 @@ export type Glass = 'annealed' | 'tempered' | 'laminated';
 /** The options of `new Pane(options)`; every one has a default. */
 export interface PaneOptions {
   /** Width, metres: 0.01–100, at most 100 times the height. Default 1.4. */
-  width?: number;
+  width?: number | undefined;
   /** Height, metres: 0.01–100, at most 100 times the width. Default 1.4. */
-  height?: number;
+  height?: number | undefined;
   /** Thickness, metres: 0.0005–0.1. Default 0.006 (6 mm). */
-  thickness?: number;
+  thickness?: number | undefined;
   /** The kind of glass (any case). Default `'annealed'`. */
-  glass?: Glass;
+  glass?: Glass | undefined;
 }
 
 /** The options of `pane.strike(options)`. */
@@ -32,7 +32,7 @@ export interface StrikeOptions {
   /** Seed of the strike's random stream: an integer 0 to 2^53. The same
    * strikes with the same seeds give the same fracture, bit for bit, on
    * every platform. Default 0. */
-  seed?: number;
+  seed?: number | undefined;
 }
 
 /** What one strike did. */

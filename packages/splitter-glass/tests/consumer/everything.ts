@@ -44,6 +44,10 @@ export function run(): Summary {
   check(pane.fragmentCount === 1 && pane.strikeCount === 0, 'intact');
 
   const hit: StrikeOptions = { x: 0.7, y: 0.7, velocity: 30, seed: 2 };
+  const defaults: PaneOptions = { width: undefined, glass: undefined }; // undefined: the default
+  const byDefault = new Pane(defaults);
+  check(byDefault.width === 1.4 && byDefault.glass === 'annealed', 'undefined is the default');
+  byDefault.free();
   const report: StrikeReport = pane.strike(hit);
   check(report.broke && report.hit === 'glass' && report.fragment === 0, 'the strike breaks it');
   check(Math.abs(report.limit + report.energy - 30) < 1e-9, 'limit + energy = velocity');
