@@ -55,5 +55,5 @@ pub use pane::{
     MIN_THICKNESS,
 };
 pub use rng::Random;
-pub use solid::{MassProperties, Shard, ShardMesh, GLASS_DENSITY};
+pub use solid::{convex_parts, MassProperties, Shard, ShardMesh, GLASS_DENSITY};
 pub use triangulate::{Triangles, COVERAGE_TOLERANCE};

@@ -6,10 +6,12 @@
 //! lower-left corner, z through the thickness, +z towards the front.
 
 mod buffers;
+mod convex;
 mod mass;
 mod mesh;
 
 pub use buffers::ShardBuffers;
+pub use convex::convex_parts;
 pub use mass::MassProperties;
 pub use mesh::ShardMesh;
 
@@ -44,5 +46,11 @@ impl Shard {
             mesh: ShardMesh::extrude(fragment, pane),
             mass: MassProperties::of_slab(&fragment.triangles, pane.thickness, GLASS_DENSITY),
         }
+    }
+
+    /// The convex parts of `fragment` (see [`convex_parts`]): what a
+    /// collider made of convex pieces extrudes through the thickness.
+    pub fn convex_parts(fragment: &Fragment) -> Vec<Vec<crate::geometry::Point>> {
+        convex_parts(&fragment.triangles)
     }
 }
