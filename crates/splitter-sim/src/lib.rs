@@ -23,7 +23,10 @@
 mod floor;
 mod mass;
 mod material;
+mod overlap;
+mod push;
 mod room;
+mod settings;
 mod shape;
 mod world;
 
@@ -31,7 +34,9 @@ pub use material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
     TIME_STEP,
 };
+pub use overlap::Overlaps;
 pub use room::{
     BoxKind, Room, RoomBox, FRAME_WIDTH, SILL_HEIGHT, WALL_THICKNESS, WINDOW_WALL_THICKNESS,
 };
+pub use settings::{Release, Settings};
 pub use world::{Body, Motion, World};

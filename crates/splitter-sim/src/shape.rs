@@ -2,7 +2,9 @@
 //! thickness, in pane-frame coordinates (z from −t/2 to +t/2).
 
 use rapier3d::prelude::{Pose, SharedShape, Vector};
-use splitter::{orient, Fragment, Point};
+#[cfg(test)]
+use splitter::orient;
+use splitter::{convex_parts, Fragment, Point};
 
 /// How far a loose shard's collider is drawn in from its true outline,
 /// metres. Shards start exactly touching their neighbours and the held
@@ -16,42 +18,44 @@ pub(crate) const INSET: f64 = 2e-4;
 /// its ends, which then dip into the floor the collider rests on.
 pub(crate) const REACH: f64 = 5e-4;
 
-/// A collider for a loose fragment, drawn in by [`INSET`] (less on slivers:
-/// see [`REACH`]): the convex hull
-/// of its outline extruded through the thickness (a concave shard or one
-/// with holes collides as its hull: one convex part is several times
-/// cheaper than a compound of triangle prisms, and shards are small), or,
-/// should the hull fail, a compound of one prism per triangle. `None` when
+/// A collider for a loose fragment, drawn in by [`INSET`] (less on
+/// slivers: see [`REACH`]) and extruded through the thickness: with
+/// `parts`, the fragment's own shape (see [`parts_shape`]); else the convex
+/// hull of its outline, or the parts should the hull fail. `None` when
 /// nothing solid is left (every triangle degenerate).
-pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
-    let ring = shrink(&fragment.outer, INSET, REACH);
-    if let Some(shape) = convex_prism(&ring, thickness) {
-        return Some(shape);
+pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64, parts: bool) -> Option<SharedShape> {
+    if !parts {
+        if let Some(hull) = convex_prism(&shrink(&fragment.outer, INSET, REACH), thickness) {
+            return Some(hull);
+        }
     }
-    let parts: Vec<_> = fragment
-        .triangles
+    parts_shape(fragment, thickness)
+}
+
+/// The fragment's own shape: its convex parts ([`splitter::convex_parts`],
+/// a Hertel–Mehlhorn partition of its triangles), each drawn in by
+/// [`INSET`] and extruded through the thickness, together one compound (a
+/// concave shard collides as itself, not as its hull).
+fn parts_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
+    let parts: Vec<_> = convex_parts(&fragment.triangles)
         .iter()
-        .filter_map(|tri| {
-            let [a, b, c] = shrink(&tri, INSET, REACH)[..] else {
-                return None;
-            };
-            triangle_prism([a, b, c], thickness)
-        })
+        .filter_map(|part| convex_prism(&shrink(part, INSET, REACH), thickness))
         .map(|prism| (Pose::IDENTITY, prism))
         .collect();
     (!parts.is_empty()).then(|| SharedShape::compound(parts))
 }
 
-/// One compound of triangle prisms for every fragment given (the held
-/// glass, true to its outline); `None` when there is no triangle.
+/// One compound of the convex parts of every fragment given, extruded
+/// through the thickness (the held glass, true to its outline); `None`
+/// when there is no part.
 pub(crate) fn compound<'a>(
     fragments: impl IntoIterator<Item = &'a Fragment>,
     thickness: f64,
 ) -> Option<SharedShape> {
     let mut parts = Vec::new();
     for f in fragments {
-        for tri in f.triangles.iter() {
-            if let Some(prism) = triangle_prism(tri, thickness) {
+        for part in convex_parts(&f.triangles) {
+            if let Some(prism) = convex_prism(&part, thickness) {
                 parts.push((Pose::IDENTITY, prism));
             }
         }
@@ -100,11 +104,24 @@ fn shrink(ring: &[Point], inset: f64, reach: f64) -> Vec<Point> {
         .collect()
 }
 
+/// The corners of `fragment`'s true solid (its outer ring at both faces,
+/// not drawn in), pane frame.
+pub(crate) fn corners(fragment: &Fragment, thickness: f64) -> Vec<Vector> {
+    let h = 0.5 * thickness;
+    fragment
+        .outer
+        .iter()
+        .flat_map(|&p| [lift(p, -h), lift(p, h)])
+        .collect()
+}
+
 fn lift(p: Point, z: f64) -> Vector {
     Vector::new(p.x as f32, p.y as f32, z as f32)
 }
 
-/// The convex hull of a convex ring extruded through the thickness.
+/// A convex counter-clockwise ring extruded through the thickness: the
+/// convex hull of its corners at both faces (collinear corners dropped by
+/// the hull). `None` when it is degenerate.
 fn convex_prism(ring: &[Point], thickness: f64) -> Option<SharedShape> {
     let h = 0.5 * thickness;
     let points: Vec<Vector> = ring
@@ -112,35 +129,6 @@ fn convex_prism(ring: &[Point], thickness: f64) -> Option<SharedShape> {
         .flat_map(|&p| [lift(p, -h), lift(p, h)])
         .collect();
     SharedShape::convex_hull(&points)
-}
-
-/// A counter-clockwise triangle extruded through the thickness, its eight
-/// faces given (no hull computed); `None` when it is degenerate.
-fn triangle_prism([a, b, c]: [Point; 3], thickness: f64) -> Option<SharedShape> {
-    let h = 0.5 * thickness;
-    if orient(a, b, c) <= 0.0 {
-        return None;
-    }
-    // 0, 1, 2 at the back (−t/2); 3, 4, 5 at the front.
-    let points = vec![
-        lift(a, -h),
-        lift(b, -h),
-        lift(c, -h),
-        lift(a, h),
-        lift(b, h),
-        lift(c, h),
-    ];
-    const FACES: [[u32; 3]; 8] = [
-        [3, 4, 5],
-        [0, 2, 1],
-        [0, 1, 4],
-        [0, 4, 3],
-        [1, 2, 5],
-        [1, 5, 4],
-        [2, 0, 3],
-        [2, 3, 5],
-    ];
-    SharedShape::convex_mesh(points.clone(), &FACES).or_else(|| SharedShape::convex_hull(&points))
 }
 
 #[cfg(test)]
@@ -186,16 +174,51 @@ mod tests {
     }
 
     #[test]
-    fn triangle_prism_has_the_triangles_volume() {
+    fn a_prism_has_the_rings_volume() {
         let t = 0.006;
-        let shape = triangle_prism([p(0., 0.), p(0.2, 0.), p(0., 0.1)], t).unwrap();
+        let shape = convex_prism(&[p(0., 0.), p(0.2, 0.), p(0., 0.1)], t).unwrap();
         let volume = shape.mass_properties(1.0).mass();
         let expected = 0.5 * 0.2 * 0.1 * t;
         assert!(
             (volume as f64 - expected).abs() < 1e-4 * expected,
             "{volume}"
         );
-        assert!(triangle_prism([p(0., 0.), p(0.0, 0.1), p(0.2, 0.)], t).is_none());
-        assert!(triangle_prism([p(0., 0.), p(0.1, 0.1), p(0.2, 0.2)], t).is_none());
+    }
+
+    #[test]
+    fn an_l_shaped_shard_collides_as_itself_not_its_hull() {
+        use splitter::{Fragment, Triangles};
+        let outer = vec![
+            p(0., 0.),
+            p(0.2, 0.),
+            p(0.2, 0.1),
+            p(0.1, 0.1),
+            p(0.1, 0.2),
+            p(0., 0.2),
+        ];
+        let fragment = Fragment {
+            id: 1,
+            triangles: Triangles {
+                vertices: outer.clone(),
+                indices: vec![0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5],
+            },
+            outer,
+            holes: vec![],
+            cracks: vec![],
+            area: 0.03,
+            frame_contact: 0.0,
+            loose: true,
+        };
+        let shape = loose_shape(&fragment, 0.006, true).unwrap();
+        let parts = shape.as_compound().unwrap().shapes().len();
+        assert_eq!(parts, 2);
+        // The notch's corner (0.15, 0.15) is outside; the hull would hold it.
+        let inside = |x: f32, y: f32| shape.contains_local_point(Vector::new(x, y, 0.0));
+        assert!(!inside(0.15, 0.15));
+        assert!(inside(0.05, 0.15) && inside(0.15, 0.05));
+        // Without parts: the hull, one convex shape holding the notch.
+        let hull = loose_shape(&fragment, 0.006, false).unwrap();
+        assert!(hull.as_compound().is_none());
+        assert!(hull.contains_local_point(Vector::new(0.12, 0.12, 0.0)));
     }
 }

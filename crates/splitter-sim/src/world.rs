@@ -5,7 +5,7 @@ use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
     Pose, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
-use splitter::{Error, Fracture, Pane};
+use splitter::{Error, Fracture, Fragment, Pane, Strike};
 
 use crate::floor;
 use crate::mass::prism_mass;
@@ -13,37 +13,14 @@ use crate::material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
     TIME_STEP,
 };
+use crate::push::pushes;
 use crate::room::Room;
+use crate::settings::{Release, Settings};
 use crate::shape;
 
-/// Rapier's length unit, metres: its prediction distance (2 %), sleep
-/// threshold (5 % per second) and largest corrective velocity (3 per
-/// second) scale with it. Half a metre measured best for 6 mm shards
-/// (1 m lets resting shards sink, 0.1 m makes landings explode).
-const LENGTH_UNIT: f32 = 0.5;
 /// Overlap the solver leaves alone, metres: well under the glass's
 /// thickness.
 const ALLOWED_OVERLAP: f32 = 5e-4;
-/// Angular damping of a falling shard, 1/s: tumbling glass loses energy to
-/// the air, and it lets piles settle.
-const ANGULAR_DAMPING: f32 = 1.0;
-/// A shard whose area is under this many thickness² is debris: it collides
-/// with the room and the held glass but not with other shards. Every shard
-/// is, for now (infinity): shard-on-shard contacts were most of a step's
-/// cost (300 shards: 4.4 → 0.85 ms a step in flight, 6.9 → 2.1 ms landing,
-/// natively) and the solver's worst case (light grains under heavy plates
-/// sank and spun). Shards landing on each other overlap on the floor
-/// instead of piling up. A finite value brings piles back: 100 makes the
-/// big pieces of light breaks collide (all 27 of 20 m/s seed 2, none of
-/// the 300 of the bench) at no cost to the 300-shard step, but their piles
-/// never fall asleep (15 m/s seed 1: 2 of 40 asleep after 30 s; 20 m/s
-/// seed 3: 5 of 24), and 30 or 400 break the floor tests.
-const DEBRIS_AREA: f64 = f64::INFINITY;
-/// Full ("bullet") continuous collision detection for falling shards:
-/// sweeps against the other shards too. Off: rapier sweeps every fast body
-/// against the fixed room anyway, and [`crate::floor`] covers what that
-/// misses at the floor.
-const CCD: bool = false;
 
 /// The room's boxes.
 const ROOM: Group = Group::GROUP_1;
@@ -51,28 +28,44 @@ const ROOM: Group = Group::GROUP_1;
 const SHARD: Group = Group::GROUP_2;
 /// The glass held in the frame.
 const HELD: Group = Group::GROUP_3;
-/// A shard still leaving the pane: it started touching the held glass (and
+/// The groups of a shard still leaving the pane: it started touching the held glass (and
 /// continuous collision detection would see that as an impact), so it
 /// ignores the held glass until it is clear of the pane's slab.
-const LEAVING: InteractionGroups =
-    InteractionGroups::new(SHARD, ROOM.union(SHARD), InteractionTestMode::And);
+fn leaving(settings: &Settings) -> InteractionGroups {
+    InteractionGroups::new(
+        SHARD,
+        ROOM.union(shards(settings)),
+        InteractionTestMode::And,
+    )
+}
 /// How far beyond the pane's faces a leaving shard must be to count as
 /// clear, metres.
 const CLEARANCE: f64 = 1e-3;
-/// Debris (see [`DEBRIS_AREA`]).
-const DEBRIS: Group = Group::GROUP_4;
-/// Debris leaving the pane.
-const DEBRIS_LEAVING: InteractionGroups =
-    InteractionGroups::new(DEBRIS, ROOM, InteractionTestMode::And);
-/// Debris clear of the pane.
-const DEBRIS_CLEAR: InteractionGroups =
-    InteractionGroups::new(DEBRIS, ROOM.union(HELD), InteractionTestMode::And);
-/// A shard clear of the pane: it collides with everything.
-const CLEAR: InteractionGroups = InteractionGroups::new(
-    SHARD,
-    ROOM.union(SHARD).union(HELD),
-    InteractionTestMode::And,
-);
+/// A shard clear of the pane: it collides with everything (the other
+/// shards only with [`Settings::shard_contacts`]).
+fn clear(settings: &Settings) -> InteractionGroups {
+    InteractionGroups::new(
+        SHARD,
+        ROOM.union(shards(settings)).union(HELD),
+        InteractionTestMode::And,
+    )
+}
+
+/// The shards' group when shards collide with each other, else none.
+fn shards(settings: &Settings) -> Group {
+    if settings.shard_contacts {
+        SHARD
+    } else {
+        Group::NONE
+    }
+}
+
+/// How fast a piece a strike frees leaves the pane at least, m/s (towards
+/// −z, besides the projectile's push): it ignores the held glass until it
+/// is clear of the pane's slab ([`leaving`]), so a piece dropping
+/// straight down inside the slab would pass through the glass below it.
+/// At 0.5 m/s it is clear of a 6 mm slab within a step.
+const RELEASE_SPEED: f64 = 0.5;
 
 /// One falling shard.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,8 +75,8 @@ pub struct Body {
     pub fragment_id: u32,
     /// Mass, kg (glass density × volume).
     pub mass: f64,
-    handle: RigidBodyHandle,
-    collider: ColliderHandle,
+    pub(crate) handle: RigidBodyHandle,
+    pub(crate) collider: ColliderHandle,
 }
 
 /// Where a body is and how it moves, world frame.
@@ -146,10 +139,16 @@ pub struct World {
     physics: PhysicsWorld,
     room: Room,
     pane: Pane,
+    settings: Settings,
+    /// The room's box colliders, in [`Room::boxes`] order.
+    room_colliders: Vec<ColliderHandle>,
     held: Option<SharedShape>,
     held_body: Option<RigidBodyHandle>,
     bodies: Vec<Body>,
-    /// Indices of the bodies still leaving the pane (see [`LEAVING`]).
+    /// The corners of each body's true solid (its outline at both faces,
+    /// uninset), in its local frame, in body order.
+    outlines: Vec<Vec<Vector>>,
+    /// Indices of the bodies still leaving the pane (see [`leaving`]).
     leaving: Vec<usize>,
     /// How many pieces of the fracture's fallen list have been dropped
     /// (see [`World::drop_fallen`]).
@@ -161,17 +160,28 @@ pub struct World {
 }
 
 impl World {
-    /// A world with the room for `pane` and nothing in the window yet (call
-    /// [`World::sync`]). Fails when the pane is invalid.
+    /// A world with the room for `pane`, [`Settings::default`] and nothing
+    /// in the window yet (call [`World::sync`]). Fails when the pane is
+    /// invalid.
     pub fn new(pane: &Pane) -> Result<World, Error> {
+        World::with_settings(pane, Settings::default())
+    }
+
+    /// A world with the room for `pane` and `settings`. Fails when the pane
+    /// or the settings are invalid.
+    pub fn with_settings(pane: &Pane, settings: Settings) -> Result<World, Error> {
         pane.validate()?;
+        settings.validate()?;
         let mut world = World {
             physics: PhysicsWorld::new(),
             room: Room::for_pane(pane),
             pane: *pane,
+            settings,
+            room_colliders: Vec::new(),
             held: None,
             held_body: None,
             bodies: Vec::new(),
+            outlines: Vec::new(),
             leaving: Vec::new(),
             dropped: 0,
             before: Vec::new(),
@@ -191,6 +201,11 @@ impl World {
         &self.pane
     }
 
+    /// The settings this world was made with.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
     /// Rebuilds the fixed glass held in the frame from `fracture`'s held
     /// (not loose) fragments; call it after each strike. `fracture` should
     /// be of this world's pane. Falling shards are left as they are.
@@ -201,6 +216,22 @@ impl World {
             self.physics.remove_body(old);
         }
         self.held_body = self.insert_held();
+    }
+
+    /// Follows `strike`, just made on `fracture` (`fracture.strike(strike)`
+    /// returned): the held glass is rebuilt ([`World::sync`]) and, with
+    /// [`Release::OnStrike`], every loose piece leaves the pane now
+    /// ([`Fracture::knock_out_loose`]); with [`Release::OnKnockOut`] only
+    /// what the strike itself knocked out does. Whatever falls is pushed
+    /// by the projectile ([`crate::push`]: [`Settings::projectile_mass`] at
+    /// the strike's velocity into the pane, towards −z). Returns how many
+    /// started to fall.
+    pub fn struck(&mut self, fracture: &mut Fracture, strike: &Strike) -> usize {
+        if self.settings.release == Release::OnStrike {
+            fracture.knock_out_loose();
+        }
+        self.sync(fracture);
+        self.drop_new(fracture, [0.0, 0.0, -RELEASE_SPEED], Some(strike))
     }
 
     /// Knocks every loose piece still in place out of `fracture` (the
@@ -229,6 +260,12 @@ impl World {
     /// with fewer fallen pieces than the world has taken (its pane was
     /// reset) is taken from its first fallen piece.
     pub fn drop_fallen(&mut self, fracture: &Fracture, push: [f64; 3]) -> usize {
+        self.drop_new(fracture, push, None)
+    }
+
+    /// [`World::drop_fallen`], each piece also pushed by `strike`'s
+    /// projectile when given.
+    fn drop_new(&mut self, fracture: &Fracture, push: [f64; 3], strike: Option<&Strike>) -> usize {
         let fallen = fracture.fallen();
         if fallen.len() < self.dropped {
             self.dropped = 0;
@@ -243,39 +280,59 @@ impl World {
             }
         });
         let thickness = fracture.pane().thickness;
-        let mut count = 0;
-        for fragment in new {
-            let Some(shape) = shape::loose_shape(fragment, thickness) else {
-                continue;
-            };
-            let mass = prism_mass(&fragment.outer, &fragment.holes, thickness, GLASS_DENSITY);
-            let debris = fragment.area < DEBRIS_AREA * thickness * thickness;
-            let collider = glass(shape).mass_properties(mass);
-            self.add_shard(fragment.id, collider, debris, push);
-            count += 1;
+        let pieces: Vec<(&Fragment, SharedShape)> = new
+            .iter()
+            .filter_map(|f| {
+                Some((
+                    f,
+                    shape::loose_shape(f, thickness, self.settings.convex_parts)?,
+                ))
+            })
+            .collect();
+        let masses: Vec<_> = pieces
+            .iter()
+            .map(|(f, _)| prism_mass(&f.outer, &f.holes, thickness, GLASS_DENSITY))
+            .collect();
+        let kicks = strike.map(|strike| {
+            let fragments: Vec<&Fragment> = pieces.iter().map(|(f, _)| *f).collect();
+            let kg: Vec<f64> = masses.iter().map(|m| f64::from(m.mass())).collect();
+            pushes(&fragments, &kg, strike, &self.settings)
+        });
+        for (i, ((fragment, shape), mass)) in pieces.into_iter().zip(masses).enumerate() {
+            let collider = glass(shape, &self.settings).mass_properties(mass);
+            let outline = shape::corners(fragment, thickness);
+            let index = self.add_shard(fragment.id, collider, outline, push);
+            if let Some(kick) = kicks.as_ref().map(|k| k[i]) {
+                let o = self.room.pane_origin;
+                let at = vec3([kick.at.x + o[0], kick.at.y + o[1], o[2]]);
+                let rb = &mut self.physics.bodies[self.bodies[index].handle];
+                rb.apply_impulse_at_point(Vector::new(0.0, 0.0, -kick.impulse as f32), at, true);
+            }
         }
-        count
+        new.len()
     }
 
-    /// Advances the simulation by one fixed step of 1/60 s. A shard that
-    /// fell or swung more than a millimetre through the floor during the
-    /// step is moved back along its path to where it touches it.
+    /// Advances the simulation by one fixed step of 1/60 s.
     pub fn step(&mut self) {
-        let bodies = &self.physics.bodies;
-        self.before.clear();
-        self.before
-            .extend(self.bodies.iter().map(|b| *bodies[b.handle].position()));
+        if self.settings.floor_guard {
+            let bodies = &self.physics.bodies;
+            self.before.clear();
+            self.before
+                .extend(self.bodies.iter().map(|b| *bodies[b.handle].position()));
+        }
         self.physics.step();
         self.clear_leaving();
-        self.keep_above_floor();
+        if self.settings.floor_guard {
+            self.keep_above_floor();
+        }
     }
 
     /// Moves the awake shards that went through the floor during the step
     /// back along their path (see [`crate::floor`]), and gives the ones
-    /// lying on the floor [`floor::ROLLING_DAMPING`] instead of
-    /// [`ANGULAR_DAMPING`].
+    /// lying on the floor [`floor::ROLLING_DAMPING`].
     fn keep_above_floor(&mut self) {
         let floor = self.room.inner_min[1] as f32;
+        let damping_in_air = self.settings.angular_damping;
         let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
         for (body, before) in self.bodies.iter().zip(&self.before) {
             let rb = &mut bodies[body.handle];
@@ -285,8 +342,8 @@ impl World {
                 continue;
             }
             if rb.center_of_mass().y - reach > floor + floor::RESTING {
-                if rb.angular_damping() != ANGULAR_DAMPING {
-                    rb.set_angular_damping(ANGULAR_DAMPING);
+                if rb.angular_damping() != damping_in_air {
+                    rb.set_angular_damping(damping_in_air);
                 }
                 continue;
             }
@@ -307,7 +364,7 @@ impl World {
             let damping = if resting {
                 floor::ROLLING_DAMPING
             } else {
-                ANGULAR_DAMPING
+                damping_in_air
             };
             if rb.angular_damping() != damping {
                 rb.set_angular_damping(damping);
@@ -323,6 +380,7 @@ impl World {
         let (lo, hi) = ((z - half) as f32, (z + half) as f32);
         let colliders = &mut self.physics.colliders;
         let bodies = &self.bodies;
+        let groups = clear(&self.settings);
         self.leaving.retain(|&i| {
             let Some(co) = colliders.get_mut(bodies[i].collider) else {
                 return false;
@@ -330,8 +388,7 @@ impl World {
             let aabb = co.compute_aabb();
             let clear = aabb.maxs.z < lo || aabb.mins.z > hi;
             if clear {
-                let debris = co.collision_groups().memberships == DEBRIS;
-                co.set_collision_groups(if debris { DEBRIS_CLEAR } else { CLEAR });
+                co.set_collision_groups(groups);
             }
             !clear
         });
@@ -388,19 +445,47 @@ impl World {
     /// pane itself is reset).
     pub fn reset(&mut self) {
         self.bodies.clear();
+        self.outlines.clear();
         self.dropped = 0;
         self.rebuild();
+    }
+
+    /// The rapier world (read-only): colliders, bodies, for measuring.
+    pub(crate) fn physics(&self) -> &PhysicsWorld {
+        &self.physics
+    }
+
+    /// The held glass's collider, if any glass is held.
+    pub(crate) fn held_collider(&self) -> Option<ColliderHandle> {
+        let body = self.held_body?;
+        self.physics.bodies[body].colliders().first().copied()
+    }
+
+    /// The room's box colliders, in [`Room::boxes`] order.
+    pub(crate) fn room_colliders(&self) -> &[ColliderHandle] {
+        &self.room_colliders
+    }
+
+    /// The true corners of body `index`, local frame.
+    pub(crate) fn outline(&self, index: usize) -> &[Vector] {
+        &self.outlines[index]
     }
 
     /// A fresh rapier world with the room and the held glass.
     fn rebuild(&mut self) {
         self.bodies.clear();
+        self.outlines.clear();
         self.leaving.clear();
+        self.room_colliders.clear();
         let mut physics = PhysicsWorld::new();
+        let s = &self.settings;
         let p = &mut physics.integration_parameters;
         p.dt = TIME_STEP as f32;
-        p.length_unit = LENGTH_UNIT;
-        p.normalized_allowed_linear_error = ALLOWED_OVERLAP / LENGTH_UNIT;
+        p.length_unit = s.length_unit;
+        p.normalized_allowed_linear_error = ALLOWED_OVERLAP / s.length_unit;
+        p.num_solver_iterations = s.solver_iterations;
+        p.num_internal_stabilization_iterations = s.stabilization_iterations;
+        p.max_ccd_substeps = s.ccd_substeps;
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
         for b in &self.room.boxes {
             let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
@@ -408,12 +493,14 @@ impl World {
                 .translation(vec3(b.center))
                 .friction(ROOM_FRICTION as f32)
                 .restitution(ROOM_RESTITUTION as f32)
+                .contact_skin(s.contact_skin)
                 .collision_groups(InteractionGroups::new(
                     ROOM,
                     Group::ALL,
                     InteractionTestMode::And,
                 ));
-            physics.insert_collider(collider, Some(fixed));
+            self.room_colliders
+                .push(physics.insert_collider(collider, Some(fixed)));
         }
         self.physics = physics;
         self.held_body = self.insert_held();
@@ -424,29 +511,32 @@ impl World {
         let held = self.held.clone()?;
         let body = RigidBodyBuilder::fixed().translation(vec3(self.room.pane_origin));
         let groups = InteractionGroups::new(HELD, Group::ALL, InteractionTestMode::And);
-        Some(
-            self.physics
-                .insert(body, glass(held).collision_groups(groups))
-                .0,
-        )
+        let collider = glass(held, &self.settings).collision_groups(groups);
+        Some(self.physics.insert(body, collider).0)
     }
 
-    /// Adds a falling shard whose points lie within `reach` metres of its
-    /// centre of mass.
+    /// Adds a falling shard whose true corners are `outline` (local
+    /// frame); returns its index.
     fn add_shard(
         &mut self,
         fragment_id: u32,
         collider: ColliderBuilder,
-        debris: bool,
+        outline: Vec<Vector>,
         push: [f64; 3],
-    ) {
-        let body = RigidBodyBuilder::dynamic()
+    ) -> usize {
+        let s = &self.settings;
+        let mut body = RigidBodyBuilder::dynamic()
             .translation(vec3(self.room.pane_origin))
             .linvel(vec3(push))
             .angvel(vec3(spin(fragment_id)))
-            .ccd_enabled(CCD)
-            .angular_damping(ANGULAR_DAMPING);
-        let collider = collider.collision_groups(if debris { DEBRIS_LEAVING } else { LEAVING });
+            .ccd_enabled(s.ccd)
+            .soft_ccd_prediction(s.soft_ccd)
+            .angular_damping(s.angular_damping)
+            .build();
+        let activation = body.activation_mut();
+        activation.normalized_linear_threshold = s.sleep_speed / s.length_unit;
+        activation.time_until_sleep = s.time_until_sleep;
+        let collider = collider.collision_groups(leaving(s));
         let (handle, collider) = self.physics.insert(body, collider);
         let rb = &mut self.physics.bodies[handle];
         let reach = floor::reach(
@@ -454,7 +544,8 @@ impl World {
             rb.local_center_of_mass(),
         );
         rb.user_data = u128::from(reach.to_bits());
-        self.leaving.push(self.bodies.len());
+        let index = self.bodies.len();
+        self.leaving.push(index);
         let mass = self.physics.bodies[handle].mass() as f64;
         self.bodies.push(Body {
             fragment_id,
@@ -462,12 +553,15 @@ impl World {
             handle,
             collider,
         });
+        self.outlines.push(outline);
+        index
     }
 }
 
-fn glass(shape: SharedShape) -> ColliderBuilder {
+fn glass(shape: SharedShape, settings: &Settings) -> ColliderBuilder {
     ColliderBuilder::new(shape)
         .density(GLASS_DENSITY as f32)
+        .contact_skin(settings.contact_skin)
         .friction(GLASS_FRICTION as f32)
         .restitution(GLASS_RESTITUTION as f32)
 }

@@ -1,0 +1,132 @@
+//! Breaks a few panes, lets them fall and prints what the fall tests check:
+//! `cargo run --release -p splitter-sim --example fall_report`.
+//! Settings from the environment for tuning (each optional): CCD=0|1,
+//! PARTS=0|1, CONTACTS=0|1, GUARD=0|1, SOFT_CCD=m, SKIN=m, ITER=n, STAB=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
+//! MODE=strike|knock, BREAKS=n (how many of the list).
+
+use splitter::{Fracture, Glass, Model, Pane, Point, Strike};
+use splitter_sim::{Release, Settings, World};
+use std::time::Instant;
+
+fn env<T: std::str::FromStr>(name: &str) -> Option<T> {
+    std::env::var(name).ok()?.parse().ok()
+}
+
+fn main() {
+    let mut s = Settings::default();
+    if let Some(v) = env::<u8>("CCD") {
+        s.ccd = v != 0;
+    }
+    s.soft_ccd = env("SOFT_CCD").unwrap_or(s.soft_ccd);
+    s.contact_skin = env("SKIN").unwrap_or(s.contact_skin);
+    s.solver_iterations = env("ITER").unwrap_or(s.solver_iterations);
+    s.stabilization_iterations = env("STAB").unwrap_or(s.stabilization_iterations);
+    s.length_unit = env("UNIT").unwrap_or(s.length_unit);
+    s.sleep_speed = env("SLEEP").unwrap_or(s.sleep_speed);
+    s.time_until_sleep = env("SLEEP_T").unwrap_or(s.time_until_sleep);
+    s.ccd_substeps = env("SUBSTEPS").unwrap_or(s.ccd_substeps);
+    s.projectile_mass = env("PROJECTILE").unwrap_or(s.projectile_mass);
+    s.push_fraction = env("FRACTION").unwrap_or(s.push_fraction);
+    if let Some(v) = env::<u8>("CONTACTS") {
+        s.shard_contacts = v != 0;
+    }
+    if let Some(v) = env::<u8>("PARTS") {
+        s.convex_parts = v != 0;
+    }
+    if let Some(v) = env::<u8>("GUARD") {
+        s.floor_guard = v != 0;
+    }
+    let only: Option<usize> = env("ONLY");
+    let knock = std::env::var("MODE").map(|m| m == "knock").unwrap_or(false);
+    if knock {
+        s.release = Release::OnKnockOut;
+    }
+    let breaks: &[(f64, u64, Glass, usize)] = &[
+        (20.0, 2, Glass::Annealed, 1),
+        (30.0, 1, Glass::Annealed, 1),
+        (60.0, 3, Glass::Annealed, 1),
+        (40.0, 5, Glass::Annealed, 1),
+        (25.0, 11, Glass::Annealed, 2),
+        (45.0, 13, Glass::Annealed, 1),
+        (35.0, 6, Glass::Annealed, 3),
+        (50.0, 9, Glass::Laminated, 1),
+        (60.0, 4, Glass::Laminated, 2),
+        (40.0, 8, Glass::Laminated, 3),
+        (30.0, 7, Glass::Annealed, 2),
+        (55.0, 10, Glass::Laminated, 1),
+    ];
+    let n = env("BREAKS").unwrap_or(breaks.len());
+    let mut all_ms = Vec::new();
+    for (index, &(v, seed, glass, strikes)) in breaks[..n].iter().enumerate() {
+        if only.is_some_and(|o| o != index) {
+            continue;
+        }
+        let pane = Pane::default().with_glass(glass);
+        let model = Model::splitter_2004();
+        let at = |k: usize| {
+            let c = pane.center();
+            Point::new(c.x + 0.17 * k as f64, c.y - 0.11 * k as f64)
+        };
+        let first = Strike::new(at(0), v, seed);
+        let mut fracture = Fracture::of(&pane, &first, &model).unwrap();
+        let mut world = World::with_settings(&pane, s).unwrap();
+        let mut falling = world.struck(&mut fracture, &first);
+        let mut ms = Vec::new();
+        let mut lowest = f64::INFINITY;
+        let mut landed: Vec<Option<usize>> = Vec::new();
+        let mut step = 0;
+        let mut all_asleep_at = None;
+        let max = env::<usize>("MAXS").unwrap_or(40) * 60;
+        while step < max {
+            if step % 30 == 0 && step / 30 >= 1 && step / 30 < strikes {
+                let k = step / 30;
+                let strike = Strike::new(at(k), v, seed + k as u64);
+                if fracture.strike(&strike).is_ok() {
+                    falling += world.struck(&mut fracture, &strike);
+                }
+            }
+            if knock && step == 30 * strikes {
+                falling += world.knock_out(&mut fracture, [0.0, 0.0, -1.5]);
+            }
+            let t = Instant::now();
+            world.step();
+            ms.push(t.elapsed().as_secs_f64() * 1e3);
+            step += 1;
+            landed.resize(world.body_count(), None);
+            for (i, l) in landed.iter_mut().enumerate() {
+                let m = world.motion(i).unwrap();
+                let y = m.translation[1] as f64;
+                if l.is_none() && (m.sleeping || y < 0.6) {
+                    *l = Some(step);
+                }
+            }
+            let o = world.overlaps();
+            lowest = lowest.min(-o.floor);
+            if step > 30 * strikes + 1 && world.sleeping_count() == world.body_count() {
+                all_asleep_at = Some(step);
+                break;
+            }
+        }
+        let o = world.overlaps();
+        let last_land = landed.iter().flatten().max().copied().unwrap_or(0);
+        ms.sort_by(f64::total_cmp);
+        all_ms.extend_from_slice(&ms);
+        println!(
+            "{v} m/s seed {seed} {glass:?} x{strikes}: {} bodies ({falling}), {} asleep, asleep at {:?} s, last landing {:.2} s, deepest under floor during fall {:.4} m; at rest: shard {:.4} floor {:.4} wall {:.4} frame {:.4} held {:.4} (pair {:?}); step median {:.2} p90 {:.2} max {:.1} ms",
+            world.body_count(),
+            world.sleeping_count(),
+            all_asleep_at.map(|s| s as f64 / 60.0),
+            last_land as f64 / 60.0,
+            -lowest.max(-1.0),
+            o.shard,
+            o.floor,
+            o.wall,
+            o.frame,
+            o.held,
+            o.deepest_pair,
+            ms[ms.len() / 2],
+            ms[ms.len() * 9 / 10],
+            ms[ms.len() - 1],
+        );
+    }
+}
