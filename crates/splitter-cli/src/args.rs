@@ -23,6 +23,9 @@ pub enum Command {
     /// Draw the report's gallery: patterns at 10, 13, 16, 19, 22, 25, 30 and 40 m/s.
     #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Gallery(GalleryArgs),
+    /// Strike a pane as `break` does and let the pieces fall in the room (rapier3d); writes a JSON summary of the fall.
+    #[command(after_help = LIMITS_AND_EXIT_CODES)]
+    Simulate(SimulateArgs),
     /// Time the pipeline (break decision to triangles) over many strikes; prints one JSON line.
     #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Bench(BenchArgs),
@@ -114,6 +117,46 @@ pub struct BreakArgs {
     /// Without it, JSON goes to stdout.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Option<PathBuf>,
+}
+
+/// When the pieces a strike frees fall.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReleaseArg {
+    /// Right after the strike, pushed by the projectile.
+    OnStrike,
+    /// They wait in the pane; every loose piece is knocked out after the last strike.
+    OnKnockOut,
+}
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub strike: BreakArgs,
+    /// Simulated time after the last strike, seconds (0.1 to 600).
+    #[arg(
+        long,
+        default_value_t = 10.0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
+    pub seconds: f64,
+    /// When freed pieces fall.
+    #[arg(long, default_value = "on-strike", value_name = "WHEN")]
+    pub release: ReleaseArg,
+    /// Mass of the projectile, kg (0 to 1000); its momentum pushes the freed pieces.
+    #[arg(
+        long,
+        default_value_t = 0.1,
+        value_name = "KG",
+        allow_negative_numbers = true
+    )]
+    pub projectile_mass: f64,
+    /// Shards collide with each other too (slower; see ARCHITECTURE.md).
+    #[arg(long)]
+    pub shard_contacts: bool,
+    /// Each shard collides as its convex parts, not its convex hull.
+    #[arg(long)]
+    pub convex_parts: bool,
 }
 
 #[derive(Args, Debug)]

@@ -8,6 +8,7 @@ mod bench;
 mod break_pane;
 mod gallery;
 mod output;
+mod simulate;
 
 use clap::Parser as _;
 
@@ -26,6 +27,7 @@ fn main() -> ExitCode {
         args::Command::Break(a) => break_pane::run(&a),
         args::Command::Gallery(a) => gallery::run(&a),
         args::Command::Bench(a) => bench::run(&a),
+        args::Command::Simulate(a) => simulate::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -49,7 +51,7 @@ fn usage_error(e: clap::Error) -> ExitCode {
         }
         ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             eprintln!(
-                "error: a command is required: break, gallery or bench (see 'splitter --help')"
+                "error: a command is required: break, simulate, gallery or bench (see 'splitter --help')"
             );
             return ExitCode::from(2);
         }

@@ -292,3 +292,69 @@ fn a_closed_stdout_is_not_a_panic() {
     assert_ne!(out.status.code(), Some(101), "panicked: {}", stderr(&out));
     assert!(!stderr(&out).contains("panicked"), "{}", stderr(&out));
 }
+
+#[test]
+fn simulate_writes_a_fall_summary_measured_from_the_final_poses() {
+    let dir = scratch("simulate");
+    let path = dir.join("fall.json");
+    let out = splitter(&[
+        "simulate",
+        "--velocity",
+        "20",
+        "--seed",
+        "2",
+        "--seconds",
+        "5",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    assert_eq!(doc["schema"], "splitter.fall/1");
+    let bodies = doc["bodies"].as_u64().unwrap();
+    assert!(bodies > 5, "{doc}");
+    assert!(doc["asleep"].as_u64().unwrap() <= bodies);
+    // The floor guard keeps every true corner within 2 mm (plus the
+    // collider's 0.5 mm inset at most) of the floor.
+    let floor = doc["max_floor_penetration_m"].as_f64().unwrap();
+    assert!((0.0..=0.0025).contains(&floor), "{doc}");
+    for key in [
+        "max_wall_overlap_m",
+        "max_frame_overlap_m",
+        "max_held_overlap_m",
+    ] {
+        let v = doc[key].as_f64().unwrap();
+        assert!((0.0..=0.001).contains(&v), "{key}: {doc}");
+    }
+    assert!(doc["max_shard_overlap_m"].as_f64().unwrap() >= 0.0);
+    let (median, p90) = (
+        doc["step_ms"]["median"].as_f64().unwrap(),
+        doc["step_ms"]["p90"].as_f64().unwrap(),
+    );
+    assert!(median > 0.0 && p90 >= median, "{doc}");
+    assert_eq!(doc["seconds"], 5.0);
+}
+
+#[test]
+fn simulate_rejects_bad_input_with_exit_code_2() {
+    let dir = scratch("simulate-bad");
+    let glb = dir.join("fall.glb");
+    for args in [
+        vec!["simulate", "--seconds", "0"],
+        vec!["simulate", "--seconds", "nan"],
+        vec!["simulate", "--projectile-mass", "-1"],
+        vec!["simulate", "--velocity", "-3"],
+        vec!["simulate", "--release", "later"],
+        vec!["simulate", "-o", glb.to_str().unwrap()],
+    ] {
+        let out = splitter(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert_eq!(
+            stderr(&out).lines().count(),
+            1,
+            "{args:?}: {}",
+            stderr(&out)
+        );
+    }
+    assert!(!glb.exists());
+}

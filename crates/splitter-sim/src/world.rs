@@ -430,6 +430,18 @@ impl World {
         }
     }
 
+    /// The height of body `index`'s lowest true corner (its outline at
+    /// both faces, not the collider), world y, metres; `None` out of
+    /// range.
+    pub fn lowest_point(&self, index: usize) -> Option<f64> {
+        let pose = self.physics.bodies[self.bodies.get(index)?.handle].position();
+        let lowest = self.outlines[index]
+            .iter()
+            .map(|&c| f64::from(pose.transform_point(c).y))
+            .fold(f64::INFINITY, f64::min);
+        Some(lowest)
+    }
+
     /// How many bodies are asleep.
     pub fn sleeping_count(&self) -> usize {
         let bodies = &self.physics.bodies;
