@@ -298,6 +298,7 @@ impl World {
             let kg: Vec<f64> = masses.iter().map(|m| f64::from(m.mass())).collect();
             pushes(&fragments, &kg, strike, &self.settings)
         });
+        let count = pieces.len();
         for (i, ((fragment, shape), mass)) in pieces.into_iter().zip(masses).enumerate() {
             let collider = glass(shape, &self.settings).mass_properties(mass);
             let outline = shape::corners(fragment, thickness);
@@ -309,7 +310,7 @@ impl World {
                 rb.apply_impulse_at_point(Vector::new(0.0, 0.0, -kick.impulse as f32), at, true);
             }
         }
-        new.len()
+        count
     }
 
     /// Advances the simulation by one fixed step of 1/60 s.

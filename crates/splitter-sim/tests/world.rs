@@ -195,3 +195,20 @@ fn the_same_inputs_give_bit_identical_transforms() {
     world.transforms_into(&mut t);
     assert_eq!(t.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), a);
 }
+
+/// `World::overlaps` measures the exact colliders: in the pane, before any
+/// step, nothing is under the floor or in a wall, while the convex hulls
+/// of concave shards reach over their neighbours (the hull colliders that
+/// are the default while shard contacts are off).
+#[test]
+fn hull_colliders_of_concave_shards_overlap_their_neighbours_in_the_pane() {
+    let (pane, fracture) = broken(30.0, 1);
+    let mut world = World::new(&pane).unwrap();
+    world.sync(&fracture);
+    assert!(world.knock_out(&mut fracture.clone(), [0.0; 3]) > 100);
+    let o = world.overlaps();
+    assert_eq!((o.floor, o.wall, o.frame), (0.0, 0.0, 0.0), "{o:?}");
+    assert!(o.shard > 1e-3, "{o:?}");
+    let (i, j) = o.deepest_pair.unwrap();
+    assert!(i < j && j < world.body_count());
+}
