@@ -223,9 +223,10 @@ impl World {
     /// [`Release::OnStrike`], every loose piece leaves the pane now
     /// ([`Fracture::knock_out_loose`]); with [`Release::OnKnockOut`] only
     /// what the strike itself knocked out does. Whatever falls is pushed
-    /// by the projectile ([`crate::push`]: [`Settings::projectile_mass`] at
-    /// the strike's velocity into the pane, towards −z). Returns how many
-    /// started to fall.
+    /// by the projectile ([`Settings::projectile_mass`] at the strike's
+    /// velocity into the pane, towards −z, shared as [`Settings::push_radius`]
+    /// and [`Settings::push_fraction`] say) and leaves at 0.5 m/s at least.
+    /// Returns how many started to fall.
     pub fn struck(&mut self, fracture: &mut Fracture, strike: &Strike) -> usize {
         if self.settings.release == Release::OnStrike {
             fracture.knock_out_loose();
