@@ -134,3 +134,26 @@ fn bad_settings_are_errors_not_panics() {
         assert!(World::with_settings(&pane, s).is_err(), "{s:?}");
     }
 }
+
+#[test]
+fn the_same_strike_releases_bit_identical_falls() {
+    let settings = Settings {
+        shard_contacts: true,
+        convex_parts: true,
+        ..Settings::default()
+    };
+    let run = |settings: Settings| {
+        let (mut world, _, _) = struck(25.0, 3, settings);
+        for _ in 0..90 {
+            world.step();
+        }
+        let mut t = Vec::new();
+        world.transforms_into(&mut t);
+        t.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    for s in [Settings::default(), settings] {
+        let (a, b) = (run(s), run(s));
+        assert!(!a.is_empty());
+        assert_eq!(a, b);
+    }
+}
