@@ -1070,3 +1070,49 @@ fn a_punch_side_along_the_frame_cuts_nothing_even_from_a_corner_just_off_it() {
         assert!((in_place + still - pane.area()).abs() <= 1e-9 * pane.area());
     }
 }
+
+// Two strikes within 2.4e-7 m of the corner of a 1.64 × 1.07 m annealed
+// pane (seed-18 campaign case 2627): a radial left the corner at 2.6° to
+// the left side, and its first vertex, 2.4e-7 m up it, lay 1.1e-8 m from
+// that side: less than a grid step of the triangulator (2.5e-8 m here), so
+// on the grid it fell on the side, and the sliver between side and crack
+// (6e-9 m²) was dropped. A fragment as large as the pane has no finer grid
+// of its own: such a shape is now triangulated on its exact vertices.
+#[test]
+fn a_narrow_corner_of_a_large_fragment_keeps_its_sliver() {
+    let pane = Pane::new(1.6425345864593226, 1.0722776275476225, 0.1);
+    let f = replay(
+        pane,
+        &[
+            (
+                4.3718526289275883e-8,
+                4.777762127835734e-9,
+                363.08282198807103,
+                u64::MAX,
+            ),
+            (
+                8.466020773136674e-9,
+                2.4019887887503146e-7,
+                7.812776685256246,
+                15637230510470553057,
+            ),
+        ],
+        &[],
+    );
+    // The case still has what made it fail: a ring vertex off the left
+    // side by less than the triangulator's grid step (an eighth of the
+    // tolerance), beside the corner.
+    let step = f.arrangement().tolerance() / 8.0;
+    let wedge = f.fragments().iter().find(|fr| {
+        fr.outer
+            .iter()
+            .any(|p| p.x > 0.0 && p.x < 0.5 * step && p.y < 20.0 * step)
+    });
+    let wedge = wedge.expect("a ring vertex within half a grid step of the left side");
+    let covered = wedge.triangles.area();
+    assert!(
+        (covered - wedge.area).abs() <= 1e-12 * wedge.area,
+        "triangles cover {covered} of {} m²",
+        wedge.area
+    );
+}

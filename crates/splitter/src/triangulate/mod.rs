@@ -12,8 +12,12 @@
 //! [`crate::Arrangement::is_well_separated`]), and shapes with holes that an
 //! exact sweep proves valid on the grid, skip `i_triangle`'s validation
 //! pass; the rest go through it, which also repairs the rare ring that
-//! quantisation makes touch itself.
+//! quantisation makes touch itself. When the repair loses area, the shape
+//! is tried on a finer grid of its own, and when that cannot keep it simple
+//! either (a large fragment: its own grid is no finer than the pane's), on
+//! its exact vertices with `spade` (see `exact.rs`).
 
+mod exact;
 mod integer;
 mod lookup;
 
@@ -166,6 +170,16 @@ impl Triangulator {
                 .triangulate_shape_into(&self.shape, &mut self.output);
         }
         self.map_back(fragment, own);
+        if fragment.triangles.covers(fragment) {
+            return;
+        }
+        // No grid the integer triangulator can take keeps it simple (a
+        // vertex nearer to a non-neighbouring edge than the finest step,
+        // at a narrow corner of a large fragment): triangulate the exact
+        // vertices.
+        if let Some(triangles) = exact::constrained_triangles(fragment) {
+            fragment.triangles = triangles;
+        }
     }
 
     /// Sets `fragment.triangles` from the triangulator's output, on the
