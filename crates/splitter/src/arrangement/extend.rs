@@ -307,9 +307,27 @@ impl Arrangement {
         if self.lone.iter().any(|&w| in_the_way(w, position(w))) {
             return false;
         }
+        // An edge with both ends strictly on one side of the line of `a q`
+        // and farther than twice `limit` from it cannot cross `a q`, and
+        // neither end is in the way: skip it before the exact tests. (The
+        // cross products' rounding, a few ulps of the pane's size times
+        // |a q|, is far below the margin of tol·|a q|, so their signs are
+        // the exact orientations' and the ends are beyond `limit` however
+        // the distances round.)
+        let d = q - a;
+        let margin2 = (2.0 * limit) * (2.0 * limit) * d.dot(d);
+        let side = |p: Point| {
+            let c = d.cross(p - a);
+            (c * c > margin2).then_some(c > 0.0)
+        };
         self.near.iter().all(|&Near { id, edge, u, v }| {
             if Some(EdgeId(id)) == ignore || !span.overlaps(&Bounds::of(u, v)) {
                 return true;
+            }
+            if let (Some(su), Some(sv)) = (side(u), side(v)) {
+                if su == sv {
+                    return true;
+                }
             }
             !segments_cross(a, q, u, v) && !in_the_way(edge.a, u) && !in_the_way(edge.b, v)
         })
