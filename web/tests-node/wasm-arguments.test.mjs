@@ -101,13 +101,28 @@ function malformedCalls() {
   }
   calls.push(['knockOut(pane, 0, NaN, 0)', () => world.knockOut(pane, 0, NaN, 0), Error, /push y must be a finite number/]);
 
-  // Pane arguments: wasm-bindgen's own class check (an Error), or a freed
-  // pane's null pointer (an Error); neither reaches the engine.
-  for (const [label, v] of [['42', 42], ['{}', {}], ['null', null], ['undefined', undefined], ['a World', world]]) {
-    calls.push([`new World(${label})`, () => new World(v), Error, /expected instance of Pane/]);
-    calls.push([`world.sync(${label})`, () => world.sync(v), Error, /expected instance of Pane/]);
+  // Pane arguments: anything but a Pane is a TypeError naming it (a freed
+  // pane is wasm-bindgen's null-pointer Error, below).
+  const notPanes = [
+    ['42', 42],
+    ["'pane'", 'pane'],
+    ['{}', {}],
+    ['null', null],
+    ['undefined', undefined],
+    ['a World', world],
+    ['a PaneHandle', pane.__splitterHandle],
+    ['a Proxy that throws', new Proxy({}, { get() { throw new Error('trap'); } })],
+  ];
+  for (const [label, v] of notPanes) {
+    calls.push([`new World(${label})`, () => new World(v), TypeError, /^pane must be a Pane, got /]);
+    calls.push([`world.sync(${label})`, () => world.sync(v), TypeError, /^pane must be a Pane, got /]);
   }
-  calls.push(['knockOut({}, 0, 0, 0)', () => world.knockOut({}, 0, 0, 0), Error, /expected instance of Pane/]);
+  for (const [label, v] of notPanes.slice(0, 6)) {
+    calls.push([`knockOut(${label}, 0, 0, 0)`, () => world.knockOut(v, 0, 0, 0), TypeError, /^pane must be a Pane, got /]);
+    calls.push([`dropFallen(${label}, 0, 0, 0)`, () => world.dropFallen(v, 0, 0, 0), TypeError, /^pane must be a Pane, got /]);
+  }
+  calls.push(['new World()', () => new World(), TypeError, /^pane must be a Pane, got undefined$/]);
+  calls.push(['dropFallen(a freed pane, 0, 0, 0)', () => world.dropFallen(freed, 0, 0, 0), Error, /null pointer/]);
   calls.push(['new World(a freed pane)', () => new World(freed), Error, /null pointer/]);
   calls.push(['a freed pane.strike(...)', () => freed.strike(0.1, 0.1, 20, 1), Error, /null pointer/]);
   return calls;
@@ -145,6 +160,40 @@ test('a TypeError says what it got', () => {
   );
   assert.equal(said(() => new Pane(true, 1, 0.006)), 'width must be a number, got the boolean true');
   assert.equal(said(() => new Pane(Symbol('s'), 1, 0.006)), 'width must be a number, got a symbol');
+});
+
+test('a Pane argument says what it got, and a pane passed to World stays live', () => {
+  const pane = new Pane(1.4, 1.4, 0.006);
+  const world = new World(pane);
+  const said = (fn) => {
+    try {
+      fn();
+    } catch (e) {
+      assert.ok(e instanceof TypeError, `${e} is not a TypeError`);
+      return e.message;
+    }
+    assert.fail('no throw');
+  };
+  assert.equal(said(() => world.sync(world)), 'pane must be a Pane, got an object of class World');
+  assert.equal(said(() => new World(42)), 'pane must be a Pane, got the number 42');
+  assert.equal(said(() => world.knockOut({}, 0, 0, 0)), 'pane must be a Pane, got an object');
+  pane.strike(0.7, 0.7, 30, 1);
+  const before = pane.fingerprint();
+  for (let i = 0; i < 3; i += 1) world.sync(pane);
+  assert.equal(world.dropFallen(pane, 0, 0, -1), 0);
+  const loose = pane.looseCount();
+  assert.ok(loose > 0);
+  assert.equal(world.knockOut(pane, 0, 0, -1), loose);
+  assert.equal(world.bodyCount(), loose);
+  // The pane is still the caller's: it answers, and strikes again.
+  assert.equal(pane.fallenCount(), loose);
+  assert.equal(pane.looseCount(), 0);
+  assert.equal(pane.fingerprint(), before);
+  assert.ok(pane.strike(0.2, 0.2, 30, 2).broke);
+  assert.notEqual(pane.fingerprint(), before);
+  world.sync(pane);
+  pane.free();
+  world.free();
 });
 
 test('the glass may be undefined or null (annealed), or a string in any case', () => {

@@ -8,8 +8,24 @@
 //! of the wrong type is a JS `TypeError` that names the argument. Values
 //! of the right type are then checked by the engine (ranges, NaN), which
 //! throws a JS `Error`.
+//!
+//! A `Pane` argument is taken the same way: wasm-bindgen's glue for a
+//! `&Pane` parameter throws a plain `Error` ("expected instance of Pane")
+//! before Rust runs, and 0.2.130 has no way to borrow an exported struct
+//! from a `JsValue` (its `TryFromJsValue` takes the struct out of the JS
+//! object). So [`pane`] asks the value for the pane's hidden handle and
+//! converts that fresh object with `TryFromJsValue`, which consumes only
+//! the handle.
 
+use crate::pane::PaneHandle;
+use splitter::Fracture;
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::convert::TryFromJsValue;
 use wasm_bindgen::JsValue;
+
+/// The name of `Pane`'s hidden getter that hands out its [`PaneHandle`].
+const PANE_HANDLE: &str = "__splitterHandle";
 
 /// `value` as a number: a JS number primitive (NaN and the infinities
 /// included: the engine rejects those by value).
@@ -29,6 +45,28 @@ pub(crate) fn optional_string(what: &str, value: &JsValue) -> Result<Option<Stri
         .as_string()
         .map(Some)
         .ok_or_else(|| type_error(what, "a string", value))
+}
+
+/// `value` as a live `Pane`: its fracture, shared with it. Anything that is
+/// not a `Pane` is a `TypeError` naming the argument; a freed pane is
+/// wasm-bindgen's own `Error` ("null pointer passed to rust").
+pub(crate) fn pane(what: &str, value: &JsValue) -> Result<Rc<RefCell<Fracture>>, JsValue> {
+    let not_a_pane = || type_error(what, "a Pane", value);
+    if !value.is_object() {
+        return Err(not_a_pane());
+    }
+    let handle = match js_sys::Reflect::get(value, &JsValue::from_str(PANE_HANDLE)) {
+        Ok(handle) => handle,
+        // The getter of a freed pane throws; anything else that throws
+        // (a proxy's trap) is not a pane.
+        Err(e) if class_name(value) == "Pane" => return Err(e),
+        Err(_) => return Err(not_a_pane()),
+    };
+    // Null unless `handle` is a `PaneHandle` (then that fresh object is
+    // taken, not the pane).
+    PaneHandle::try_from_js_value(handle)
+        .map(|h| h.0)
+        .map_err(|_| not_a_pane())
 }
 
 /// A JS `TypeError`: "`what` must be `expected`, got …".
@@ -65,13 +103,8 @@ fn describe(value: &JsValue) -> String {
         return "a function".into();
     }
     // An object: name its class (a String or Number object is not a
-    // primitive string or number). Reflect.get catches what a proxy or
-    // an object without a prototype would throw.
-    let field = |of: &JsValue, key: &str| js_sys::Reflect::get(of, &JsValue::from_str(key)).ok();
-    let class = field(value, "constructor")
-        .and_then(|c| field(&c, "name"))
-        .and_then(|n| n.as_string())
-        .unwrap_or_default();
+    // primitive string or number).
+    let class = class_name(value);
     match class.as_str() {
         "" | "Object" => "an object".into(),
         "String" | "Number" | "Boolean" => {
@@ -79,4 +112,15 @@ fn describe(value: &JsValue) -> String {
         }
         _ => format!("an object of class {class}"),
     }
+}
+
+/// The name of an object's class (its constructor's name), or "" when it
+/// has none. Reflect.get catches what a proxy or an object without a
+/// prototype would throw.
+fn class_name(value: &JsValue) -> String {
+    let field = |of: &JsValue, key: &str| js_sys::Reflect::get(of, &JsValue::from_str(key)).ok();
+    field(value, "constructor")
+        .and_then(|c| field(&c, "name"))
+        .and_then(|n| n.as_string())
+        .unwrap_or_default()
 }

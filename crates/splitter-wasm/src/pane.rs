@@ -4,6 +4,8 @@ use crate::args;
 use crate::error::{self, js_error};
 use crate::mesh::ShardMesh;
 use splitter::{Fracture, Glass, Hit, Model, Point, Shard, Strike, StrikeOutcome};
+use std::cell::{Ref, RefCell, RefMut};
+use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 /// A glass pane and every strike it took: wraps the engine's `Fracture`
@@ -14,8 +16,18 @@ use wasm_bindgen::prelude::*;
 #[wasm_bindgen]
 pub struct Pane {
     intact: Fracture,
-    fracture: Fracture,
+    /// Shared with the [`PaneHandle`]s that let `World` find it again from
+    /// a JS value (see `args::pane`).
+    fracture: Rc<RefCell<Fracture>>,
 }
+
+/// The fracture of a live [`Pane`], handed out by its hidden
+/// `__splitterHandle` getter so that a `World` method given any JS value
+/// can check it is a pane (a `TypeError` naming the argument otherwise)
+/// and reach its fracture without taking the pane from JS. Internal: not
+/// in the TypeScript declarations.
+#[wasm_bindgen(skip_typescript)]
+pub struct PaneHandle(pub(crate) Rc<RefCell<Fracture>>);
 
 /// What one strike did.
 #[wasm_bindgen]
@@ -119,43 +131,44 @@ impl Pane {
 
     /// The intact pane again (same size).
     pub fn reset(&mut self) {
-        self.fracture = self.intact.clone();
+        *self.fracture.borrow_mut() = self.intact.clone();
     }
 
     /// Width, metres.
     #[wasm_bindgen(getter)]
     pub fn width(&self) -> f64 {
-        self.fracture.pane().width
+        self.fracture.borrow().pane().width
     }
 
     /// Height, metres.
     #[wasm_bindgen(getter)]
     pub fn height(&self) -> f64 {
-        self.fracture.pane().height
+        self.fracture.borrow().pane().height
     }
 
     /// Thickness, metres.
     #[wasm_bindgen(getter)]
     pub fn thickness(&self) -> f64 {
-        self.fracture.pane().thickness
+        self.fracture.borrow().pane().thickness
     }
 
     /// The kind of glass: `"annealed"`, `"tempered"` or `"laminated"`.
     #[wasm_bindgen(getter)]
     pub fn glass(&self) -> String {
-        self.fracture.pane().glass.name().to_string()
+        self.fracture.borrow().pane().glass.name().to_string()
     }
 
     /// Number of strikes so far (those that did not break included).
     #[wasm_bindgen(js_name = strikeCount)]
     pub fn strike_count(&self) -> u32 {
-        self.fracture.strikes().len() as u32
+        self.fracture.borrow().strikes().len() as u32
     }
 
     /// Every crack edge once, `x0, y0, x1, y1, …`, pane frame, metres.
     #[wasm_bindgen(js_name = crackSegments)]
     pub fn crack_segments(&self) -> Vec<f32> {
         self.fracture
+            .borrow()
             .cracks()
             .flat_map(|[a, b]| [a.x as f32, a.y as f32, b.x as f32, b.y as f32])
             .collect()
@@ -170,6 +183,7 @@ impl Pane {
     #[wasm_bindgen(js_name = crackTimes)]
     pub fn crack_times(&self) -> Vec<f32> {
         self.fracture
+            .borrow()
             .crack_times()
             .flat_map(|[t0, t1]| [t0 as f32, t1 as f32])
             .collect()
@@ -179,37 +193,48 @@ impl Pane {
     /// reset), in the order of `crackSegments()`.
     #[wasm_bindgen(js_name = crackStrikes)]
     pub fn crack_strikes(&self) -> Vec<u32> {
-        self.fracture.crack_strikes().collect()
+        self.fracture.borrow().crack_strikes().collect()
     }
 
     /// The crack speed the times use, m/s.
     #[wasm_bindgen(getter, js_name = crackSpeed)]
     pub fn crack_speed(&self) -> f64 {
-        self.fracture.model().crack_speed
+        self.fracture.borrow().model().crack_speed
     }
 
     /// Number of fragments still in place, held or loose (1 while intact).
     #[wasm_bindgen(js_name = fragmentCount)]
     pub fn fragment_count(&self) -> u32 {
-        self.fracture.fragments().len() as u32
+        self.fracture.borrow().fragments().len() as u32
     }
 
     /// Number of loose fragments (no edge held by the frame).
     #[wasm_bindgen(js_name = looseCount)]
     pub fn loose_count(&self) -> u32 {
-        self.fracture.fragments().iter().filter(|f| f.loose).count() as u32
+        self.fracture
+            .borrow()
+            .fragments()
+            .iter()
+            .filter(|f| f.loose)
+            .count() as u32
     }
 
     /// The id of each fragment, in fragment order.
     #[wasm_bindgen(js_name = fragmentIds)]
     pub fn fragment_ids(&self) -> Vec<u32> {
-        self.fracture.fragments().iter().map(|f| f.id).collect()
+        self.fracture
+            .borrow()
+            .fragments()
+            .iter()
+            .map(|f| f.id)
+            .collect()
     }
 
     /// 1 where the fragment is loose, 0 where the frame holds it.
     #[wasm_bindgen(js_name = fragmentLoose)]
     pub fn fragment_loose(&self) -> Vec<u8> {
         self.fracture
+            .borrow()
             .fragments()
             .iter()
             .map(|f| f.loose as u8)
@@ -219,7 +244,12 @@ impl Pane {
     /// The area of each fragment, m².
     #[wasm_bindgen(js_name = fragmentAreas)]
     pub fn fragment_areas(&self) -> Vec<f64> {
-        self.fracture.fragments().iter().map(|f| f.area).collect()
+        self.fracture
+            .borrow()
+            .fragments()
+            .iter()
+            .map(|f| f.area)
+            .collect()
     }
 
     /// The solid of fragment `index` (0-based, in fragment order: the
@@ -237,20 +267,26 @@ impl Pane {
     /// to the fallen); returns their ids, in the order they fell.
     #[wasm_bindgen(js_name = knockOutLoose)]
     pub fn knock_out_loose(&mut self) -> Vec<u32> {
-        let fell = self.fracture.knock_out_loose();
+        let mut fracture = self.fracture.borrow_mut();
+        let fell = fracture.knock_out_loose();
         fell.iter().map(|f| f.id).collect()
     }
 
     /// Number of pieces knocked out of the pane so far.
     #[wasm_bindgen(js_name = fallenCount)]
     pub fn fallen_count(&self) -> u32 {
-        self.fracture.fallen().len() as u32
+        self.fracture.borrow().fallen().len() as u32
     }
 
     /// The id of each fallen piece, in the order they fell.
     #[wasm_bindgen(js_name = fallenIds)]
     pub fn fallen_ids(&self) -> Vec<u32> {
-        self.fracture.fallen().iter().map(|f| f.id).collect()
+        self.fracture
+            .borrow()
+            .fallen()
+            .iter()
+            .map(|f| f.id)
+            .collect()
     }
 
     /// The solid of fallen piece `index` (0-based, in the order they fell).
@@ -268,14 +304,21 @@ impl Pane {
     /// `fragment-<id>-held` / `fragment-<id>-loose`.
     #[wasm_bindgen(js_name = exportGlb)]
     pub fn export_glb(&self) -> Vec<u8> {
-        splitter::export::glb(&self.fracture)
+        splitter::export::glb(&self.fracture.borrow())
+    }
+
+    /// Internal, for `World` (see [`PaneHandle`]): a handle on this pane's
+    /// fracture. Not in the TypeScript declarations.
+    #[wasm_bindgen(getter, js_name = __splitterHandle, skip_typescript)]
+    pub fn splitter_handle(&self) -> PaneHandle {
+        self.handle()
     }
 
     /// The engine's bit-exact fingerprint of the fracture (strikes, cracks,
     /// fragments, triangles) as 16 hex digits: equal on every platform for
     /// the same strikes.
     pub fn fingerprint(&self) -> String {
-        format!("{:016x}", self.fracture.fingerprint())
+        format!("{:016x}", self.fracture.borrow().fingerprint())
     }
 }
 
@@ -294,7 +337,7 @@ impl Pane {
         let pane = splitter::Pane::new(width, height, thickness).with_glass(glass);
         let intact = Fracture::new(&pane, &Model::splitter_2004()).map_err(js_error)?;
         Ok(Pane {
-            fracture: intact.clone(),
+            fracture: Rc::new(RefCell::new(intact.clone())),
             intact,
         })
     }
@@ -309,35 +352,40 @@ impl Pane {
     ) -> Result<StrikeReport, JsValue> {
         let seed = error::seed(seed).map_err(js_error)?;
         let strike = Strike::new(Point::new(x, y), velocity, seed);
-        let outcome = self.fracture.strike(&strike).map_err(js_error)?;
+        let mut fracture = self.fracture.borrow_mut();
+        let outcome = fracture.strike(&strike).map_err(js_error)?;
         Ok(StrikeReport(outcome.clone()))
     }
 
     /// The solid of fragment `index` (see `shardMesh`).
     pub fn shard_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
-        let fragments = self.fracture.fragments();
+        let fracture = self.fracture.borrow();
+        let fragments = fracture.fragments();
         let i = error::index("shard index", index, fragments.len()).map_err(js_error)?;
-        Ok(ShardMesh::new(Shard::of(
-            &fragments[i],
-            self.fracture.pane(),
-        )))
+        Ok(ShardMesh::new(Shard::of(&fragments[i], fracture.pane())))
     }
 
     /// The solid of fallen piece `index` (see `fallenMesh`).
     pub fn fallen_mesh(&self, index: f64) -> Result<ShardMesh, JsValue> {
-        let fallen = self.fracture.fallen();
+        let fracture = self.fracture.borrow();
+        let fallen = fracture.fallen();
         let i = error::index("fallen index", index, fallen.len()).map_err(js_error)?;
-        Ok(ShardMesh::new(Shard::of(&fallen[i], self.fracture.pane())))
+        Ok(ShardMesh::new(Shard::of(&fallen[i], fracture.pane())))
     }
 
     /// The wrapped fracture.
-    pub fn fracture(&self) -> &Fracture {
-        &self.fracture
+    pub fn fracture(&self) -> Ref<'_, Fracture> {
+        self.fracture.borrow()
     }
 
     /// The wrapped fracture, to knock pieces out of.
-    pub(crate) fn fracture_mut(&mut self) -> &mut Fracture {
-        &mut self.fracture
+    pub(crate) fn fracture_mut(&mut self) -> RefMut<'_, Fracture> {
+        self.fracture.borrow_mut()
+    }
+
+    /// A handle on the fracture (see [`PaneHandle`]).
+    pub(crate) fn handle(&self) -> PaneHandle {
+        PaneHandle(Rc::clone(&self.fracture))
     }
 }
 

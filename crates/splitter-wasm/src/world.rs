@@ -4,6 +4,7 @@
 use crate::args;
 use crate::error::{self, js_error};
 use crate::pane::Pane;
+use splitter::Fracture;
 use wasm_bindgen::prelude::*;
 
 /// The physics of one window: a room sized for the pane, the glass still
@@ -25,17 +26,14 @@ pub struct RoomLayout(splitter_sim::Room);
 #[wasm_bindgen]
 impl World {
     /// A room sized for `pane` with its held glass fixed in the frame (as
-    /// [`World::sync`]).
+    /// [`World::sync`]). Throws a `TypeError` when `pane` is not a `Pane`.
     #[wasm_bindgen(constructor)]
-    pub fn new(pane: &Pane) -> Result<World, JsValue> {
-        let fracture = pane.fracture();
-        let mut world = splitter_sim::World::new(fracture.pane()).map_err(js_error)?;
-        world.sync(fracture);
-        Ok(World {
-            world,
-            pane: *fracture.pane(),
-            transforms: Vec::new(),
-        })
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
+    ) -> Result<World, JsValue> {
+        let fracture = args::pane("pane", pane)?;
+        let fracture = fracture.borrow();
+        World::for_fracture(&fracture)
     }
 
     /// The room's layout.
@@ -44,29 +42,36 @@ impl World {
     }
 
     /// Rebuilds the fixed held glass from `pane`; call it after each
-    /// strike. Throws when `pane` is not of this world's size and glass.
-    pub fn sync(&mut self, pane: &Pane) -> Result<(), JsValue> {
-        self.check(pane)?;
-        self.world.sync(pane.fracture());
-        Ok(())
+    /// strike. Throws a `TypeError` when `pane` is not a `Pane`, an `Error`
+    /// when it is not of this world's size and glass.
+    pub fn sync(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
+    ) -> Result<(), JsValue> {
+        let fracture = args::pane("pane", pane)?;
+        let fracture = fracture.borrow();
+        self.sync_fracture(&fracture)
     }
 
     /// Knocks every loose piece still in place out of `pane` (as
     /// [`Pane::knock_out_loose`]), so that the pane's fragments are the
     /// glass still in place, and drops every fallen piece not yet falling
     /// (as [`World::drop_fallen`]): pieces a strike knocked out fall now
-    /// too. Returns how many started to fall. Throws when a push is not
-    /// finite or `pane` is not of this world's size and glass.
+    /// too. Returns how many started to fall. Throws a `TypeError` when
+    /// `pane` is not a `Pane` or a push not a number, an `Error` when a
+    /// push is not finite or `pane` is not of this world's size and glass.
     #[wasm_bindgen(js_name = knockOut)]
     pub fn knock_out(
         &mut self,
-        pane: &mut Pane,
+        #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] push_x: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] push_y: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] push_z: &JsValue,
     ) -> Result<u32, JsValue> {
+        let fracture = args::pane("pane", pane)?;
         let push = push(push_x, push_y, push_z)?;
-        self.knock_out_with(pane, push)
+        let mut fracture = fracture.borrow_mut();
+        self.knock_out_fracture(&mut fracture, push)
     }
 
     /// Each piece of `pane`'s fallen list (`fallenIds`) that is not a body
@@ -75,19 +80,22 @@ impl World {
     /// world frame, each component clamped to ±100) as its velocity. After
     /// a strike on a loose piece (`hit: "loose"`) that is exactly the
     /// struck piece; the loose pieces still in place stay. Returns how many
-    /// started to fall. Throws when a push is not finite or `pane` is not
-    /// of this world's size and glass. After `pane.reset()`, call
+    /// started to fall. Throws a `TypeError` when `pane` is not a `Pane` or
+    /// a push not a number, an `Error` when a push is not finite or `pane`
+    /// is not of this world's size and glass. After `pane.reset()`, call
     /// [`World::reset`] too.
     #[wasm_bindgen(js_name = dropFallen)]
     pub fn drop_fallen(
         &mut self,
-        pane: &Pane,
+        #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] push_x: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] push_y: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] push_z: &JsValue,
     ) -> Result<u32, JsValue> {
+        let fracture = args::pane("pane", pane)?;
         let push = push(push_x, push_y, push_z)?;
-        self.drop_fallen_with(pane, push)
+        let fracture = fracture.borrow();
+        self.drop_fallen_fracture(&fracture, push)
     }
 
     /// Advances the simulation by one fixed step of 1/60 s.
@@ -132,16 +140,24 @@ impl World {
 }
 
 impl World {
+    /// A room sized for `pane` (the constructor, from a Rust pane).
+    pub fn create(pane: &Pane) -> Result<World, JsValue> {
+        World::for_fracture(&pane.fracture())
+    }
+
+    /// `sync` from a Rust pane.
+    pub fn sync_with(&mut self, pane: &Pane) -> Result<(), JsValue> {
+        self.sync_fracture(&pane.fracture())
+    }
+
     /// `knockOut` with a push already read (m/s, world frame).
     pub fn knock_out_with(&mut self, pane: &mut Pane, push: [f64; 3]) -> Result<u32, JsValue> {
-        self.check(pane)?;
-        Ok(self.world.knock_out(pane.fracture_mut(), push) as u32)
+        self.knock_out_fracture(&mut pane.fracture_mut(), push)
     }
 
     /// `dropFallen` with a push already read (m/s, world frame).
     pub fn drop_fallen_with(&mut self, pane: &Pane, push: [f64; 3]) -> Result<u32, JsValue> {
-        self.check(pane)?;
-        Ok(self.world.drop_fallen(pane.fracture(), push) as u32)
+        self.drop_fallen_fracture(&pane.fracture(), push)
     }
 
     /// The wrapped simulation.
@@ -149,8 +165,42 @@ impl World {
         &self.world
     }
 
-    fn check(&self, pane: &Pane) -> Result<(), JsValue> {
-        let other = pane.fracture().pane();
+    fn for_fracture(fracture: &Fracture) -> Result<World, JsValue> {
+        let mut world = splitter_sim::World::new(fracture.pane()).map_err(js_error)?;
+        world.sync(fracture);
+        Ok(World {
+            world,
+            pane: *fracture.pane(),
+            transforms: Vec::new(),
+        })
+    }
+
+    fn sync_fracture(&mut self, fracture: &Fracture) -> Result<(), JsValue> {
+        self.check(fracture)?;
+        self.world.sync(fracture);
+        Ok(())
+    }
+
+    fn knock_out_fracture(
+        &mut self,
+        fracture: &mut Fracture,
+        push: [f64; 3],
+    ) -> Result<u32, JsValue> {
+        self.check(fracture)?;
+        Ok(self.world.knock_out(fracture, push) as u32)
+    }
+
+    fn drop_fallen_fracture(
+        &mut self,
+        fracture: &Fracture,
+        push: [f64; 3],
+    ) -> Result<u32, JsValue> {
+        self.check(fracture)?;
+        Ok(self.world.drop_fallen(fracture, push) as u32)
+    }
+
+    fn check(&self, fracture: &Fracture) -> Result<(), JsValue> {
+        let other = fracture.pane();
         if *other != self.pane {
             return Err(js_error(format!(
                 "this pane is {} × {} × {} m of {} glass but the world was made for a {} × {} × {} m pane of {} glass",
@@ -227,19 +277,16 @@ mod tests {
     fn knocked_out_shards_fall() {
         let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
         pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
-        let mut world = World::new(&pane).unwrap();
-        world.sync(&pane).unwrap();
+        let mut world = World::create(&pane).unwrap();
+        world.sync_with(&pane).unwrap();
         let loose = pane.loose_count();
         // A strike on a loose piece knocks it out of the pane.
-        let piece = &pane
-            .fracture()
-            .fragments()
-            .iter()
-            .find(|f| f.loose)
-            .unwrap();
-        let piece_id = piece.id;
-        let inside = piece.triangles.iter().next().unwrap();
-        let at = (inside[0] + inside[1] + inside[2]) * (1.0 / 3.0);
+        let (piece_id, at) = {
+            let fracture = pane.fracture();
+            let piece = fracture.fragments().iter().find(|f| f.loose).unwrap();
+            let inside = piece.triangles.iter().next().unwrap();
+            (piece.id, (inside[0] + inside[1] + inside[2]) * (1.0 / 3.0))
+        };
         let report = pane.strike(at.x, at.y, 20.0, 2.0).unwrap();
         assert_eq!(report.hit(), "loose");
         // Only it falls at a drop; the others stay in place.
