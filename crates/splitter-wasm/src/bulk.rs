@@ -120,7 +120,7 @@ impl Pane {
     /// `splitter break … -o out.json` for the same strikes.
     #[wasm_bindgen(js_name = exportJson)]
     pub fn export_json(&self) -> String {
-        splitter::export::json(self.fracture())
+        splitter::export::json(&self.fracture())
     }
 }
 
