@@ -310,7 +310,7 @@ impl Pane {
         splitter::export::glb(&self.fracture.borrow())
     }
 
-    /// Internal, for `World` (see [`PaneHandle`]): a handle on this pane's
+    /// Internal, for `World` (see `PaneHandle`): a handle on this pane's
     /// fracture. Not in the TypeScript declarations.
     #[cfg(feature = "physics")]
     #[wasm_bindgen(getter, js_name = __splitterHandle, skip_typescript)]
