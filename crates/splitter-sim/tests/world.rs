@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use splitter::{Fracture, Hit, Pane, Strike};
-use splitter_sim::{World, GLASS_DENSITY};
+use splitter_sim::{Settings, World, GLASS_DENSITY};
 use std::collections::BTreeSet;
 
 #[test]
@@ -197,18 +197,24 @@ fn the_same_inputs_give_bit_identical_transforms() {
 }
 
 /// `World::overlaps` measures the exact colliders: in the pane, before any
-/// step, nothing is under the floor or in a wall, while the convex hulls
-/// of concave shards reach over their neighbours (the hull colliders that
-/// are the default while shard contacts are off).
+/// step, the shards lie where the glass was, each drawn in by 0.2 mm, so no
+/// collider overlaps another, the held glass or the room, with hull
+/// colliders (the default) and with convex parts. (Stock parry 0.31.1 made
+/// neighbours overlap by up to 4.8 mm here; `sliver_contact.rs` pins why.)
 #[test]
-fn hull_colliders_of_concave_shards_overlap_their_neighbours_in_the_pane() {
+fn in_the_pane_no_collider_overlaps_another_hulls_or_convex_parts() {
     let (pane, fracture) = broken(30.0, 1);
-    let mut world = World::new(&pane).unwrap();
-    world.sync(&fracture);
-    assert!(world.knock_out(&mut fracture.clone(), [0.0; 3]) > 100);
-    let o = world.overlaps();
-    assert_eq!((o.floor, o.wall, o.frame), (0.0, 0.0, 0.0), "{o:?}");
-    assert!(o.shard > 1e-3, "{o:?}");
-    let (i, j) = o.deepest_pair.unwrap();
-    assert!(i < j && j < world.body_count());
+    for parts in [false, true] {
+        let settings = Settings {
+            convex_parts: parts,
+            ..Settings::default()
+        };
+        let mut world = World::with_settings(&pane, settings).unwrap();
+        world.sync(&fracture);
+        assert!(world.knock_out(&mut fracture.clone(), [0.0; 3]) > 100);
+        let o = world.overlaps();
+        assert_eq!(o.worst_collider(), 0.0, "convex parts {parts}: {o:?}");
+        assert_eq!(o.floor, 0.0, "{o:?}");
+        assert_eq!(o.deepest_pair, None);
+    }
 }
