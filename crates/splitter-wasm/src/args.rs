@@ -77,7 +77,7 @@ pub(crate) fn pane(what: &str, value: &JsValue) -> Result<Rc<RefCell<Fracture>>,
 }
 
 /// A JS `TypeError`: "`what` must be `expected`, got …".
-fn type_error(what: &str, expected: &str, got: &JsValue) -> JsValue {
+pub(crate) fn type_error(what: &str, expected: &str, got: &JsValue) -> JsValue {
     js_sys::TypeError::new(&format!("{what} must be {expected}, got {}", describe(got))).into()
 }
 

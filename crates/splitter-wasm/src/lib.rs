@@ -21,6 +21,8 @@ mod args;
 mod bulk;
 mod error;
 mod mesh;
+#[cfg(feature = "physics")]
+mod options;
 mod pane;
 #[cfg(feature = "physics")]
 mod world;

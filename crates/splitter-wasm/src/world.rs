@@ -3,9 +3,57 @@
 
 use crate::args;
 use crate::error::{self, js_error};
+use crate::options;
 use crate::pane::Pane;
 use splitter::Fracture;
+use splitter_sim::{Release, Settings};
 use wasm_bindgen::prelude::*;
+
+/// The TypeScript type of `World`'s options object (see `options.rs`).
+#[wasm_bindgen(typescript_custom_section)]
+const WORLD_OPTIONS: &str = r#"
+/** When the loose pieces a strike frees leave the pane. */
+export type Release = "onStrike" | "onKnockOut";
+
+/** The physics settings of a `World`; every one is optional. */
+export interface WorldOptions {
+  /** When freed pieces fall: right after the strike (`World.struck`), or
+   * only when knocked out. Default "onStrike". */
+  release?: Release;
+  /** Mass of the projectile, kg, 0–1000. Default 0.1. */
+  projectileMass?: number;
+  /** Distance at which the push on a freed piece falls to 1/e, m. Default 0.1. */
+  pushRadius?: number;
+  /** Fraction of the projectile's momentum handed to the freed pieces, 0–1. Default 0.5. */
+  pushFraction?: number;
+  /** A loose shard collides as its convex parts (else its hull). Default false. */
+  convexParts?: boolean;
+  /** Shards collide with each other. Default false. */
+  shardContacts?: boolean;
+  /** Corners that went through the floor are moved back after each step. Default true. */
+  floorGuard?: boolean;
+  /** Rapier's solver iterations a step, 1–64. Default 4. */
+  solverIterations?: number;
+  /** Rapier's stabilization iterations, 0–64. Default 1. */
+  stabilizationIterations?: number;
+  /** Full CCD for every shard. Default false. */
+  ccd?: boolean;
+  /** Rapier's largest number of CCD substeps, 0–16. Default 1. */
+  ccdSubsteps?: number;
+  /** Soft-CCD prediction distance, m, 0–10. Default 0. */
+  softCcd?: number;
+  /** Contact skin, m, 0–0.01. Default 0. */
+  contactSkin?: number;
+  /** Rapier's length unit, m. Default 0.5. */
+  lengthUnit?: number;
+  /** Speed under which a body may fall asleep, m/s, 0–10. Default 0.025. */
+  sleepSpeed?: number;
+  /** Time under that speed before a body sleeps, s, 0–60. Default 0.5. */
+  timeUntilSleep?: number;
+  /** Angular damping of a falling shard, 1/s. Default 1. */
+  angularDamping?: number;
+}
+"#;
 
 /// The physics of one window: a room sized for the pane, the glass still
 /// held by the frame as one fixed body, and the shards knocked out of it
@@ -13,7 +61,13 @@ use wasm_bindgen::prelude::*;
 /// y up, floor top at y = 0.
 #[wasm_bindgen]
 pub struct World {
+    /// Made with [`Release::OnKnockOut`] whatever `release` says: this
+    /// wrapper knocks the loose pieces out itself in [`World::struck`]
+    /// (exactly what `splitter_sim::World::struck` does with
+    /// `Release::OnStrike`), so that the mode can change between strikes
+    /// without a new rapier world.
     world: splitter_sim::World,
+    release: Release,
     pane: splitter::Pane,
     transforms: Vec<f32>,
 }
@@ -26,14 +80,66 @@ pub struct RoomLayout(splitter_sim::Room);
 #[wasm_bindgen]
 impl World {
     /// A room sized for `pane` with its held glass fixed in the frame (as
-    /// [`World::sync`]). Throws a `TypeError` when `pane` is not a `Pane`.
+    /// [`World::sync`]), with the physics `options` (a `WorldOptions`
+    /// object; undefined or null: every default). Throws a `TypeError`
+    /// when `pane` is not a `Pane`, `options` not a plain object, an
+    /// option unknown or of the wrong type, and a `RangeError` when an
+    /// option is out of range.
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "WorldOptions | null")] options: &JsValue,
     ) -> Result<World, JsValue> {
         let fracture = args::pane("pane", pane)?;
+        let settings = options::settings(options)?;
         let fracture = fracture.borrow();
-        World::for_fracture(&fracture)
+        World::for_fracture(&fracture, settings)
+    }
+
+    /// The physics settings this world uses, as a `WorldOptions` object
+    /// with every option (the defaults filled in; `release` as it is now).
+    #[wasm_bindgen(getter, unchecked_return_type = "Required<WorldOptions>")]
+    pub fn options(&self) -> JsValue {
+        options::to_js(self.world.settings(), self.release)
+    }
+
+    /// When freed pieces fall: `"onStrike"` or `"onKnockOut"`.
+    #[wasm_bindgen(getter, unchecked_return_type = "Release")]
+    pub fn release(&self) -> String {
+        options::release_name(self.release).to_string()
+    }
+
+    /// Changes when freed pieces fall, from the next `struck` on; pieces
+    /// already falling are left alone. Throws a `TypeError` when `mode`
+    /// is not a string, a `RangeError` when it names no mode.
+    #[wasm_bindgen(setter)]
+    pub fn set_release(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Release")] mode: &JsValue,
+    ) -> Result<(), JsValue> {
+        self.release = options::release(mode)?;
+        Ok(())
+    }
+
+    /// Follows the strike just made on `pane` (its last one; call it after
+    /// each `pane.strike`, in place of `sync`): the held glass is rebuilt
+    /// and, with `release` `"onStrike"`, every loose piece leaves the pane
+    /// now (as `pane.knockOutLoose()`); with `"onKnockOut"` only what the
+    /// strike itself knocked out (a hit on a loose piece) does. Every
+    /// piece that leaves becomes a body pushed by the projectile
+    /// (`projectileMass` at the strike's velocity, into the pane, towards
+    /// −z world): pieces near the impact hardest, a push off a piece's
+    /// centre spins it, far pieces mostly drop; each leaves at 0.5 m/s at
+    /// least. Returns how many started to fall. Throws a `TypeError` when
+    /// `pane` is not a `Pane`, a `RangeError` when it has not been struck
+    /// (since its last reset) or is not of this world's size and glass.
+    pub fn struck(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
+    ) -> Result<u32, JsValue> {
+        let fracture = args::pane("pane", pane)?;
+        let mut fracture = fracture.borrow_mut();
+        self.struck_fracture(&mut fracture)
     }
 
     /// The room's layout.
@@ -140,9 +246,21 @@ impl World {
 }
 
 impl World {
-    /// A room sized for `pane` (the constructor, from a Rust pane).
+    /// A room sized for `pane` (the constructor, from a Rust pane), with
+    /// the default settings.
     pub fn create(pane: &Pane) -> Result<World, JsValue> {
-        World::for_fracture(&pane.fracture())
+        World::create_with(pane, Settings::default())
+    }
+
+    /// A room sized for `pane` with `settings`.
+    pub fn create_with(pane: &Pane, settings: Settings) -> Result<World, JsValue> {
+        options::validate(&settings).map_err(js_error)?;
+        World::for_fracture(&pane.fracture(), settings)
+    }
+
+    /// `struck` from a Rust pane.
+    pub fn struck_with(&mut self, pane: &mut Pane) -> Result<u32, JsValue> {
+        self.struck_fracture(&mut pane.fracture_mut())
     }
 
     /// `sync` from a Rust pane.
@@ -165,14 +283,34 @@ impl World {
         &self.world
     }
 
-    fn for_fracture(fracture: &Fracture) -> Result<World, JsValue> {
-        let mut world = splitter_sim::World::new(fracture.pane()).map_err(js_error)?;
+    fn for_fracture(fracture: &Fracture, settings: Settings) -> Result<World, JsValue> {
+        let sim = Settings {
+            release: Release::OnKnockOut,
+            ..settings
+        };
+        let mut world =
+            splitter_sim::World::with_settings(fracture.pane(), sim).map_err(js_error)?;
         world.sync(fracture);
         Ok(World {
             world,
+            release: settings.release,
             pane: *fracture.pane(),
             transforms: Vec::new(),
         })
+    }
+
+    fn struck_fracture(&mut self, fracture: &mut Fracture) -> Result<u32, JsValue> {
+        self.check(fracture)?;
+        let Some(last) = fracture.strikes().last() else {
+            return Err(js_error(
+                "this pane has not been struck since it was made or reset: strike it first",
+            ));
+        };
+        let strike = last.strike;
+        if self.release == Release::OnStrike {
+            fracture.knock_out_loose();
+        }
+        Ok(self.world.struck(fracture, &strike) as u32)
     }
 
     fn sync_fracture(&mut self, fracture: &Fracture) -> Result<(), JsValue> {
@@ -316,5 +454,53 @@ mod tests {
         assert_eq!(room.pane_origin(), vec![-0.7, 0.85, 0.0]);
         world.reset();
         assert_eq!(world.body_count(), 0);
+    }
+
+    #[test]
+    fn struck_releases_the_freed_pieces_as_the_simulation_does() {
+        let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
+        let mut world = World::create(&pane).unwrap();
+        pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
+        let loose = pane.loose_count();
+        assert!(loose > 0);
+        assert_eq!(world.struck_with(&mut pane).unwrap(), loose);
+        assert_eq!(pane.loose_count(), 0);
+        // The same as splitter-sim's own `struck` with `Release::OnStrike`.
+        let mut fracture = splitter::Fracture::new(
+            &splitter::Pane::default(),
+            &splitter::Model::splitter_2004(),
+        )
+        .unwrap();
+        let strike = splitter::Strike::new(splitter::Point::new(0.7, 0.7), 30.0, 1);
+        fracture.strike(&strike).unwrap();
+        let mut sim = splitter_sim::World::new(fracture.pane()).unwrap();
+        assert_eq!(sim.struck(&mut fracture, &strike), loose as usize);
+        for _ in 0..30 {
+            world.step();
+            sim.step();
+        }
+        let mut expected = Vec::new();
+        sim.transforms_into(&mut expected);
+        assert_eq!(world.body_transforms(), expected);
+        // Nothing new to release: nothing more falls.
+        assert_eq!(world.struck_with(&mut pane).unwrap(), 0);
+    }
+
+    #[test]
+    fn on_knock_out_the_loose_pieces_wait_in_the_pane() {
+        let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
+        let settings = Settings {
+            release: Release::OnKnockOut,
+            ..Settings::default()
+        };
+        let mut world = World::create_with(&pane, settings).unwrap();
+        pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
+        let loose = pane.loose_count();
+        assert_eq!(world.struck_with(&mut pane).unwrap(), 0);
+        assert_eq!(pane.loose_count(), loose);
+        assert_eq!(
+            world.knock_out_with(&mut pane, [0.0, 0.0, -1.0]).unwrap(),
+            loose
+        );
     }
 }
