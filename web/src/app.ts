@@ -7,10 +7,14 @@
 // render, so the cracks are on screen before the handler returns. In the
 // following frame(s): the physics' held glass is synced and the merged pane
 // mesh is rebuilt from the fragments whose ids are new (the rest come from a
-// cache by id), a time slice per frame.
+// cache by id), a time slice per frame. When that mesh has landed, the
+// pieces the strike freed leave the pane (release "onStrike", the default;
+// not tempered dice): `World.struck` makes them bodies pushed by the
+// projectile, their solids come from the cache, and the pane mesh is
+// merged again without them.
 
 import * as THREE from 'three';
-import { Engine, type GlassKind, type HitKind, type Room, type Vec3 } from './engine';
+import { Engine, type GlassKind, type HitKind, type Release, type Room, type Vec3 } from './engine';
 import { BreakFx, crackLook } from './fx';
 import { Hud, type HudState } from './hud';
 import { rayDistance, type Aabb } from './input/collide';
@@ -90,6 +94,7 @@ export class App {
     slowdown: 2000,
     volume: 0.7,
     muted: false,
+    release: 'onStrike',
   };
   readonly fx: BreakFx;
   private readonly hideGlass: boolean;
@@ -105,6 +110,8 @@ export class App {
   private buildSyncMs = 0;
   /** The strike whose deferred work is still running (its timing is completed then). */
   private buildTiming: StrikeTiming | null = null;
+  /** A strike broke the glass and the pieces it freed leave the pane when its build lands. */
+  private releasePending = false;
   private colliders: Aabb[] = [];
   private readonly raycaster = new THREE.Raycaster();
   private readonly fenced: boolean;
@@ -139,7 +146,8 @@ export class App {
   /** Frames rendered so far. */
   frameCount = 0;
 
-  constructor(canvas: HTMLCanvasElement, hudRoot: HTMLElement, quality: Quality) {
+  constructor(canvas: HTMLCanvasElement, hudRoot: HTMLElement, quality: Quality, release: Release = 'onStrike') {
+    this.params.release = release;
     this.stage = new Stage(canvas, quality);
     this.fenced = quality.fence;
     this.hideGlass = quality.hideGlass;
@@ -168,11 +176,12 @@ export class App {
         this.fx.audio.volume = volume;
         this.fx.audio.muted = muted;
       },
+      releaseChanged: (mode) => this.setRelease(mode),
       knockOut: () => this.knockOut(),
       reset: () => this.reset(),
       exportGlb: () => this.downloadGlb(),
     });
-    this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass);
+    this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass, this.params.release);
     this.roomView = buildRoom(this.engine.room);
     this.paneView = this.newPaneView();
     this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
@@ -344,6 +353,13 @@ export class App {
     this.panel.showVelocity();
   }
 
+  /** When freed pieces leave the pane, from the next strike on. */
+  setRelease(mode: Release): void {
+    this.params.release = mode;
+    this.engine.release = mode;
+    this.panel.refresh();
+  }
+
   /** A hit at a screen point (NDC), from a mouse event at time t. */
   hitScreen(ndcX: number, ndcY: number, t: number): HitResult {
     this.raycaster.setFromCamera(new THREE.Vector2(ndcX, ndcY), this.stage.camera);
@@ -357,6 +373,8 @@ export class App {
 
   /** A strike at a pane-frame point; t is when it was asked for. */
   strikeAt(x: number, y: number, velocity: number, t = performance.now()): HitResult {
+    // The last strike's freed pieces leave first, with its own push.
+    if (this.releasePending) this.finishBuild();
     const h0 = performance.now();
     const { width, height } = this.paneSize;
     const px = Math.min(width, Math.max(0, x));
@@ -378,9 +396,10 @@ export class App {
       return { kind: 'hole' };
     }
     if (outcome.hit === 'loose') {
-      // The piece left the pane: it alone falls now (the other loose
-      // pieces stay until they are struck or knocked out).
-      const falling = this.fall(false);
+      // The piece left the pane: it falls now, pushed by the projectile
+      // (with release "onKnockOut" the other loose pieces stay until they
+      // are struck or knocked out).
+      const falling = this.fall('struck');
       const left = this.looseCount;
       const rest = left > 0 ? ` (${left} loose ${left === 1 ? 'piece' : 'pieces'} still in place)` : '';
       this.hud.say(`knocked out a loose piece: it falls${rest}`);
@@ -423,24 +442,34 @@ export class App {
     };
     this.lastStrike = timing;
     this.startBuild(timing);
+    this.releasePending = this.releasesOnStrike;
     return { kind: 'broke', fragments: this.fragmentCount, loose: this.looseCount };
+  }
+
+  /** Freed pieces leave the pane right after the strike (not tempered dice: see `fall`). */
+  private get releasesOnStrike(): boolean {
+    return this.params.release === 'onStrike' && this.engine.glass !== 'tempered';
   }
 
   /** Every loose piece not yet falling falls, pushed along the view. */
   knockOut(): number {
-    const n = this.fall(true);
+    const n = this.fall('knockOut');
     if (n === 0 && this.fragmentCount > 1) this.hud.say('no loose pieces left: hit the glass again');
     return n;
   }
 
   /**
    * The pieces that left the pane (the engine's fallen list) and are not
-   * falling yet fall; `all` first knocks every loose piece out of the pane,
-   * else only those a strike knocked out fall. With the physics (annealed,
-   * laminated) they become bodies; tempered dice fall without it (tens of
-   * thousands of bodies would stall the page for many seconds).
+   * falling yet fall. `knockOut` first knocks every loose piece out of the
+   * pane and pushes them along the view; `struck` follows the last strike
+   * (`Engine.struck`: with release "onStrike" every loose piece leaves,
+   * else only a struck one; the projectile pushes them). With the physics
+   * (annealed, laminated) they become bodies; tempered dice fall without
+   * it (tens of thousands of bodies would stall the page for many
+   * seconds), and only a struck die or a knock-out lets them fall.
    */
-  private fall(all: boolean): number {
+  private fall(how: 'knockOut' | 'struck'): number {
+    const all = how === 'knockOut';
     // The solids of the pieces about to fall, and the cracks on them.
     this.finishBuild();
     const cracks = this.engine.cracks();
@@ -459,7 +488,7 @@ export class App {
       this.debris.add(shards, push);
       n = shards.length;
     } else {
-      n = all ? this.engine.knockOut(push) : this.engine.dropFallen(push);
+      n = all ? this.engine.knockOut(push) : this.engine.struck();
       if (n > 0) {
         const bodies = this.engine.bodies();
         const fallen = this.fallenIndex();
@@ -513,6 +542,7 @@ export class App {
 
   /** An intact pane again. */
   reset(): void {
+    this.releasePending = false;
     this.engine.reset();
     this.shardsView.clear();
     this.debris.clear();
@@ -529,7 +559,7 @@ export class App {
   rebuild(width: number, height: number, glass: GlassKind): boolean {
     let engine: Engine;
     try {
-      engine = new Engine(width, height, THICKNESS, glass);
+      engine = new Engine(width, height, THICKNESS, glass, this.params.release);
     } catch (err) {
       this.hud.say(err instanceof Error ? err.message : String(err));
       return false;
@@ -544,6 +574,7 @@ export class App {
     this.cache.clear();
     this.build = null;
     this.buildTiming = null;
+    this.releasePending = false;
     this.engine = engine;
     this.roomView = buildRoom(engine.room);
     this.paneView = this.newPaneView();
@@ -590,7 +621,8 @@ export class App {
     if (!build) return;
     this.buildFrames++;
     const t0 = performance.now();
-    this.buildSyncMs += this.engine.syncWorld();
+    // A pending release syncs the held glass itself (`Engine.struck`).
+    if (!this.releasePending) this.buildSyncMs += this.engine.syncWorld();
     const spent = performance.now() - t0;
     if (build.step(Math.max(0, buildBudgetMs(frameMs) - spent))) this.landBuild(build);
   }
@@ -599,7 +631,7 @@ export class App {
   private finishBuild(): void {
     const build = this.build;
     if (!build) return;
-    this.buildSyncMs += this.engine.syncWorld();
+    if (!this.releasePending) this.buildSyncMs += this.engine.syncWorld();
     build.step(Infinity);
     this.landBuild(build);
   }
@@ -619,6 +651,11 @@ export class App {
     }
     this.build = null;
     this.buildTiming = null;
+    if (this.releasePending) {
+      // Every fragment's solid is in the cache now, the freed pieces' too.
+      this.releasePending = false;
+      this.fall('struck');
+    }
   }
 
   // ---- frame loop ----

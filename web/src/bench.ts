@@ -1,6 +1,7 @@
 // A physics benchmark in the page: break the pane into at least N loose
-// shards (strikes on a grid, harder when needed), knock them all out, and
-// time that many fixed steps while they fall.
+// shards (strikes on a grid, harder when needed; the loose pieces wait in
+// the pane meanwhile, release "onKnockOut"), knock them all out, and time
+// that many fixed steps while they fall.
 
 import type { App } from './app';
 import { median } from './stats';
@@ -28,6 +29,8 @@ export function benchPhysics(app: App, opts: BenchOptions = {}): BenchResult {
   const steps = opts.steps ?? 60;
   let velocity = opts.velocity ?? 40;
   app.reset();
+  const release = app.params.release;
+  app.setRelease('onKnockOut');
   const { width, height } = app.paneSize;
   let strikes = 0;
   const t0 = performance.now();
@@ -46,6 +49,7 @@ export function benchPhysics(app: App, opts: BenchOptions = {}): BenchResult {
   }
   const strikeMs = performance.now() - t0;
   const shards = app.knockOut();
+  app.setRelease(release);
   const times = app.stepTimed(steps);
   const sorted = [...times].sort((a, b) => a - b);
   return {

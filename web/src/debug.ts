@@ -22,6 +22,8 @@ export interface SplitterDebug {
   readonly bodies: number;
   readonly sleeping: number;
   readonly strikes: number;
+  /** When freed pieces leave the pane: "onStrike" or "onKnockOut" (the panel's "loose pieces"). */
+  readonly release: string;
   /** Pieces knocked out of the pane so far (bodies and tempered dice). */
   readonly fallen: number;
   /** Tempered dice falling without physics bodies. */
@@ -157,6 +159,9 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     },
     get strikes() {
       return num((a) => a.strikeCount);
+    },
+    get release() {
+      return getApp()?.params.release ?? '';
     },
     get fallen() {
       return num((a) => a.fallenCount);

@@ -7,6 +7,18 @@ import wasmUrl from './wasm/splitter_wasm_bg.wasm?url';
 
 export type Vec3 = [number, number, number];
 
+/**
+ * When the loose pieces a strike frees leave the pane: right after the
+ * strike, pushed by the projectile, or only when knocked out (right click
+ * / R), as in the 2004 report.
+ */
+export type Release = 'onStrike' | 'onKnockOut';
+export const RELEASES: readonly Release[] = ['onStrike', 'onKnockOut'];
+
+export function isRelease(s: string): s is Release {
+  return (RELEASES as readonly string[]).includes(s);
+}
+
 /** Kinds of the room's static boxes, as numbered by `World.room()`. */
 export const BoxKind = { Floor: 0, Ceiling: 1, Wall: 2, Frame: 3 } as const;
 export type BoxKind = (typeof BoxKind)[keyof typeof BoxKind];
@@ -142,10 +154,10 @@ export class Engine {
   private unsynced = false;
 
   /** Throws the engine's message on bad sizes. */
-  constructor(width: number, height: number, thickness: number, glass: GlassKind = 'annealed') {
+  constructor(width: number, height: number, thickness: number, glass: GlassKind = 'annealed', release: Release = 'onStrike') {
     this.pane = new Pane(width, height, thickness, glass);
     try {
-      this.world = new World(this.pane);
+      this.world = new World(this.pane, { release });
     } catch (err) {
       this.pane.free();
       throw new Error(errorText(err));
@@ -288,6 +300,29 @@ export class Engine {
   dropFallen(push: Vec3): number {
     this.syncWorld();
     return this.world.dropFallen(this.pane, push[0], push[1], push[2]);
+  }
+
+  /**
+   * Follows the last strike (call it once after each strike, in place of
+   * `syncWorld`): the held glass is rebuilt and, with release `onStrike`,
+   * every loose piece leaves the pane; whatever left it (with `onKnockOut`
+   * only a struck loose piece) becomes a body pushed by the projectile,
+   * pieces near the impact hardest. Returns how many started to fall.
+   */
+  struck(): number {
+    const n = this.world.struck(this.pane);
+    this.unsynced = false;
+    return n;
+  }
+
+  /** When freed pieces fall, from the next `struck` on. */
+  get release(): Release {
+    const r = this.world.release;
+    return isRelease(r) ? r : 'onStrike';
+  }
+
+  set release(mode: Release) {
+    this.world.release = mode;
   }
 
   /** One fixed step of 1/60 s. */

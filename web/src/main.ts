@@ -4,7 +4,7 @@
 import './style.css';
 import { App } from './app';
 import { installDebug } from './debug';
-import { loadEngine } from './engine';
+import { isRelease, loadEngine, type Release } from './engine';
 import { chooseQuality } from './quality';
 
 let app: App | null = null;
@@ -18,9 +18,15 @@ async function main(): Promise<void> {
   const canvas = document.querySelector<HTMLCanvasElement>('#view');
   if (!canvas) throw new Error('no #view canvas');
   await loadEngine();
-  const started = new App(canvas, document.body, chooseQuality());
+  const started = new App(canvas, document.body, chooseQuality(), releaseAsked());
   started.start();
   app = started;
+}
+
+/** `?release=onKnockOut`: freed pieces wait in the pane until knocked out. */
+function releaseAsked(): Release {
+  const asked = new URLSearchParams(window.location.search).get('release');
+  return asked !== null && isRelease(asked) ? asked : 'onStrike';
 }
 
 main().catch((err: unknown) => {

@@ -4,7 +4,7 @@
 // control gives the keyboard back to the simulator (input/focus.ts).
 
 import GUI, { type Controller } from 'lil-gui';
-import { GLASS_KINDS, isGlassKind, type GlassKind } from './engine';
+import { GLASS_KINDS, isGlassKind, isRelease, type GlassKind, type Release } from './engine';
 import { releaseFocus } from './input/focus';
 import { SLOWDOWNS } from './replay';
 import type { Tier } from './scene/glassMaterials';
@@ -22,6 +22,8 @@ export interface PanelParams {
   slowdown: number;
   volume: number;
   muted: boolean;
+  /** When freed pieces leave the pane (tempered dice always wait). */
+  release: Release;
 }
 
 export interface PanelActions {
@@ -34,6 +36,8 @@ export interface PanelActions {
   slowMotionChanged(on: boolean, slowdown: number): void;
   replay(): void;
   soundChanged(volume: number, muted: boolean): void;
+  /** Freed pieces fall at the strike, or wait in the pane until knocked out. */
+  releaseChanged(mode: Release): void;
   knockOut(): void;
   reset(): void;
   exportGlb(): void;
@@ -56,6 +60,12 @@ export class Panel {
     const strike = this.gui.addFolder('Strike');
     strike.add(params, 'seed', 0, 2 ** 31, 1).name('seed');
     strike.add(params, 'randomSeed').name('random seed');
+    strike
+      .add(params, 'release', { 'fall at once': 'onStrike', 'wait for knock-out (R)': 'onKnockOut' })
+      .name('loose pieces')
+      .onChange((mode: string) => {
+        if (isRelease(mode)) actions.releaseChanged(mode);
+      });
     const pane = this.gui.addFolder('Pane');
     pane
       .add(params, 'glass', [...GLASS_KINDS])

@@ -122,6 +122,57 @@ function malformedCalls() {
     calls.push([`dropFallen(${label}, 0, 0, 0)`, () => world.dropFallen(v, 0, 0, 0), TypeError, /^pane must be a Pane, got /]);
   }
   calls.push(['new World()', () => new World(), TypeError, /^pane must be a Pane, got undefined$/]);
+
+  // World's options object and struck (issue 9).
+  for (const [label, v] of [['42', 42], ["'onStrike'", 'onStrike'], ['true', true], ['[]', []], ['() => 0', () => 0]]) {
+    calls.push([`new World(pane, ${label})`, () => new World(pane, v), TypeError, /^options must be an object \{ release, projectileMass, /]);
+  }
+  const badOptions = [
+    [{ releas: 'onStrike' }, TypeError, /^options: unknown option 'releas' \(known: release, /],
+    [{ [Symbol('s')]: 1 }, TypeError, /unknown option 'a symbol'/],
+    [new Proxy({}, { ownKeys() { throw new Error('trap'); } }), TypeError, /^options must be a plain object/],
+    [{ release: 42 }, TypeError, /^release must be a string, got the number 42/],
+    [{ release: null }, TypeError, /^release must be a string, got null/],
+    [{ release: 'on-strike' }, RangeError, /^release must be 'onStrike' or 'onKnockOut', got 'on-strike'/],
+    [{ projectileMass: '0.1' }, TypeError, /^projectileMass must be a number, got the string '0.1'/],
+    [{ projectileMass: null }, TypeError, /^projectileMass must be a number, got null/],
+    [{ projectileMass: -1 }, RangeError, /^projectileMass = -1 is out of range: 0 to 1000 kg/],
+    [{ projectileMass: NaN }, RangeError, /^projectileMass must be a finite number/],
+    [{ projectileMass: Infinity }, RangeError, /^projectileMass must be a finite number/],
+    [{ pushRadius: 0 }, RangeError, /^pushRadius = 0 is out of range/],
+    [{ pushFraction: 2 }, RangeError, /^pushFraction = 2 is out of range: 0 to 1/],
+    [{ convexParts: 1 }, TypeError, /^convexParts must be a boolean, got the number 1/],
+    [{ shardContacts: 'yes' }, TypeError, /^shardContacts must be a boolean/],
+    [{ floorGuard: new Boolean(true) }, TypeError, /^floorGuard must be a boolean, got a Boolean object/],
+    [{ solverIterations: 2.5 }, RangeError, /^solverIterations must be a non-negative integer, got 2.5/],
+    [{ solverIterations: 0 }, RangeError, /^solverIterations = 0 is out of range: 1 to 64/],
+    [{ stabilizationIterations: -1 }, RangeError, /^stabilizationIterations must be a non-negative integer/],
+    [{ ccdSubsteps: 1e20 }, RangeError, /^ccdSubsteps = \d+ is out of range: 0 to 16/],
+    [{ softCcd: -0.1 }, RangeError, /^softCcd = -0.1\d* is out of range/],
+    [{ contactSkin: 1 }, RangeError, /^contactSkin = 1 is out of range: 0 to 0.01 m/],
+    [{ lengthUnit: 0 }, RangeError, /^lengthUnit = 0 is out of range/],
+    [{ sleepSpeed: 1e300 }, RangeError, /^sleepSpeed = \S+ is out of range: 0 to 10 m\/s/],
+    [{ timeUntilSleep: -1 }, RangeError, /^timeUntilSleep = -1 is out of range/],
+    [{ angularDamping: 5n }, TypeError, /^angularDamping must be a number, got a bigint/],
+  ];
+  for (const [options, kind, pattern] of badOptions) {
+    let label;
+    try {
+      label = Object.keys(options).map((k) => `${k}: ${String(options[k])}`).join(', ');
+    } catch {
+      label = '';
+    }
+    label ||= 'a strange object';
+    calls.push([`new World(pane, { ${label} })`, () => new World(pane, options), kind, pattern]);
+  }
+  for (const [label, v] of notPanes.slice(0, 6)) {
+    calls.push([`struck(${label})`, () => world.struck(v), TypeError, /^pane must be a Pane, got /]);
+  }
+  calls.push(['struck(a pane never struck)', () => world.struck(new Pane(1.4, 1.4, 0.006)), RangeError, /has not been struck/]);
+  calls.push(['struck(a pane of another size)', () => world.struck(new Pane(1, 1.4, 0.006)), RangeError, /world was made for a 1.4 × 1.4 × 0.006 m pane/]);
+  calls.push(['struck(a freed pane)', () => world.struck(freed), Error, /null pointer/]);
+  calls.push(["world.release = 1", () => { world.release = 1; }, TypeError, /^release must be a string, got the number 1/]);
+  calls.push(["world.release = 'never'", () => { world.release = 'never'; }, RangeError, /^release must be 'onStrike' or 'onKnockOut'/]);
   calls.push(['dropFallen(a freed pane, 0, 0, 0)', () => world.dropFallen(freed, 0, 0, 0), Error, /null pointer/]);
   calls.push(['new World(a freed pane)', () => new World(freed), Error, /null pointer/]);
   calls.push(['a freed pane.strike(...)', () => freed.strike(0.1, 0.1, 20, 1), Error, /null pointer/]);
@@ -135,7 +186,7 @@ test('at least 50 malformed calls each throw cleanly, and a valid strike after e
   for (const [what, call, kind, pattern] of calls) {
     assert.throws(call, (e) => {
       assert.ok(e instanceof kind, `${what}: ${e} is not a ${kind.name}`);
-      if (kind === Error) assert.ok(!(e instanceof TypeError), `${what}: a TypeError for a bad value`);
+      if (kind === Error || kind === RangeError) assert.ok(!(e instanceof TypeError), `${what}: a TypeError for a bad value`);
       assert.match(e.message, pattern, what);
       return true;
     }, what);
