@@ -278,6 +278,11 @@ export class App {
     return this.shardsView.heights();
   }
 
+  /** World centre of mass of each body, from the transforms the meshes are drawn with. */
+  bodyCenters(): [number, number, number][] {
+    return this.shardsView.centers();
+  }
+
   /** Lowest world y of each body's mesh. */
   bodyBottoms(): number[] {
     return this.shardsView.bottoms();

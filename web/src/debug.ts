@@ -65,9 +65,12 @@ export interface SplitterDebug {
   /** Fragment id of each physics body, in the order they started to fall. */
   bodyIds(): number[];
   bodyHeights(): number[];
+  /** World position of each body's centre of mass, as drawn (x, y, z). */
+  bodyCenters(): [number, number, number][];
   bodyBottoms(): number[];
   paneRegion(): { x: number; y: number; width: number; height: number };
-  screenOf(x: number, y: number): { x: number; y: number };
+  /** CSS-pixel position of a pane-frame point (z: the front face when omitted). */
+  screenOf(x: number, y: number, z?: number): { x: number; y: number };
   aim(x: number, y: number): void;
   fingerprint(): string;
   benchPhysics(opts?: BenchOptions): BenchResult;
@@ -237,9 +240,10 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     looseCenters: () => need().looseCenters(),
     bodyIds: () => need().bodyIds(),
     bodyHeights: () => need().bodyHeights(),
+    bodyCenters: () => need().bodyCenters(),
     bodyBottoms: () => need().bodyBottoms(),
     paneRegion: () => need().paneRegion(),
-    screenOf: (x, y) => need().screenOf(x, y),
+    screenOf: (x, y, z) => need().screenOf(x, y, z),
     aim: (x, y) => need().aim(x, y),
     fingerprint: () => need().fingerprint(),
     benchPhysics: (opts) => benchPhysics(need(), opts),

@@ -3,10 +3,10 @@
 // `splitterDebug` is only read (plus paneRegion() to know where to click).
 
 import assert from 'node:assert/strict';
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import { readFile } from 'node:fs/promises';
 import validator from 'gltf-validator';
-import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
+import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
 import { decodePng, diffShare } from './png.mjs';
 
 // A fixed, reduced render scale: cheap in software GL, and no dynamic
@@ -14,8 +14,6 @@ import { decodePng, diffShare } from './png.mjs';
 const QUERY = '?scale=0.5';
 const VIEW = { width: 800, height: 500 };
 
-let server;
-let chrome;
 let page;
 let problems;
 
@@ -41,16 +39,10 @@ async function screenshotPane() {
   return png;
 }
 
-before(async () => {
-  server = await serve();
-  chrome = await launch(VIEW);
-  ({ page, problems } = await openApp(chrome.context, server.url + QUERY));
-  await frames(page, 2);
-});
-
-after(async () => {
-  await chrome?.stop();
-  await server?.stop();
+useApp({
+  query: QUERY,
+  view: VIEW,
+  opened: (app) => ({ page, problems } = app),
 });
 
 describe('simulator', () => {
@@ -127,15 +119,19 @@ describe('simulator', () => {
     assert.match(await page.textContent('#message'), /missed/);
   });
 
-  test('right click knocks the loose pieces out; they fall and come to rest on the floor', async () => {
-    const loose = (await state()).loose;
-    assert.ok(loose > 0, 'a 20 m/s hit cut loose pieces');
-    const start = await dbg(() => window.splitterDebug.paneOrigin[1]);
-    await clickPane(page, 0.5, 0.5, 'right');
+  test('the loose pieces fall right after the strike, rest on the floor, and right click finds none left', async () => {
+    // The 20 m/s hit above: once its pane mesh has landed, the pieces it
+    // cut loose have left the pane (release "onStrike", the default).
+    await page.waitForFunction(() => !window.splitterDebug.building);
     let s = await state();
-    assert.equal(s.bodies, loose);
+    assert.equal(s.loose, 0, 'no loose piece waits in the pane');
+    assert.ok(s.bodies > 0, 'the pieces the hit cut loose fall');
+    const start = await dbg(() => window.splitterDebug.paneOrigin[1]);
     const h0 = await dbg(() => window.splitterDebug.bodyHeights());
-    assert.ok(Math.min(...h0) > start, 'the pieces start in the pane');
+    assert.equal(h0.length, s.bodies);
+    await clickPane(page, 0.5, 0.5, 'right');
+    assert.equal((await state()).bodies, s.bodies, 'nothing was left to knock out');
+    assert.match(await page.textContent('#message'), /no loose pieces left/);
     // They fall: every body ends lower than it started.
     let settled = false;
     let last = h0;
@@ -154,9 +150,10 @@ describe('simulator', () => {
     assert.ok(settled, `pieces still moving after 4 min (${s.sleeping}/${s.bodies} asleep)`);
     const bottoms = await dbg(() => window.splitterDebug.bodyBottoms());
     const heights = await dbg(() => window.splitterDebug.bodyHeights());
-    const fell = heights.filter((y, i) => y < h0[i] - 0.3).length;
+    // They started in the pane (above its lower edge, at paneOrigin y).
+    const fell = heights.filter((y) => y < start - 0.3).length;
     console.log(JSON.stringify({ bodies: heights.length, fell, h0: [Math.min(...h0), Math.max(...h0)], h: [Math.min(...heights), Math.max(...heights)] }));
-    assert.ok(fell >= 0.9 * heights.length, `${fell} of ${heights.length} pieces fell at least 30 cm`);
+    assert.ok(fell >= 0.9 * heights.length, `${fell} of ${heights.length} pieces fell at least 30 cm below the pane`);
     assert.ok(Math.min(...bottoms) > -0.01, `nothing below the floor (lowest ${Math.min(...bottoms)})`);
     assert.ok(Math.min(...bottoms) < 0.02, `the lowest piece lies on the floor (${Math.min(...bottoms)})`);
     // Resting pieces lie on the floor or on each other, never hang in the air.
@@ -175,6 +172,8 @@ describe('simulator', () => {
 
   test('Export glTF downloads the shards; GLTFLoader reads one node per fragment', async () => {
     await clickPane(page, 0.4, 0.6);
+    // The loose pieces leave the pane once the strike's mesh has landed.
+    await page.waitForFunction(() => !window.splitterDebug.building);
     const s = await state();
     assert.ok(s.fragments > 1);
     const download = page.waitForEvent('download');

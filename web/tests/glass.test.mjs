@@ -5,13 +5,11 @@
 // answering). Real mouse and keyboard input; splitterDebug is only read.
 
 import assert from 'node:assert/strict';
-import { after, before, describe, test } from 'node:test';
-import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
+import { describe, test } from 'node:test';
+import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
 
 const VIEW = { width: 800, height: 500 };
 
-let server;
-let chrome;
 let page;
 let problems;
 
@@ -72,16 +70,10 @@ async function nextFrameMs() {
   return Date.now() - t0;
 }
 
-before(async () => {
-  server = await serve();
-  chrome = await launch(VIEW);
-  ({ page, problems } = await openApp(chrome.context, server.url + '?scale=0.5'));
-  await frames(page, 2);
-});
-
-after(async () => {
-  await chrome?.stop();
-  await server?.stop();
+useApp({
+  query: '?scale=0.5&release=onKnockOut',
+  view: VIEW,
+  opened: (app) => ({ page, problems } = app),
 });
 
 describe('repeated strikes and glass kinds', () => {

@@ -8,6 +8,7 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { after, before } from 'node:test';
 import { chromium } from 'playwright-core';
 
 const WEB = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -155,4 +156,28 @@ export async function openPanel(page, open = true) {
     await page.waitForFunction(moving, null, { timeout: 2000 }).catch(() => {});
     await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-root')?.classList.contains('lil-transition'), null, { timeout: 10_000 });
   }
+}
+
+/**
+ * The usual fixture of a test file: before its tests, serve the build,
+ * launch Chromium at `view` and open the app at `query`, waiting for two
+ * frames; after them, close both. `opened({ page, problems, context })`
+ * hands the page over (call order: before any test runs). Returns the
+ * fixture object (its fields are set once the app is open).
+ */
+export function useApp({ query = '?scale=0.5', view = { width: 800, height: 500 }, opened = () => {} } = {}) {
+  const app = { server: null, chrome: null, page: null, problems: null, context: null };
+  before(async () => {
+    app.server = await serve();
+    app.chrome = await launch(view);
+    app.context = app.chrome.context;
+    ({ page: app.page, problems: app.problems } = await openApp(app.context, app.server.url + query));
+    opened(app);
+    await frames(app.page, 2);
+  });
+  after(async () => {
+    await app.chrome?.stop();
+    await app.server?.stop();
+  });
+  return app;
 }

@@ -8,14 +8,12 @@
 //    the panel folds and unfolds; the HUD says how velocity shapes the break.
 
 import assert from 'node:assert/strict';
-import { after, before, describe, test } from 'node:test';
-import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
+import { describe, test } from 'node:test';
+import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
 import { decodePng } from './png.mjs';
 
 const VIEW = { width: 1280, height: 720 };
 
-let server;
-let chrome;
 let page;
 let problems;
 
@@ -39,16 +37,10 @@ async function glassRect() {
   return { x: r.x + 4, y: r.y + 4, width: r.width - 8, height: r.height - 8 };
 }
 
-before(async () => {
-  server = await serve();
-  chrome = await launch(VIEW);
-  ({ page, problems } = await openApp(chrome.context, server.url + '?scale=0.5'));
-  await frames(page, 2);
-});
-
-after(async () => {
-  await chrome?.stop();
-  await server?.stop();
+useApp({
+  query: '?scale=0.5',
+  view: VIEW,
+  opened: (app) => ({ page, problems } = app),
 });
 
 describe('keys, HUD and panel', () => {

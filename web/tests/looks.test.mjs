@@ -15,15 +15,15 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { after, before, describe, test } from 'node:test';
-import { clickPane, frames, launch, openApp, openPanel, serve, sleep } from './harness.mjs';
+import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
 import { decodePng } from './png.mjs';
 
 const VIEW = { width: 1280, height: 720 };
-const QUERY = '?quality=high&scale=1';
+// The report's behaviour (loose pieces wait for a knock-out): the
+// screenshots of pieces falling at the strike are fall.test.mjs's.
+const QUERY = '?quality=high&scale=1&release=onKnockOut';
 const OUT = join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'target', 'screenshots');
 
-let server;
-let chrome;
 let page;
 let problems;
 const scenes = {};
@@ -113,20 +113,21 @@ function difference(a, b, r) {
   return { mean: sum / n, changed: changed / n };
 }
 
+before(() => mkdirSync(OUT, { recursive: true }));
+
+useApp({
+  query: QUERY,
+  view: VIEW,
+  opened: (app) => ({ page, problems } = app),
+});
+
 before(async () => {
-  mkdirSync(OUT, { recursive: true });
-  server = await serve();
-  chrome = await launch(VIEW);
-  ({ page, problems } = await openApp(chrome.context, server.url + QUERY));
-  await frames(page, 2);
   assert.equal(await dbg(() => window.splitterDebug.quality), 'high');
 });
 
-after(async () => {
+after(() => {
   writeFileSync(join(OUT, 'scenes.json'), JSON.stringify(scenes, null, 2) + '\n');
   console.log(JSON.stringify({ scenes }));
-  await chrome?.stop();
-  await server?.stop();
 });
 
 describe('the look, in the high tier at 1280×720', () => {

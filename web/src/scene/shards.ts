@@ -155,12 +155,18 @@ export class ShardsView {
 
   /** World y of each body's centre of mass (as last synced). */
   heights(): number[] {
+    return this.centers().map((c) => c[1]);
+  }
+
+  /** World position of each body's centre of mass (as last synced). */
+  centers(): [number, number, number][] {
     const p = new THREE.Vector3();
     const q = new THREE.Quaternion();
     return this.shards.map((s, b) => {
       this.transforms.read(b, p, q);
       const c = s?.mesh.center ?? [0, 0, 0];
-      return new THREE.Vector3(c[0], c[1], c[2]).applyQuaternion(q).add(p).y;
+      const w = new THREE.Vector3(c[0], c[1], c[2]).applyQuaternion(q).add(p);
+      return [w.x, w.y, w.z];
     });
   }
 
