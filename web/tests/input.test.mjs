@@ -156,24 +156,71 @@ describe('keys, HUD and panel', () => {
     assert.equal(await dbg(() => window.splitterDebug.renderFps), 0);
   });
 
-  // Every piece must fall asleep for this to hold, and with the physics on
-  // main one piece in a hundred or so can rock for minutes (see issue 9,
-  // point 3: full sleep within 5 s). It runs and reports as a todo until
-  // that lands; the redraw stop itself is tested just above.
-  test('after pieces come to rest nothing more is drawn', { todo: 'issue 9: not every piece falls asleep yet' }, async () => {
-    await clickPane(page, 0.5, 0.5);
-    await clickPane(page, 0.5, 0.5, 'right');
-    assert.ok((await dbg(() => window.splitterDebug.bodies)) > 0);
-    const rested = await page
-      .waitForFunction(() => window.splitterDebug.sleeping === window.splitterDebug.bodies, null, { timeout: 240_000 })
-      .then(() => true, () => false);
-    const counts = await dbg(() => ({ bodies: window.splitterDebug.bodies, sleeping: window.splitterDebug.sleeping }));
-    assert.ok(rested, `every piece comes to rest within 240 s: ${JSON.stringify(counts)}`);
-    await sleep(1500);
-    const r0 = await dbg(() => window.splitterDebug.renders);
-    await sleep(2000);
-    assert.equal(await dbg(() => window.splitterDebug.renders), r0, 'no frame drawn once the pieces rest');
+  /** Types `seed` into the panel's seed field. */
+  async function setSeed(seed) {
+    await openPanel(page);
+    const input = page.locator('.lil-controller', { hasText: 'seed' }).first().locator('input[type="text"]');
+    await input.fill(String(seed));
+    await input.press('Enter');
+    await openPanel(page, false);
+  }
+
+  /** A new pane, struck at its centre at 20 m/s with `seed`; resolves once its loose pieces fall. */
+  async function breakWithSeed(seed) {
+    await setSeed(seed);
     await page.keyboard.press('Space');
+    for (let v = await velocity(); v !== 20; v = await velocity()) await page.keyboard.press(v < 20 ? 'Equal' : 'Minus');
+    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await frames(page, 2);
+    // The click on the pixel nearest the centre's image: within 2 mm of it.
+    const c = await dbg(() => window.splitterDebug.screenOf(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await page.mouse.click(Math.round(c.x), Math.round(c.y));
+    await page.waitForFunction(() => !window.splitterDebug.building);
+    const hit = await dbg(() => window.splitterDebug.lastHit);
+    const pane = await dbg(() => window.splitterDebug.pane);
+    const off = Math.hypot(hit.x - pane.width / 2, hit.y - pane.height / 2);
+    assert.ok(off < 0.003, `the strike landed ${(1000 * off).toFixed(2)} mm from the centre`);
+    const s = await dbg(() => ({ bodies: window.splitterDebug.bodies, loose: window.splitterDebug.loose }));
+    assert.ok(s.bodies > 0 && s.loose === 0, `the loose pieces fall at the strike: ${JSON.stringify(s)}`);
+  }
+
+  /** Waits up to `ms` for every body to fall asleep; the counts at the end. */
+  async function rest(ms) {
+    const rested = await page
+      .waitForFunction(() => window.splitterDebug.sleeping === window.splitterDebug.bodies, null, { timeout: ms })
+      .then(() => true, () => false);
+    return { rested, bodies: await dbg(() => window.splitterDebug.bodies), sleeping: await dbg(() => window.splitterDebug.sleeping) };
+  }
+
+  test('once every piece has come to rest, nothing more is drawn', async () => {
+    // A break whose pieces all fall asleep with the physics as it is: 20 m/s
+    // at the centre with seed 7 (52 pieces; in wasm all asleep within 2 s
+    // for each of 9 strike points within 3 mm of the centre). Not every
+    // break settles yet: see the todo below.
+    await breakWithSeed(7);
+    const counts = await rest(120_000);
+    assert.ok(counts.rested, `every piece comes to rest within 120 s: ${JSON.stringify(counts)}`);
+    await sleep(1500);
+    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    await sleep(2000);
+    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    assert.ok(r1[0] > r0[0] + 20, 'the loop keeps running');
+    assert.equal(r1[1], r0[1], 'no frame drawn once the pieces rest');
+    assert.match(await page.textContent('#stats'), /still: nothing to draw/);
+    await page.keyboard.press('Space');
+  });
+
+  // Every piece of every break must fall asleep for this to hold, and with
+  // the physics defaults of main some pieces keep rocking for minutes: 20
+  // m/s at the centre, seed 1 (the first break a visitor makes) leaves 1 of
+  // 138 awake after 60 s; of the seeds 1–13 at 20 m/s, 6 breaks keep 1–8
+  // awake after 20 s (node web/tests-node/rest.mjs; issue 9, point 3: full
+  // sleep within 5 s). It runs and reports as a todo until that lands.
+  test('the pieces of the first break (20 m/s, seed 1) all come to rest', { todo: 'issue 9: not every piece falls asleep yet' }, async () => {
+    await breakWithSeed(1);
+    const counts = await rest(60_000);
+    await page.keyboard.press('Space');
+    assert.ok(counts.rested, `every piece comes to rest within 60 s: ${JSON.stringify(counts)}`);
   });
 
   test('the HUD and the messages hide no glass, and the HUD says how velocity shapes the break', async () => {
