@@ -162,8 +162,8 @@ export async function openPanel(page, open = true) {
  * The usual fixture of a test file: before its tests, serve the build,
  * launch Chromium at `view` and open the app at `query`, waiting for two
  * frames; after them, close both. `opened({ page, problems, context })`
- * hands the page over (call order: before any test runs). Returns the
- * fixture object (its fields are set once the app is open).
+ * (awaited) hands the page over before any test runs. Returns the fixture
+ * object (its fields are set once the app is open).
  */
 export function useApp({ query = '?scale=0.5', view = { width: 800, height: 500 }, opened = () => {} } = {}) {
   const app = { server: null, chrome: null, page: null, problems: null, context: null };
@@ -172,7 +172,7 @@ export function useApp({ query = '?scale=0.5', view = { width: 800, height: 500 
     app.chrome = await launch(view);
     app.context = app.chrome.context;
     ({ page: app.page, problems: app.problems } = await openApp(app.context, app.server.url + query));
-    opened(app);
+    await opened(app);
     await frames(app.page, 2);
   });
   after(async () => {

@@ -118,11 +118,10 @@ before(() => mkdirSync(OUT, { recursive: true }));
 useApp({
   query: QUERY,
   view: VIEW,
-  opened: (app) => ({ page, problems } = app),
-});
-
-before(async () => {
-  assert.equal(await dbg(() => window.splitterDebug.quality), 'high');
+  opened: async (app) => {
+    ({ page, problems } = app);
+    assert.equal(await dbg(() => window.splitterDebug.quality), 'high');
+  },
 });
 
 after(() => {
