@@ -444,6 +444,8 @@ export class App {
       meshMs: NaN,
       meshRead: 0,
       meshFrames: 0,
+      releaseMs: NaN,
+      released: 0,
     };
     this.lastStrike = timing;
     this.startBuild(timing);
@@ -659,7 +661,14 @@ export class App {
     if (this.releasePending) {
       // Every fragment's solid is in the cache now, the freed pieces' too.
       this.releasePending = false;
-      this.fall('struck');
+      const r0 = performance.now();
+      const released = this.fall('struck');
+      if (timing) {
+        timing.releaseMs = performance.now() - r0;
+        timing.released = released;
+      }
+    } else if (timing) {
+      timing.releaseMs = 0;
     }
   }
 

@@ -26,6 +26,15 @@ export interface StrikeTiming {
   meshRead: number;
   /** Frames the deferred work spanned. */
   meshFrames: number;
+  /**
+   * Deferred, in the frame the mesh landed: the freed pieces leaving the
+   * pane (`World.struck`, which syncs the held glass too; their merged
+   * mesh; the pane's mesh merged again), ms. 0 when nothing is released
+   * at the strike (release "onKnockOut", tempered dice); NaN until done.
+   */
+  releaseMs: number;
+  /** Pieces that started to fall then. */
+  released: number;
 }
 
 /** Blocks until the GPU drew what was submitted: reads one pixel back. */

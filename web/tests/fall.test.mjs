@@ -83,6 +83,9 @@ describe('loose pieces fall at the strike', () => {
     await landed();
     await shot('released');
     const s = await state();
+    const timing = await dbg(() => window.splitterDebug.lastStrike);
+    assert.equal(timing.released, s.bodies, 'the strike released every piece that falls');
+    assert.ok(Number.isFinite(timing.releaseMs));
     assert.ok(s.fragments > 1);
     assert.equal(s.loose, 0, 'no loose piece waits in the pane');
     assert.ok(s.bodies > 10, `${s.bodies} pieces fall`);
@@ -122,7 +125,7 @@ describe('loose pieces fall at the strike', () => {
       }
       if (diff > 12) changed++;
     }
-    console.log(JSON.stringify({ fall: { bodies: s.bodies, into, dropped, onScreen: seen, changedAtCentre: changed, medianBottom: median } }));
+    console.log(JSON.stringify({ fall: { bodies: s.bodies, releaseMs: timing.releaseMs, meshMs: timing.meshMs, into, dropped, onScreen: seen, changedAtCentre: changed, medianBottom: median } }));
     assert.ok(seen >= 0.5 * s.bodies, `${seen} of ${s.bodies} resting pieces in view`);
     assert.ok(changed >= 0.7 * seen, `the picture changed at ${changed} of ${seen} resting pieces' centres`);
     assert.deepEqual(problems, []);
