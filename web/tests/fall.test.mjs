@@ -162,4 +162,23 @@ describe('loose pieces fall at the strike', () => {
     assert.equal(s2.bodies, s2.fallen);
     assert.deepEqual(problems, []);
   });
+
+  test('hits that free more than 512 pieces on one pane: every one is drawn, no WebGL error', async () => {
+    // The body transforms' texture starts with room for 512 bodies and grows.
+    await page.keyboard.press('Space');
+    for (let i = 0; i < 20; i++) await page.keyboard.press('Equal'); // 40 m/s
+    const spots = [[0.5, 0.5], [0.25, 0.3], [0.75, 0.7], [0.3, 0.75], [0.7, 0.25]];
+    for (const [fx, fy] of spots) {
+      await clickPane(page, fx, fy);
+      await landed();
+      if ((await state()).bodies > 512) break;
+    }
+    const s = await state();
+    assert.ok(s.bodies > 512, `${s.bodies} pieces fall`);
+    await dbg(() => window.splitterDebug.advance(120));
+    await frames(page, 3);
+    const bottoms = await dbg(() => window.splitterDebug.bodyBottoms());
+    assert.equal(bottoms.length, s.bodies);
+    assert.deepEqual(problems, []);
+  });
 });

@@ -55,6 +55,11 @@ export class BodyTransforms {
     this.data = new Float32Array(4 * WIDTH * rows);
     this.data.set(old);
     this.texture.image = { data: this.data, width: WIDTH, height: rows };
+    // three.js allocates a texture's GPU storage once (texStorage2D) and
+    // then only uploads into it: a taller image needs new storage, which
+    // dispose() makes it allocate at the next use (else WebGL refuses the
+    // upload: "Offset overflows texture dimensions").
+    this.texture.dispose();
     this.texture.needsUpdate = true;
   }
 
