@@ -156,9 +156,12 @@ describe('keys, HUD and panel', () => {
     assert.equal(await dbg(() => window.splitterDebug.renderFps), 0);
   });
 
-  /** Types `seed` into the panel's seed field. */
+  /** Types `seed` into the panel's seed field (and unticks "random seed", which an earlier test ticked). */
   async function setSeed(seed) {
     await openPanel(page);
+    const random = page.locator('.lil-controller', { hasText: 'random seed' }).locator('input');
+    if (await random.isChecked()) await random.click();
+    assert.equal(await random.isChecked(), false);
     const input = page.locator('.lil-controller', { hasText: 'seed' }).first().locator('input[type="text"]');
     await input.fill(String(seed));
     await input.press('Enter');
@@ -172,7 +175,7 @@ describe('keys, HUD and panel', () => {
     for (let v = await velocity(); v !== 20; v = await velocity()) await page.keyboard.press(v < 20 ? 'Equal' : 'Minus');
     await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await frames(page, 2);
-    // The click on the pixel nearest the centre's image: within 2 mm of it.
+    // The click on the pixel nearest the image of the centre (checked below: within 3 mm).
     const c = await dbg(() => window.splitterDebug.screenOf(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await page.mouse.click(Math.round(c.x), Math.round(c.y));
     await page.waitForFunction(() => !window.splitterDebug.building);
@@ -181,6 +184,7 @@ describe('keys, HUD and panel', () => {
     const off = Math.hypot(hit.x - pane.width / 2, hit.y - pane.height / 2);
     assert.ok(off < 0.003, `the strike landed ${(1000 * off).toFixed(2)} mm from the centre`);
     const s = await dbg(() => ({ bodies: window.splitterDebug.bodies, loose: window.splitterDebug.loose }));
+    console.log(JSON.stringify({ break: { seed, offMm: 1000 * off, ...s } }));
     assert.ok(s.bodies > 0 && s.loose === 0, `the loose pieces fall at the strike: ${JSON.stringify(s)}`);
   }
 
