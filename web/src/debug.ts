@@ -22,6 +22,8 @@ export interface SplitterDebug {
   readonly bodies: number;
   readonly sleeping: number;
   readonly strikes: number;
+  /** When freed pieces leave the pane: "onStrike" or "onKnockOut" (the panel's "loose pieces"). */
+  readonly release: string;
   /** Pieces knocked out of the pane so far (bodies and tempered dice). */
   readonly fallen: number;
   /** Tempered dice falling without physics bodies. */
@@ -63,9 +65,12 @@ export interface SplitterDebug {
   /** Fragment id of each physics body, in the order they started to fall. */
   bodyIds(): number[];
   bodyHeights(): number[];
+  /** World position of each body's centre of mass, as drawn (x, y, z). */
+  bodyCenters(): [number, number, number][];
   bodyBottoms(): number[];
   paneRegion(): { x: number; y: number; width: number; height: number };
-  screenOf(x: number, y: number): { x: number; y: number };
+  /** CSS-pixel position of a pane-frame point (z: the front face when omitted). */
+  screenOf(x: number, y: number, z?: number): { x: number; y: number };
   aim(x: number, y: number): void;
   fingerprint(): string;
   benchPhysics(opts?: BenchOptions): BenchResult;
@@ -158,6 +163,9 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     get strikes() {
       return num((a) => a.strikeCount);
     },
+    get release() {
+      return getApp()?.params.release ?? '';
+    },
     get fallen() {
       return num((a) => a.fallenCount);
     },
@@ -232,9 +240,10 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     looseCenters: () => need().looseCenters(),
     bodyIds: () => need().bodyIds(),
     bodyHeights: () => need().bodyHeights(),
+    bodyCenters: () => need().bodyCenters(),
     bodyBottoms: () => need().bodyBottoms(),
     paneRegion: () => need().paneRegion(),
-    screenOf: (x, y) => need().screenOf(x, y),
+    screenOf: (x, y, z) => need().screenOf(x, y, z),
     aim: (x, y) => need().aim(x, y),
     fingerprint: () => need().fingerprint(),
     benchPhysics: (opts) => benchPhysics(need(), opts),
