@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds the npm package splitter-glass (packages/splitter-glass) into
 # target/npm/splitter-glass-<version>.tgz, the output of `npm pack`:
-#   1. cargo build --release --target wasm32-unknown-unknown -p splitter-wasm
+#   1. cargo build --profile npm --target wasm32-unknown-unknown -p splitter-wasm
 #      --no-default-features: the engine alone, without the physics World
-#      (rapier3d), which the simulator's module (scripts/build-wasm.sh) has
+#      (rapier3d), which the simulator's module (scripts/build-wasm.sh) has;
+#      the profile is release at opt-level 2 (Cargo.toml: smaller), in its own
+#      target folder, so it never re-links the simulator's module
 #   2. wasm-bindgen --target web --weak-refs (a FinalizationRegistry frees
 #      what the garbage collector takes); CLI from scripts/wasm-bindgen-cli.sh
 #   3. wasm-opt -O2 (npm `binaryen`, a devDependency of the package)
@@ -38,9 +40,9 @@ if [ ! -f "$PKG/node_modules/.package-lock.json" ] ||
     (cd "$PKG" && npm ci --no-audit --no-fund)
 fi
 
-step "cargo build (wasm32-unknown-unknown, release, no physics)"
-cargo build --release --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
-RAW="$TARGET_DIR/wasm32-unknown-unknown/release/splitter_wasm.wasm"
+step "cargo build (wasm32-unknown-unknown, profile npm, no physics)"
+cargo build --profile npm --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
+RAW="$TARGET_DIR/wasm32-unknown-unknown/npm/splitter_wasm.wasm"
 
 step "wasm-bindgen --target web --weak-refs"
 rm -rf "$BINDGEN" "$STAGE"
@@ -63,7 +65,12 @@ mkdir -p "$STAGE/src/wasm"
 node scripts/npm-inline.mjs "$BINDGEN" "$BINDGEN/splitter_wasm_bg.opt.wasm" "$STAGE/src/wasm"
 
 step "tsc"
+# src/three imports `three` (types from @types/three): the package's own
+# devDependencies, linked in for the compiler only (npm pack leaves
+# node_modules out).
+ln -sfn "$ROOT/$PKG/node_modules" "$STAGE/node_modules"
 (cd "$STAGE" && "$ROOT/$PKG/node_modules/.bin/tsc" -p tsconfig.json)
+rm "$STAGE/node_modules"
 mkdir -p "$STAGE/dist/wasm"
 cp "$STAGE"/src/wasm/*.js "$STAGE"/src/wasm/*.d.ts "$STAGE/dist/wasm/"
 

@@ -3,6 +3,7 @@
 //! `splitter.fracture/1` JSON document. The npm package reads its
 //! `Pane.shards()`, `Pane.fallen()` and `Pane.toJSON()` from here.
 
+use crate::convex::ConvexParts;
 use crate::pane::Pane;
 use js_sys::{Float32Array, Float64Array, Uint32Array, Uint8Array};
 use splitter::solid::ShardBuffers as Buffers;
@@ -10,10 +11,18 @@ use wasm_bindgen::prelude::*;
 
 /// Every shard of a set (the pieces in place, or the fallen ones) in flat
 /// arrays, shard after shard: `splitter::solid::ShardBuffers`, documented
-/// in `docs/bulk-shards.md`. Pane frame, metres, kg. Each getter returns a
-/// fresh copy, owned by JS.
+/// in `docs/bulk-shards.md`, with each shard's convex parts
+/// ([`ConvexParts`]). Pane frame, metres, kg. Each getter returns a fresh
+/// copy, owned by JS.
 #[wasm_bindgen]
-pub struct ShardBuffers(Buffers);
+pub struct ShardBuffers(Buffers, ConvexParts);
+
+impl ShardBuffers {
+    /// The solids and convex parts of `fragments`.
+    fn of(fragments: &[splitter::Fragment], pane: &splitter::Pane) -> ShardBuffers {
+        ShardBuffers(Buffers::of(fragments, pane), ConvexParts::of(fragments))
+    }
+}
 
 #[wasm_bindgen]
 impl ShardBuffers {
@@ -96,6 +105,27 @@ impl ShardBuffers {
     pub fn inertia(&self) -> Float64Array {
         self.0.inertia.as_slice().into()
     }
+
+    /// The corners of every convex part, x y per corner, metres: rings
+    /// counter-clockwise in the pane's plane, each a prism through the
+    /// thickness.
+    #[wasm_bindgen(getter, js_name = convexPoints)]
+    pub fn convex_points(&self) -> Float32Array {
+        self.1.points.as_slice().into()
+    }
+
+    /// Part `j`'s corners start at `convexPointOffsets[j]` (in corners);
+    /// one more entry than parts.
+    #[wasm_bindgen(getter, js_name = convexPointOffsets)]
+    pub fn convex_point_offsets(&self) -> Uint32Array {
+        self.1.point_offsets.as_slice().into()
+    }
+
+    /// Shard `i`'s parts start at `convexPartOffsets[i]`; n + 1 entries.
+    #[wasm_bindgen(getter, js_name = convexPartOffsets)]
+    pub fn convex_part_offsets(&self) -> Uint32Array {
+        self.1.part_offsets.as_slice().into()
+    }
 }
 
 #[wasm_bindgen]
@@ -105,7 +135,7 @@ impl Pane {
     #[wasm_bindgen(js_name = shardBuffers)]
     pub fn shard_buffers(&self) -> ShardBuffers {
         let fracture = self.fracture();
-        ShardBuffers(Buffers::of(fracture.fragments(), fracture.pane()))
+        ShardBuffers::of(fracture.fragments(), fracture.pane())
     }
 
     /// Every piece knocked out of the pane as a solid, in the order they
@@ -113,7 +143,7 @@ impl Pane {
     #[wasm_bindgen(js_name = fallenBuffers)]
     pub fn fallen_buffers(&self) -> ShardBuffers {
         let fracture = self.fracture();
-        ShardBuffers(Buffers::of(fracture.fallen(), fracture.pane()))
+        ShardBuffers::of(fracture.fallen(), fracture.pane())
     }
 
     /// The `splitter.fracture/1` JSON document: the same text as the CLI's
@@ -138,7 +168,9 @@ mod tests {
         let loose = pane.loose_count() as usize;
         assert!(loose > 0);
         pane.knock_out_loose();
-        let fallen = pane.fallen_buffers().0;
+        let fallen_buffers = pane.fallen_buffers();
+        assert_eq!(fallen_buffers.1.part_offsets.len(), loose + 1);
+        let fallen = fallen_buffers.0;
         assert_eq!(fallen.len(), loose);
         assert_eq!(fallen.ids, pane.fallen_ids());
         assert!(fallen.loose.iter().all(|&l| l == 1));

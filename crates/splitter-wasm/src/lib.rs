@@ -19,6 +19,7 @@
 
 mod args;
 mod bulk;
+mod convex;
 mod error;
 mod mesh;
 mod pane;

@@ -2,7 +2,7 @@
 // The WebAssembly module is inlined and instantiated on import.
 export { Pane } from './pane.js';
 export { Shards } from './shards.js';
-export type { ShardArrays, ShardMeshView } from './shards.js';
+export type { ConvexPartView, ShardArrays, ShardMeshView } from './shards.js';
 export type {
   Cracks,
   Glass,

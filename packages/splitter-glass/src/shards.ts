@@ -27,6 +27,17 @@ export interface ShardArrays {
   readonly mass: Float64Array;
   readonly center: Float64Array;
   readonly inertia: Float64Array;
+  readonly convexPoints: Float32Array;
+  readonly convexPointOffsets: Uint32Array;
+  readonly convexPartOffsets: Uint32Array;
+}
+
+/** One convex part of a shard: a prism through the pane's thickness. */
+export interface ConvexPartView {
+  /** Its corners, x y per corner (metres, pane frame), counter-clockwise
+   * seen from the front (+z), every corner turning left or going straight
+   * on; the prism runs from z = −thickness/2 to +thickness/2. A view. */
+  readonly corners: Float32Array;
 }
 
 /**
@@ -72,6 +83,17 @@ export class Shards implements ShardArrays {
    * `Ixx, Iyy, Izz, Ixy, Ixz, Iyz` per shard (6n): the tensor's entries,
    * so `Ixy` is minus the product of inertia. */
   readonly inertia: Float64Array;
+  /** The corners of every convex part of every shard, x y per corner,
+   * metres (2C floats): each part a counter-clockwise ring in the pane's
+   * plane, a prism through the thickness, for compound colliders. The
+   * parts of a shard tile its face exactly. */
+  readonly convexPoints: Float32Array;
+  /** Part `j`'s corners are `convexPointOffsets[j] .. convexPointOffsets[j + 1]`
+   * (in corners); P + 1 entries for P parts, the last is C. */
+  readonly convexPointOffsets: Uint32Array;
+  /** Shard `i`'s parts are `convexPartOffsets[i] .. convexPartOffsets[i + 1]`;
+   * n + 1 entries, the last is P. */
+  readonly convexPartOffsets: Uint32Array;
 
   /** A set from its arrays (`Pane.shards()` and `Pane.fallen()` make
    * them; the arrays are kept, not copied). */
@@ -89,14 +111,33 @@ export class Shards implements ShardArrays {
     this.mass = raw.mass;
     this.center = raw.center;
     this.inertia = raw.inertia;
+    this.convexPoints = raw.convexPoints;
+    this.convexPointOffsets = raw.convexPointOffsets;
+    this.convexPartOffsets = raw.convexPartOffsets;
+  }
+
+  /** Shard `index`'s convex parts, as views into `convexPoints`. Throws a
+   * RangeError when `index` is not an integer from 0 to count − 1. */
+  convexParts(index: number): ConvexPartView[] {
+    this.#check(index);
+    const parts: ConvexPartView[] = [];
+    for (let j = this.convexPartOffsets[index]!; j < this.convexPartOffsets[index + 1]!; j++) {
+      const [c0, c1] = [this.convexPointOffsets[j]!, this.convexPointOffsets[j + 1]!];
+      parts.push({ corners: this.convexPoints.subarray(2 * c0, 2 * c1) });
+    }
+    return parts;
+  }
+
+  #check(index: number): void {
+    if (!Number.isInteger(index) || index < 0 || index >= this.count) {
+      throw new RangeError(`shard index ${String(index)} is out of range: ${this.count} shards`);
+    }
   }
 
   /** Shard `index`'s mesh, as views into the arrays. Throws a RangeError
    * when `index` is not an integer from 0 to count − 1. */
   mesh(index: number): ShardMeshView {
-    if (!Number.isInteger(index) || index < 0 || index >= this.count) {
-      throw new RangeError(`shard index ${String(index)} is out of range: ${this.count} shards`);
-    }
+    this.#check(index);
     const [v0, v1] = [this.vertexOffsets[index]!, this.vertexOffsets[index + 1]!];
     const [i0, i1] = [this.indexOffsets[index]!, this.indexOffsets[index + 1]!];
     return {

@@ -84,6 +84,31 @@ function assertSameShard(bulk, i, one, what) {
   }
 }
 
+/** Shard `i`'s convex parts: each convex and counter-clockwise, and
+ * together as large as the shard's face. */
+function assertConvexParts(bulk, i, what) {
+  const parts = bulk.convexParts(i);
+  assert.ok(parts.length > 0, `${what}: no convex part`);
+  let area = 0;
+  for (const { corners: c } of parts) {
+    const n = c.length / 2;
+    assert.ok(n >= 3, `${what}: a part of ${n} corners`);
+    for (let k = 0; k < n; k++) {
+      const [a, b, d] = [k, (k + 1) % n, (k + 2) % n];
+      const [ux, uy, wx, wy] = [c[2 * b] - c[2 * a], c[2 * b + 1] - c[2 * a + 1], c[2 * d] - c[2 * a], c[2 * d + 1] - c[2 * a + 1]];
+      // Corners are f32 (about 6e-8 m apart near 1 m): collinear corners
+      // may turn right by that much.
+      const slack = 2.5e-7 * (Math.hypot(ux, uy) + Math.hypot(wx, wy));
+      assert.ok(ux * wy - uy * wx > -slack, `${what}: a part turns right (${ux * wy - uy * wx})`);
+      // Area as a fan from the first corner (no cancellation of large products).
+      if (k > 0 && k < n - 1) {
+        area += 0.5 * ((c[2 * k] - c[0]) * (c[2 * k + 3] - c[1]) - (c[2 * k + 1] - c[1]) * (c[2 * k + 2] - c[0]));
+      }
+    }
+  }
+  assert.ok(Math.abs(area - bulk.area[i]) <= 1e-5 * bulk.area[i] + 1e-9, `${what}: parts ${area} m², face ${bulk.area[i]} m²`);
+}
+
 test('bulk readout equals the per-shard data, in place and fallen', () => {
   const cases = [
     { options: {}, strikes: [{ x: 0.7, y: 0.7, velocity: 30, seed: 3 }] },
@@ -101,11 +126,15 @@ test('bulk readout equals the per-shard data, in place and fallen', () => {
     assert.equal(bulk.vertexOffsets[bulk.count], bulk.positions.length / 3);
     assert.equal(bulk.indexOffsets[bulk.count], bulk.indices.length);
     for (let i = 0; i < bulk.count; i++) assertSameShard(bulk, i, pane.shard(i), `${what} shard ${i}`);
+    assert.equal(bulk.convexPartOffsets.length, bulk.count + 1);
+    assert.equal(bulk.convexPointOffsets.at(-1), bulk.convexPoints.length / 2);
+    for (let i = 0; i < bulk.count; i++) assertConvexParts(bulk, i, `${what} shard ${i}`);
     const ids = pane.knockOutLoose();
     assert.ok(ids.length > 0, `${what}: something falls`);
     const fallen = pane.fallen();
     assert.deepEqual(fallen.ids, ids);
     for (let i = 0; i < fallen.count; i++) assertSameShard(fallen, i, pane.fallenShard(i), `${what} fallen ${i}`);
+    for (let i = 0; i < fallen.count; i++) assertConvexParts(fallen, i, `${what} fallen ${i}`);
     pane.free();
   }
 });

@@ -5,6 +5,7 @@
 // returns.
 import { Pane, Shards } from 'splitter-glass';
 import type {
+  ConvexPartView,
   Cracks,
   Glass,
   PaneOptions,
@@ -63,6 +64,9 @@ export function run(): Summary {
   const one: Shard = pane.shard(0);
   check(view.positions.length === one.positions.length && one.id === shards.ids[0], 'shard 0');
   const massKg = shards.mass.reduce((a, b) => a + b, 0);
+  const parts: ConvexPartView[] = shards.convexParts(0);
+  check(parts.length > 0 && parts[0]!.corners.length >= 6, 'convex parts of shard 0');
+  check(shards.convexPartOffsets.length === shards.count + 1, 'convex part offsets');
 
   const loose = pane.looseCount;
   const knocked: Uint32Array = pane.knockOutLoose();

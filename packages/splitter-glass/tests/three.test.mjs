@@ -1,0 +1,183 @@
+// splitter-glass/three from the packed tarball, in Node without WebGL: the
+// scene graph, poses, hits (by point and by Raycaster), meshes, events,
+// errors and disposal; and a TypeScript user of it under tsc --strict.
+//   bash scripts/npm.sh && node --test packages/splitter-glass/tests/
+// `three` (and @types/three) are the user's: linked from the package's own
+// devDependencies into the fresh project, as an installed peer would be.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const here = fileURLToPath(new URL('.', import.meta.url));
+const repo = resolve(here, '../../..');
+const version = JSON.parse(readFileSync(join(here, '../package.json'), 'utf8')).version;
+const tarball = resolve(process.env.SPLITTER_GLASS_TGZ ?? join(repo, `target/npm/splitter-glass-${version}.tgz`));
+const own = join(here, '../node_modules');
+
+let project;
+let THREE;
+let api; // splitter-glass/three
+let core; // splitter-glass
+
+before(async () => {
+  assert.ok(existsSync(tarball), `no tarball at ${tarball}: run scripts/npm.sh first`);
+  project = mkdtempSync(join(tmpdir(), 'splitter-glass-three-'));
+  writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'user', private: true, type: 'module' }));
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--loglevel=error', tarball], { cwd: project, stdio: 'inherit' });
+  mkdirSync(join(project, 'node_modules/@types'), { recursive: true });
+  symlinkSync(join(own, 'three'), join(project, 'node_modules/three'));
+  symlinkSync(join(own, '@types/three'), join(project, 'node_modules/@types/three'));
+  writeFileSync(join(project, 'entry.mjs'), [
+    "export * as THREE from 'three';",
+    "export * as api from 'splitter-glass/three';",
+    "export * as core from 'splitter-glass';",
+  ].join('\n'));
+  ({ THREE, api, core } = await import(pathToFileURL(join(project, 'entry.mjs')).href));
+});
+
+after(() => {
+  if (project) rmSync(project, { recursive: true, force: true });
+});
+
+/** A pane at a tilted, scaled pose in a scene. */
+function posed(options = {}) {
+  const scene = new THREE.Scene();
+  const holder = new THREE.Group();
+  holder.position.set(-1, 0.5, 2);
+  holder.rotation.set(0, 0.4, 0);
+  const glass = new api.GlassPane({ width: 1.2, height: 0.9, ...options });
+  glass.position.set(0.3, 1.1, -0.4);
+  glass.rotation.set(0.35, -0.8, 0.25, 'YXZ');
+  glass.scale.set(1.5, 0.75, 2);
+  holder.add(glass);
+  scene.add(holder);
+  scene.updateMatrixWorld(true);
+  return { scene, glass };
+}
+
+/** The world position of pane-frame point (x, y) on the front face. */
+function onFront(glass, x, y) {
+  return glass.frame.localToWorld(new THREE.Vector3(x, y, glass.thickness / 2));
+}
+
+/** The crack end reached first (the impact), world frame. */
+function firstCrackEnd(glass) {
+  const { segments, times } = glass.pane.cracks();
+  let best = 0;
+  for (let k = 1; k < times.length; k++) if (times[k] < times[best]) best = k;
+  const s = best >> 1;
+  const e = best & 1;
+  return glass.frame.localToWorld(new THREE.Vector3(segments[4 * s + 2 * e], segments[4 * s + 2 * e + 1], glass.thickness / 2));
+}
+
+/** Vertices of the shards of `shards` with loose flag `flag`. */
+function verticesOf(shards, flag) {
+  let n = 0;
+  for (let i = 0; i < shards.count; i++) if (shards.loose[i] === flag) n += shards.vertexOffsets[i + 1] - shards.vertexOffsets[i];
+  return n;
+}
+
+test('a posed GlassPane breaks where its world point is, and its meshes hold every piece', () => {
+  const { glass } = posed();
+  assert.ok(glass instanceof THREE.Object3D);
+  assert.equal(glass.glass.geometry.getAttribute('position').count, glass.pane.shards().positions.length / 3, 'intact: one slab');
+  const events = [];
+  glass.addEventListener('break', (e) => events.push(['break', e.report.broke]));
+  glass.addEventListener('shardsloose', (e) => events.push(['shardsloose', e.count]));
+  const target = onFront(glass, 0.35, 0.6);
+  const report = glass.hit(target, 80, { seed: 11 });
+  assert.equal(report.hit, 'glass');
+  assert.equal(report.broke, true);
+  assert.ok(glass.pane.fragmentCount > 10);
+  // The cracks start at the point hit, in the world.
+  assert.ok(firstCrackEnd(glass).distanceTo(target) < 1e-5, `impact at ${firstCrackEnd(glass).toArray()}, hit at ${target.toArray()}`);
+  // The held glass and the loose pieces are the pane's shards, split by their flag.
+  const shards = glass.pane.shards();
+  assert.ok(glass.pane.looseCount > 0, 'an 80 m/s hit frees pieces');
+  assert.equal(glass.glass.geometry.getAttribute('position').count, verticesOf(shards, 0));
+  assert.equal(glass.loose.geometry.getAttribute('position').count, verticesOf(shards, 1));
+  for (const mesh of [glass.glass, glass.loose]) {
+    const [faces, walls] = mesh.geometry.groups;
+    assert.equal(faces.start + faces.count, walls.start);
+    assert.equal(walls.start + walls.count, mesh.geometry.index.count);
+    assert.ok(faces.count > 0 && walls.count > 0);
+  }
+  assert.equal(glass.cracks.geometry.getAttribute('position').count, 4 * glass.pane.cracks().count);
+  assert.deepEqual(events, [['break', true], ['shardsloose', glass.pane.looseCount]]);
+  // The same strike on a plain Pane, at the pane-frame point the pose maps to.
+  const local = glass.frame.worldToLocal(target.clone());
+  const plain = new core.Pane({ width: 1.2, height: 0.9 });
+  plain.strike({ x: local.x, y: local.y, velocity: 80, seed: 11 });
+  assert.equal(glass.pane.fingerprint(), plain.fingerprint());
+  plain.free();
+  glass.dispose();
+});
+
+test('a hit from a Raycaster intersection, with the ray as direction', () => {
+  const { scene, glass } = posed({ glass: 'laminated' });
+  const target = onFront(glass, 0.9, 0.3);
+  const normal = new THREE.Vector3(0, 0, 1).transformDirection(glass.frame.matrixWorld);
+  // At 60° from the normal: the engine takes the normal part, 100 × cos 60° = 50 m/s.
+  const tangent = new THREE.Vector3(1, 0, 0).transformDirection(glass.frame.matrixWorld);
+  const along = normal.clone().multiplyScalar(-Math.cos(Math.PI / 3)).addScaledVector(tangent, Math.sin(Math.PI / 3));
+  const raycaster = new THREE.Raycaster(target.clone().addScaledVector(along, -2), along.clone().normalize());
+  const hits = raycaster.intersectObject(scene, true);
+  assert.ok(hits.length > 0 && hits[0].object === glass.glass, 'the ray meets the held glass');
+  const report = glass.hitIntersection(hits[0], 100, { ray: raycaster.ray, seed: 2 });
+  assert.equal(report.broke, true);
+  assert.ok(firstCrackEnd(glass).distanceTo(target) < 1e-4);
+  // energy = the normal speed − the limit there.
+  assert.ok(Math.abs(report.limit + report.energy - 50) < 1e-6, `normal speed ${report.limit + report.energy}`);
+  // A grazing hit (along the pane) has no normal speed: nothing breaks.
+  const { glass: other } = posed();
+  const grazing = other.hit(onFront(other, 0.5, 0.5), 500, { direction: tangent.clone(), seed: 1 });
+  assert.equal(grazing.broke, false);
+  assert.ok(Math.abs(grazing.limit + grazing.energy) < 1e-9);
+  for (const g of [glass, other]) g.dispose();
+});
+
+test('bad arguments throw TypeError or RangeError and the pane keeps working', () => {
+  const kind = (fn, type, pattern) => assert.throws(fn, (e) => e.constructor === type && pattern.test(e.message));
+  kind(() => new api.GlassPane({ colour: 'green' }), TypeError, /unknown option 'colour'/);
+  kind(() => new api.GlassPane({ width: -1 }), RangeError, /width/);
+  kind(() => new api.GlassPane({ materials: 3 }), TypeError, /materials/);
+  const { glass } = posed();
+  kind(() => glass.hit({ x: 0, y: 0, z: 0 }, 30), TypeError, /Vector3/);
+  kind(() => glass.hit(onFront(glass, 0.5, 0.5), '30'), TypeError, /velocity/);
+  kind(() => glass.hit(onFront(glass, 2, 0.5), 30), RangeError, /\bx\b/);
+  kind(() => glass.hit(onFront(glass, 0.5, 0.5), 30, { direction: new THREE.Vector3() }), RangeError, /direction/);
+  kind(() => glass.hit(onFront(glass, 0.5, 0.5), 30, { speed: 2 }), TypeError, /unknown option 'speed'/);
+  assert.equal(glass.pane.strikeCount, 0);
+  assert.equal(glass.hit(onFront(glass, 0.5, 0.5), 40).broke, true);
+  glass.dispose();
+});
+
+test('dispose frees the geometries, its own materials (not given ones) and the pane', () => {
+  const face = new THREE.MeshBasicMaterial();
+  const glass = new api.GlassPane({ materials: { face } });
+  assert.equal(glass.glass.material[0], face);
+  const disposed = new Set();
+  for (const thing of [glass.glass.geometry, glass.loose.geometry, glass.cracks.geometry, glass.materials.edge, glass.materials.crack, face]) {
+    thing.addEventListener('dispose', () => disposed.add(thing));
+  }
+  glass.dispose();
+  assert.equal(disposed.size, 5);
+  assert.ok(!disposed.has(face));
+  assert.throws(() => glass.pane.width, /freed/);
+});
+
+test('a TypeScript user of splitter-glass/three type-checks with tsc --strict and runs', async () => {
+  cpSync(join(here, 'consumer-three'), join(project, 'consumer-three'), { recursive: true });
+  execFileSync(join(own, '.bin/tsc'), ['-p', join(project, 'consumer-three/tsconfig.json')], { stdio: 'inherit' });
+  const { run } = await import(pathToFileURL(join(project, 'consumer-three/out/pane-in-scene.js')).href);
+  const s = run();
+  assert.equal(s.report.hit, 'glass');
+  assert.equal(s.report.broke, true);
+  assert.equal(s.breaks, 1);
+  assert.deepEqual(s.groups, [0, 1]);
+  assert.equal(s.disposed, true);
+});
