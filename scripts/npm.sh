@@ -12,7 +12,9 @@
 #   4. scripts/npm-inline.mjs: the module gzipped and inlined as base64 into
 #      wasm/inline.js, and the glue's default `new URL(…wasm, import.meta.url)`
 #      taken out (bundlers would look for a file that is not there)
-#   5. tsc: src/*.ts → dist/*.js + .d.ts; the glue copied into dist/wasm/
+#   5. tsc: src/*.ts → dist/*.js + .d.ts; the glue copied into dist/wasm/;
+#      scripts/npm-strip-comments.mjs: the comments out of the .js files
+#      (the docs stay in the .d.ts), about 6 KB less gzipped
 #   6. npm pack
 # Everything is staged in target/npm/package; the source tree is not
 # written to except packages/splitter-glass/node_modules (npm ci, once).
@@ -73,6 +75,8 @@ ln -sfn "$ROOT/$PKG/node_modules" "$STAGE/node_modules"
 rm "$STAGE/node_modules"
 mkdir -p "$STAGE/dist/wasm"
 cp "$STAGE"/src/wasm/*.js "$STAGE"/src/wasm/*.d.ts "$STAGE/dist/wasm/"
+step "comments out of dist/**/*.js (the .d.ts keep the docs)"
+node scripts/npm-strip-comments.mjs "$ROOT/$PKG/node_modules/typescript" "$STAGE/dist"
 
 step "npm pack"
 (cd "$STAGE" && npm pack --pack-destination "$OUT" --silent >/dev/null)
