@@ -1,12 +1,14 @@
 //! The convex parts of many shards, flat: what a compound collider of
 //! convex prisms needs, read out with the rest of a `ShardBuffers`.
 
-use splitter::{convex_parts, Fragment};
+use splitter::{convex_parts, orient, Fragment, Point};
 
-/// Each shard's convex parts ([`splitter::convex_parts`] of its
-/// triangles), shard after shard, part after part: counter-clockwise rings
-/// of corners in the pane's plane (x y, metres), each to be extruded
-/// through the thickness (z from −t/2 to +t/2).
+/// Each shard's convex parts, shard after shard, part after part:
+/// counter-clockwise rings of corners in the pane's plane (x y, metres),
+/// each to be extruded through the thickness (z from −t/2 to +t/2). A
+/// shard whose face is convex already (no holes; most of them: every die
+/// of tempered glass) is one part, its outline; the others have
+/// [`splitter::convex_parts`] of their triangles.
 ///
 /// Part `j`'s corners are points `point_offsets[j] .. point_offsets[j + 1]`
 /// (in points: two floats each); shard `i`'s parts are
@@ -31,11 +33,12 @@ impl ConvexParts {
         };
         parts.part_offsets.push(0);
         for fragment in fragments {
-            for part in convex_parts(&fragment.triangles) {
-                for p in &part {
-                    parts.points.extend_from_slice(&[p.x as f32, p.y as f32]);
+            if let Some(outline) = convex_outline(fragment) {
+                parts.push(outline);
+            } else {
+                for part in convex_parts(&fragment.triangles) {
+                    parts.push(&part);
                 }
-                parts.point_offsets.push((parts.points.len() / 2) as u32);
             }
             parts
                 .part_offsets
@@ -43,24 +46,62 @@ impl ConvexParts {
         }
         parts
     }
+
+    /// Appends one part.
+    fn push(&mut self, corners: &[Point]) {
+        for p in corners {
+            self.points.extend_from_slice(&[p.x as f32, p.y as f32]);
+        }
+        self.point_offsets.push((self.points.len() / 2) as u32);
+    }
+}
+
+/// The fragment's outline when its face is one convex part: no holes, and
+/// every corner of the outline turns left or goes straight on (exactly,
+/// by [`orient`]), some turning left. Outlines are simple and
+/// counter-clockwise, so such an outline is a convex polygon.
+fn convex_outline(fragment: &Fragment) -> Option<&[Point]> {
+    let ring = &fragment.outer;
+    let n = ring.len();
+    if !fragment.holes.is_empty() || n < 3 {
+        return None;
+    }
+    let mut turns_left = false;
+    for i in 0..n {
+        let (a, b, c) = (ring[i], ring[(i + 1) % n], ring[(i + 2) % n]);
+        let turn = orient(a, b, c);
+        // Straight on, not back: b between a and c.
+        let ahead = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) > 0.0;
+        if turn < 0.0 || (turn == 0.0 && !ahead) {
+            return None;
+        }
+        turns_left |= turn > 0.0;
+    }
+    turns_left.then_some(ring.as_slice())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use splitter::{Fracture, Glass, Model, Pane, Point, Shard, Strike};
+    use splitter::{Fracture, Glass, Model, Pane, Shard, Strike, Triangles};
 
     #[test]
-    fn flat_parts_are_each_shards_convex_parts_in_order() {
+    fn flat_parts_are_the_outline_of_convex_shards_and_the_convex_parts_of_the_others() {
         let pane = Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated);
         let strike = Strike::new(Point::new(0.5, 0.6), 45.0, 40);
         let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004()).unwrap();
         let fragments = fracture.fragments();
         let flat = ConvexParts::of(fragments);
         assert_eq!(flat.part_offsets.len(), fragments.len() + 1);
-        let mut several = false;
+        let (mut several, mut outlines) = (false, 0);
         for (i, fragment) in fragments.iter().enumerate() {
-            let own = Shard::convex_parts(fragment);
+            let own = match convex_outline(fragment) {
+                Some(outline) => {
+                    outlines += 1;
+                    vec![outline.to_vec()]
+                }
+                None => Shard::convex_parts(fragment),
+            };
             let (p0, p1) = (
                 flat.part_offsets[i] as usize,
                 flat.part_offsets[i + 1] as usize,
@@ -82,9 +123,37 @@ mod tests {
             }
         }
         assert!(several, "no shard has more than one convex part");
+        assert!(outlines > 0, "no shard is convex");
         assert_eq!(
             *flat.point_offsets.last().unwrap() as usize,
             flat.points.len() / 2
         );
+    }
+
+    #[test]
+    fn convex_outlines_are_told_from_the_others_exactly() {
+        let ring = |points: &[(f64, f64)]| Fragment {
+            id: 0,
+            outer: points.iter().map(|&(x, y)| Point::new(x, y)).collect(),
+            holes: Vec::new(),
+            cracks: Vec::new(),
+            area: 0.0,
+            frame_contact: 0.0,
+            loose: false,
+            triangles: Triangles::default(),
+        };
+        let square = ring(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
+        assert!(convex_outline(&square).is_some());
+        // A corner going straight on is still convex.
+        let straight = ring(&[(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
+        assert!(convex_outline(&straight).is_some());
+        // A notch, clockwise, a spike back along an edge, a flat ring: not.
+        let notch = ring(&[(0.0, 0.0), (1.0, 0.0), (0.5, 0.2), (1.0, 1.0), (0.0, 1.0)]);
+        let clockwise = ring(&[(0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0)]);
+        let spike = ring(&[(0.0, 0.0), (1.0, 0.0), (1.5, 0.0), (1.0, 0.0), (1.0, 1.0)]);
+        let flat = ring(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)]);
+        for f in [&notch, &clockwise, &spike, &flat] {
+            assert!(convex_outline(f).is_none(), "{:?}", f.outer);
+        }
     }
 }
