@@ -55,7 +55,7 @@ bash scripts/build-wasm.sh
 step "wasm API under Node"
 node --test web/tests-node/
 
-step "npm package splitter-glass (make npm): the tarball installed into a fresh project (Node ESM, tsc --strict, goldens, the CLI's JSON bytes, errors, memory)"
+step "npm package splitter-glass (make npm): the tarball installed into a fresh project (Node ESM, tsc --strict, goldens, the CLI's JSON bytes, errors, memory, convex parts; splitter-glass/three in Node: poses, hits, meshes, events, tsc --strict)"
 bash scripts/npm.sh
 node --test packages/splitter-glass/tests/
 
