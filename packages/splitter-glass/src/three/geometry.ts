@@ -12,41 +12,55 @@ export const EDGE_GROUP = 1;
  * The shards of `shards` for which `keep(i)` is true, merged into one
  * indexed geometry in the pane frame (metres): attributes `position`,
  * `normal` and `uv` as `Shards` has them, and two groups, the faces (normal
- * along ±z) first, then the side walls.
+ * along ±z) first, then the side walls. `bounds`: a box known to hold
+ * them (the pane's), taken as the bounds instead of measuring them.
  */
-export function mergedGeometry(shards: Shards, keep: (index: number) => boolean): THREE.BufferGeometry {
+export function mergedGeometry(
+  shards: Shards,
+  keep: (index: number) => boolean,
+  bounds?: THREE.Box3,
+): THREE.BufferGeometry {
   const { vertexOffsets: vo, indexOffsets: io } = shards;
+  // Runs of consecutive kept shards: each run's vertices are copied at once.
+  const runs: number[] = [];
   let vertices = 0;
   let indices = 0;
   for (let i = 0; i < shards.count; i++) {
     if (!keep(i)) continue;
     vertices += vo[i + 1]! - vo[i]!;
     indices += io[i + 1]! - io[i]!;
+    if (runs.length > 0 && runs[runs.length - 1] === i) runs[runs.length - 1] = i + 1;
+    else runs.push(i, i + 1);
   }
   const positions = new Float32Array(3 * vertices);
   const normals = new Float32Array(3 * vertices);
   const uvs = new Float32Array(2 * vertices);
   const index = new Uint32Array(indices);
   const n = shards.normals;
+  const source = shards.indices;
   let v = 0;
   let faces = 0;
-  let walls = indices; // walls fill the index from the end, then get flipped into order
-  for (let i = 0; i < shards.count; i++) {
-    if (!keep(i)) continue;
-    const [v0, v1] = [vo[i]!, vo[i + 1]!];
+  let walls = indices; // walls fill the index from the end, in reverse
+  for (let r = 0; r < runs.length; r += 2) {
+    const [first, end] = [runs[r]!, runs[r + 1]!];
+    const [v0, v1] = [vo[first]!, vo[end]!];
     positions.set(shards.positions.subarray(3 * v0, 3 * v1), 3 * v);
     normals.set(n.subarray(3 * v0, 3 * v1), 3 * v);
     uvs.set(shards.uvs.subarray(2 * v0, 2 * v1), 2 * v);
-    for (let k = io[i]!; k < io[i + 1]!; k += 3) {
-      const [a, b, c] = [shards.indices[k]!, shards.indices[k + 1]!, shards.indices[k + 2]!];
-      if (n[3 * (v0 + a) + 2] !== 0) {
-        index[faces++] = v + a;
-        index[faces++] = v + b;
-        index[faces++] = v + c;
-      } else {
-        index[--walls] = v + c;
-        index[--walls] = v + b;
-        index[--walls] = v + a;
+    for (let i = first; i < end; i++) {
+      const base = vo[i]!; // the shard's first vertex, in the set
+      const at = v + base - v0; // and in the merged geometry
+      for (let k = io[i]!; k < io[i + 1]!; k += 3) {
+        const [a, b, c] = [source[k]!, source[k + 1]!, source[k + 2]!];
+        if (n[3 * (base + a) + 2] !== 0) {
+          index[faces++] = at + a;
+          index[faces++] = at + b;
+          index[faces++] = at + c;
+        } else {
+          index[--walls] = at + c;
+          index[--walls] = at + b;
+          index[--walls] = at + a;
+        }
       }
     }
     v += v1 - v0;
@@ -58,8 +72,13 @@ export function mergedGeometry(shards: Shards, keep: (index: number) => boolean)
   geometry.setIndex(new THREE.BufferAttribute(index, 1));
   geometry.addGroup(0, faces, FACE_GROUP);
   geometry.addGroup(faces, indices - faces, EDGE_GROUP);
-  geometry.computeBoundingBox();
-  geometry.computeBoundingSphere();
+  if (bounds) {
+    geometry.boundingBox = bounds.clone();
+    geometry.boundingSphere = bounds.getBoundingSphere(new THREE.Sphere());
+  } else {
+    geometry.computeBoundingBox();
+    geometry.computeBoundingSphere();
+  }
   return geometry;
 }
 

@@ -167,8 +167,10 @@ export class GlassPane extends THREE.Object3D<GlassPaneEventMap> {
    * directly, e.g. `pane.knockOutLoose()` or `pane.reset()`). */
   refresh(): void {
     const shards: Shards = this.pane.shards();
-    this.#replace(this.glass, mergedGeometry(shards, (i) => shards.loose[i] === 0));
-    this.#replace(this.loose, mergedGeometry(shards, (i) => shards.loose[i] === 1));
+    const { width, height, thickness } = this.pane;
+    const bounds = new THREE.Box3(new THREE.Vector3(0, 0, -thickness / 2), new THREE.Vector3(width, height, thickness / 2));
+    this.#replace(this.glass, mergedGeometry(shards, (i) => shards.loose[i] === 0, bounds));
+    this.#replace(this.loose, mergedGeometry(shards, (i) => shards.loose[i] === 1, bounds));
     const z = this.pane.thickness / 2 + CRACK_OFFSET;
     this.#replace(this.cracks, crackGeometry(this.pane.cracks().segments, z));
   }
