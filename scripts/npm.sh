@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the npm package splitter-glass (packages/splitter-glass) into
 # target/npm/splitter-glass-<version>.tgz, the output of `npm pack`:
-#   1. cargo build --profile npm --target wasm32-unknown-unknown -p splitter-wasm
+#   1. cargo build --profile npm-module --target wasm32-unknown-unknown -p splitter-wasm
 #      --no-default-features: the engine alone, without the physics World
 #      (rapier3d), which the simulator's module (scripts/build-wasm.sh) has;
 #      the profile is release at opt-level 2 (Cargo.toml: smaller), in its own
@@ -42,9 +42,9 @@ if [ ! -f "$PKG/node_modules/.package-lock.json" ] ||
     (cd "$PKG" && npm ci --no-audit --no-fund)
 fi
 
-step "cargo build (wasm32-unknown-unknown, profile npm, no physics)"
-cargo build --profile npm --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
-RAW="$TARGET_DIR/wasm32-unknown-unknown/npm/splitter_wasm.wasm"
+step "cargo build (wasm32-unknown-unknown, profile npm-module, no physics)"
+cargo build --profile npm-module --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
+RAW="$TARGET_DIR/wasm32-unknown-unknown/npm-module/splitter_wasm.wasm"
 
 step "wasm-bindgen --target web --weak-refs"
 rm -rf "$BINDGEN" "$STAGE"
