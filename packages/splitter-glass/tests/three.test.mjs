@@ -145,6 +145,8 @@ test('bad arguments throw TypeError or RangeError and the pane keeps working', (
   kind(() => new api.GlassPane({ colour: 'green' }), TypeError, /unknown option 'colour'/);
   kind(() => new api.GlassPane({ width: -1 }), RangeError, /width/);
   kind(() => new api.GlassPane({ materials: 3 }), TypeError, /materials/);
+  kind(() => new api.GlassPane({ materials: { face: 'glass' } }), TypeError, /'face' must be a THREE.Material/);
+  kind(() => new api.GlassPane({ materials: { rim: new THREE.MeshBasicMaterial() } }), TypeError, /unknown option 'rim'/);
   const { glass } = posed();
   kind(() => glass.hit({ x: 0, y: 0, z: 0 }, 30), TypeError, /Vector3/);
   kind(() => glass.hit(onFront(glass, 0.5, 0.5), '30'), TypeError, /velocity/);
@@ -158,8 +160,9 @@ test('bad arguments throw TypeError or RangeError and the pane keeps working', (
 
 test('dispose frees the geometries, its own materials (not given ones) and the pane', () => {
   const face = new THREE.MeshBasicMaterial();
-  const glass = new api.GlassPane({ materials: { face } });
+  const glass = new api.GlassPane({ materials: { face, edge: undefined } });
   assert.equal(glass.glass.material[0], face);
+  assert.ok(glass.materials.edge instanceof THREE.Material, 'an undefined material is the default');
   const disposed = new Set();
   for (const thing of [glass.glass.geometry, glass.loose.geometry, glass.cracks.geometry, glass.materials.edge, glass.materials.crack, face]) {
     thing.addEventListener('dispose', () => disposed.add(thing));

@@ -73,15 +73,22 @@ export class GlassPane extends THREE.Object3D<GlassPaneEventMap> {
     super();
     const o = optionsObject('GlassPane options', options, OPTIONS, true);
     const { materials, ...paneOptions } = o;
-    this.pane = new Pane(paneOptions as PaneOptions);
+    // Materials are checked before the engine's pane is made (nothing to free on a throw).
     const given = optionsObject('GlassPane materials', materials, ['face', 'edge', 'crack'], true);
+    for (const [key, material] of Object.entries(given)) {
+      if (material !== undefined && !(material instanceof THREE.Material)) {
+        throw new TypeError(`GlassPane materials: '${key}' must be a THREE.Material`);
+      }
+    }
+    this.pane = new Pane(paneOptions as PaneOptions);
     const defaults = defaultMaterials();
-    this.materials = { ...defaults, ...(given as Partial<GlassMaterials>) };
-    this.#owned = (Object.keys(defaults) as (keyof GlassMaterials)[])
-      .filter((k) => given[k] === undefined)
-      .map((k) => defaults[k]);
+    const pick = <K extends keyof GlassMaterials>(k: K): GlassMaterials[K] =>
+      (given[k] as GlassMaterials[K] | undefined) ?? defaults[k];
+    this.materials = { face: pick('face'), edge: pick('edge'), crack: pick('crack') };
+    this.#owned = [];
     for (const k of ['face', 'edge', 'crack'] as const) {
-      if (given[k] !== undefined) defaults[k].dispose();
+      if (given[k] === undefined) this.#owned.push(defaults[k]);
+      else defaults[k].dispose();
     }
     const pair = [this.materials.face, this.materials.edge];
     this.glass = new THREE.Mesh(new THREE.BufferGeometry(), pair);
