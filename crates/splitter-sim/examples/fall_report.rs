@@ -2,10 +2,13 @@
 //! `cargo run --release -p splitter-sim --example fall_report`.
 //! Settings from the environment for tuning (each optional): CCD=0|1,
 //! PARTS=0|1, CONTACTS=0|1, GUARD=0|1, SOFT_CCD=m, SKIN=m, ITER=n, STAB=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
-//! MODE=strike|knock, BREAKS=n (how many of the list).
+//! SUBSTEPS=n (CCD), PROJECTILE=kg, FRACTION=0–1, MODE=strike|knock, BREAKS=n (how many of the
+//! list), ONLY=i (that break alone), MAXS=s (longest run, seconds). The last line counts the
+//! breaks that hold the bounds (no shards overlapping > 1 mm at rest, all asleep within
+//! 5 s of the last landing).
 
 use splitter::{Fracture, Glass, Model, Pane, Point, Strike};
-use splitter_sim::{Release, Settings, World};
+use splitter_sim::{Overlaps, Release, Settings, World};
 use std::time::Instant;
 
 fn env<T: std::str::FromStr>(name: &str) -> Option<T> {
@@ -57,6 +60,8 @@ fn main() {
     ];
     let n = env("BREAKS").unwrap_or(breaks.len());
     let mut all_ms = Vec::new();
+    // The bounds, counted over the breaks run.
+    let (mut runs, mut overlapping, mut settled, mut worst) = (0, 0, 0, Overlaps::default());
     for (index, &(v, seed, glass, strikes)) in breaks[..n].iter().enumerate() {
         if only.is_some_and(|o| o != index) {
             continue;
@@ -108,7 +113,16 @@ fn main() {
             }
         }
         let o = world.overlaps();
-        let last_land = landed.iter().flatten().max().copied().unwrap_or(0);
+        runs += 1;
+        overlapping += usize::from(o.shard > 1e-3);
+        settled +=
+            usize::from(all_asleep_at.is_some_and(|at| at <= last_landing(&landed) + 5 * 60));
+        worst.shard = worst.shard.max(o.shard);
+        worst.floor = worst.floor.max(o.floor);
+        worst.wall = worst.wall.max(o.wall);
+        worst.frame = worst.frame.max(o.frame);
+        worst.held = worst.held.max(o.held);
+        let last_land = last_landing(&landed);
         ms.sort_by(f64::total_cmp);
         all_ms.extend_from_slice(&ms);
         println!(
@@ -129,4 +143,13 @@ fn main() {
             ms[ms.len() - 1],
         );
     }
+    println!(
+        "{runs} breaks: {overlapping} with shards overlapping > 1 mm at rest, {settled} all asleep within 5 s of the last landing; worst at rest: shard {:.4} floor {:.4} wall {:.4} frame {:.4} held {:.4} m",
+        worst.shard, worst.floor, worst.wall, worst.frame, worst.held
+    );
+}
+
+/// The step at which the last body landed (0 if none has).
+fn last_landing(landed: &[Option<usize>]) -> usize {
+    landed.iter().flatten().max().copied().unwrap_or(0)
 }

@@ -58,9 +58,11 @@ pub struct Settings {
     /// Rapier's stabilization iterations within each solver iteration.
     /// Default 1.
     pub stabilization_iterations: usize,
-    /// Full ("bullet") continuous collision detection for every shard,
-    /// against the other shards too (rapier always sweeps fast bodies
-    /// against fixed colliders). Default false.
+    /// Full ("bullet") continuous collision detection for every shard.
+    /// Rapier always sweeps fast bodies against fixed colliders; a bullet
+    /// also sweeps moving bodies, but never other bullets, so with every
+    /// shard a bullet no shard is swept against another and this changes
+    /// nothing measurable (see ARCHITECTURE.md). Default false.
     pub ccd: bool,
     /// Rapier's largest number of CCD substeps a step (`max_ccd_substeps`;
     /// 0 turns every CCD off). Default 1.
