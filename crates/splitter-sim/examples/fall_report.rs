@@ -1,7 +1,7 @@
 //! Breaks a few panes, lets them fall and prints what the fall tests check:
 //! `cargo run --release -p splitter-sim --example fall_report`.
 //! Settings from the environment for tuning (each optional): CCD=0|1,
-//! PARTS=0|1, CONTACTS=0|1, GUARD=0|1, SOFT_CCD=m, SKIN=m, ITER=n, STAB=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
+//! PARTS=0|1, CONTACTS=0|1, CLUSTER=0|1, GUARD=0|1, SOFT_CCD=m, SKIN=m, ITER=n, STAB=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
 //! SUBSTEPS=n (CCD), PROJECTILE=kg, FRACTION=0–1, MODE=strike|knock, BREAKS=n (how many of the
 //! list), ONLY=i (that break alone), MAXS=s (longest run, seconds). The last line counts the
 //! breaks that hold the bounds (no shards overlapping > 1 mm at rest, all asleep within
@@ -35,6 +35,9 @@ fn main() {
     }
     if let Some(v) = env::<u8>("PARTS") {
         s.convex_parts = v != 0;
+    }
+    if let Some(v) = env::<u8>("CLUSTER") {
+        s.contact_clustering = v != 0;
     }
     if let Some(v) = env::<u8>("GUARD") {
         s.floor_guard = v != 0;

@@ -74,6 +74,11 @@ pub struct Settings {
     /// Contact skin of each collider, metres (the colliders act that much
     /// larger in contacts). Default 0.
     pub contact_skin: f32,
+    /// Rapier's contact clustering: the contact manifolds of a pair of
+    /// colliders that share (nearly) one normal, such as the convex parts
+    /// of two compounds, are merged into one of at most 4 points before
+    /// the solver. Default true (rapier's).
+    pub contact_clustering: bool,
     /// Rapier's length unit, metres: its prediction distance (2 %), CCD
     /// standoff (0.5 %), sleep threshold (5 % per second) and largest
     /// corrective velocity (3 per second) scale with it. Default 0.5.
@@ -104,6 +109,7 @@ impl Default for Settings {
             ccd_substeps: 1,
             soft_ccd: 0.0,
             contact_skin: 0.0,
+            contact_clustering: true,
             length_unit: 0.5,
             sleep_speed: 0.025,
             time_until_sleep: 0.5,

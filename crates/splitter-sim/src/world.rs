@@ -500,6 +500,7 @@ impl World {
         p.num_solver_iterations = s.solver_iterations;
         p.num_internal_stabilization_iterations = s.stabilization_iterations;
         p.max_ccd_substeps = s.ccd_substeps;
+        p.contact_clustering = s.contact_clustering;
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
         for b in &self.room.boxes {
             let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
