@@ -58,9 +58,11 @@ pub struct Settings {
     /// Rapier's stabilization iterations within each solver iteration.
     /// Default 1.
     pub stabilization_iterations: usize,
-    /// Full ("bullet") continuous collision detection for every shard,
-    /// against the other shards too (rapier always sweeps fast bodies
-    /// against fixed colliders). Default false.
+    /// Full ("bullet") continuous collision detection for every shard.
+    /// Rapier always sweeps fast bodies against fixed colliders; a bullet
+    /// also sweeps moving bodies, but never other bullets, so with every
+    /// shard a bullet no shard is swept against another and this changes
+    /// nothing measurable (see ARCHITECTURE.md). Default false.
     pub ccd: bool,
     /// Rapier's largest number of CCD substeps a step (`max_ccd_substeps`;
     /// 0 turns every CCD off). Default 1.
@@ -72,6 +74,11 @@ pub struct Settings {
     /// Contact skin of each collider, metres (the colliders act that much
     /// larger in contacts). Default 0.
     pub contact_skin: f32,
+    /// Rapier's contact clustering: the contact manifolds of a pair of
+    /// colliders that share (nearly) one normal, such as the convex parts
+    /// of two compounds, are merged into one of at most 4 points before
+    /// the solver. Default true (rapier's).
+    pub contact_clustering: bool,
     /// Rapier's length unit, metres: its prediction distance (2 %), CCD
     /// standoff (0.5 %), sleep threshold (5 % per second) and largest
     /// corrective velocity (3 per second) scale with it. Default 0.5.
@@ -102,6 +109,7 @@ impl Default for Settings {
             ccd_substeps: 1,
             soft_ccd: 0.0,
             contact_skin: 0.0,
+            contact_clustering: true,
             length_unit: 0.5,
             sleep_speed: 0.025,
             time_until_sleep: 0.5,
