@@ -37,6 +37,8 @@ pub(crate) fn grow(
 ) {
     let impact = Front::new(strike, 0.0);
     let centre = arrangement.position(origin);
+    let (vertices, edges) = expected_size(plan, model);
+    arrangement.reserve(vertices, edges);
     let min_gap = 4.0 * arrangement.tolerance();
     let n = plan.radials.len();
 
@@ -106,6 +108,22 @@ pub(crate) fn grow(
             }
         }
     }
+}
+
+/// About how many vertices and edges `plan` adds: per radial its edge, a
+/// vertex and two edges at each ring (its split and the chord), and a
+/// vertex and an edge per bending step (branches share the energy). Only a
+/// capacity hint: growing past it costs a reallocation, nothing else.
+fn expected_size(plan: &CrackPlan, model: &Model) -> (usize, usize) {
+    let steps = |energy: f64| (energy / model.energy_per_step).clamp(0.0, 1e4) as usize + 1;
+    let (mut vertices, mut edges) = (1, 0);
+    for radial in &plan.radials {
+        let rings = radial.rings.len();
+        let bending = steps(radial.bending_energy);
+        vertices += 1 + 2 * rings + bending;
+        edges += 1 + 2 * rings + bending;
+    }
+    (vertices, edges)
 }
 
 /// One bending crack and the branches its air bubbles split off, grown

@@ -408,6 +408,20 @@ pub(super) struct Near {
     pub v: Point,
 }
 
+impl Near {
+    /// A placeholder (edge 0 from vertex 0 to itself at the origin).
+    pub const NONE: Near = Near {
+        id: 0,
+        edge: super::Edge {
+            a: VertexId(0),
+            b: VertexId(0),
+            kind: EdgeKind::Frame,
+        },
+        u: Point::new(0.0, 0.0),
+        v: Point::new(0.0, 0.0),
+    };
+}
+
 /// An axis-aligned box, for cheap rejection before exact tests.
 #[derive(Clone, Copy)]
 pub(super) struct Bounds {
@@ -416,10 +430,17 @@ pub(super) struct Bounds {
 }
 
 impl Bounds {
+    /// The box spanned by `a` and `b` (finite points). Plain comparisons
+    /// rather than `f64::min`/`max`, whose NaN rules cost instructions in
+    /// the candidate loops; for finite coordinates the box is the same
+    /// (up to the sign of a zero, which no comparison sees).
+    #[inline]
     pub fn of(a: Point, b: Point) -> Self {
+        let min = |p: f64, q: f64| if p < q { p } else { q };
+        let max = |p: f64, q: f64| if p > q { p } else { q };
         Bounds {
-            lo: Point::new(a.x.min(b.x), a.y.min(b.y)),
-            hi: Point::new(a.x.max(b.x), a.y.max(b.y)),
+            lo: Point::new(min(a.x, b.x), min(a.y, b.y)),
+            hi: Point::new(max(a.x, b.x), max(a.y, b.y)),
         }
     }
 
@@ -430,9 +451,15 @@ impl Bounds {
         }
     }
 
-    /// True when the closed boxes share a point.
+    /// True when the closed boxes share a point. All four comparisons are
+    /// made, with no branch between them: the candidate loops call this
+    /// for boxes that miss often and unpredictably.
+    #[inline]
     pub fn overlaps(&self, o: &Bounds) -> bool {
-        self.lo.x <= o.hi.x && o.lo.x <= self.hi.x && self.lo.y <= o.hi.y && o.lo.y <= self.hi.y
+        (self.lo.x <= o.hi.x)
+            & (o.lo.x <= self.hi.x)
+            & (self.lo.y <= o.hi.y)
+            & (o.lo.y <= self.hi.y)
     }
 }
 

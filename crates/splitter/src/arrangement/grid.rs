@@ -11,8 +11,11 @@ use crate::geometry::Point;
 
 const NONE: u32 = u32::MAX;
 
-/// Most cells along one side of the grid (memory: 4 bytes a cell).
-pub const MAX_CELLS_PER_SIDE: usize = 512;
+/// Most cells in the grid (memory: 4 bytes a cell): as many as a square
+/// grid of 512 × 512. The cap is on the total, not on each side, so that a
+/// long narrow pane (up to 100:1) gets cells as small as a square pane of
+/// the same area rather than cells 100 times longer than wide would need.
+pub const MAX_CELLS: usize = 512 * 512;
 
 /// How the arrangement finds the edges a new segment may touch.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -37,12 +40,31 @@ pub(crate) struct Grid {
 
 impl Grid {
     /// A grid over `[0, width] × [0, height]` metres with cells of about
-    /// `cell` metres, at most [`MAX_CELLS_PER_SIDE`] cells a side.
+    /// `cell` metres, about [`MAX_CELLS`] cells at most.
+    ///
+    /// Cells of at least the longer side over 512 give the grid the cap
+    /// of 512 cells a side gave before (the same cells, so the same
+    /// candidate order); only finer cells on a pane that is not square
+    /// are new, down to the size that makes [`MAX_CELLS`] cells.
     pub fn new(width: f64, height: f64, cell: f64) -> Self {
         let side = width.max(height);
-        let cell = cell.clamp(side / MAX_CELLS_PER_SIDE as f64, side);
-        let nx = ((width / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
-        let ny = ((height / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+        let per_side = side / 512.0;
+        let (nx, ny, cell) = if cell >= per_side {
+            let cell = cell.min(side);
+            let nx = ((width / cell).ceil() as usize).clamp(1, 512);
+            let ny = ((height / cell).ceil() as usize).clamp(1, 512);
+            (nx, ny, cell)
+        } else {
+            // A square pane stops at `per_side` (512 × 512 cells); a
+            // narrower one goes finer, to √(w·h / MAX_CELLS), so that
+            // nx·ny ≤ MAX_CELLS + nx + ny + 1. The cells must cover the
+            // pane (`spans` reads a row as one cell high), so neither
+            // count is cut below its ceiling.
+            let cell = cell.max(per_side.min((width * height / MAX_CELLS as f64).sqrt()));
+            let nx = ((width / cell).ceil() as usize).max(1);
+            let ny = ((height / cell).ceil() as usize).max(1);
+            (nx, ny, cell)
+        };
         Grid {
             shape: Shape {
                 nx,
@@ -70,9 +92,11 @@ impl Grid {
         let (heads, entries) = (&mut self.heads, &mut self.entries);
         let nx = self.shape.nx;
         self.shape.spans(a, b, margin, |r, c0, c1| {
-            for head in &mut heads[r * nx + c0..=r * nx + c1] {
-                entries.push((id, *head));
-                *head = (entries.len() - 1) as u32;
+            let row = &mut heads[r * nx + c0..=r * nx + c1];
+            entries.reserve(row.len());
+            for head in row {
+                let next = std::mem::replace(head, entries.len() as u32);
+                entries.push((id, next));
             }
         });
     }
@@ -81,11 +105,12 @@ impl Grid {
     /// segment `a b` (an edge may come more than once).
     pub fn for_each(&self, a: Point, b: Point, margin: f64, mut visit: impl FnMut(u32)) {
         let nx = self.shape.nx;
+        let (heads, entries) = (self.heads.as_slice(), self.entries.as_slice());
         self.shape.spans(a, b, margin, |r, c0, c1| {
-            for cell in r * nx + c0..=r * nx + c1 {
-                let mut e = self.heads[cell];
+            for &head in &heads[r * nx + c0..=r * nx + c1] {
+                let mut e = head;
                 while e != NONE {
-                    let (id, next) = self.entries[e as usize];
+                    let (id, next) = entries[e as usize];
                     visit(id);
                     e = next;
                 }
@@ -109,6 +134,7 @@ impl Shape {
         1.0 / self.inv_cell
     }
 
+    #[inline]
     fn cell_range(&self, lo: Point, hi: Point) -> (usize, usize, usize, usize) {
         // `as i32` truncates towards zero (saturating), which is floor for
         // the cells that matter, and much cheaper than `floor`; the clamp
@@ -166,6 +192,33 @@ impl Shape {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_cap_is_on_the_total_number_of_cells() {
+        let cells = |g: &Grid| (g.shape.nx, g.shape.ny);
+        // A square pane: 512 cells a side at most.
+        assert_eq!(cells(&Grid::new(1.0, 1.0, 1e-6)), (512, 512));
+        // 100:1 (the seed-19 campaign pane): as fine as the total allows,
+        // not 5 × 512 cells of 1 cm for a pane 5 cm wide.
+        for (w, h) in [(0.052, 5.24), (5.24, 0.052), (0.07, 0.5), (1.0, 0.3)] {
+            let g = Grid::new(w, h, 1e-6);
+            let (nx, ny) = cells(&g);
+            assert!(nx * ny <= MAX_CELLS + nx + ny + 1, "{nx} × {ny}");
+            assert!(nx * ny > MAX_CELLS / 2, "{nx} × {ny}");
+            // The cells cover the pane: the last row and column reach its
+            // far sides (a row cut short would hide what lies beyond it).
+            let size = g.cell_size();
+            assert!(
+                nx as f64 * size >= w && ny as f64 * size >= h,
+                "{nx} × {ny}"
+            );
+        }
+        let (nx, _) = cells(&Grid::new(0.052, 5.24, 1e-6));
+        assert!(nx >= 50, "{nx}");
+        // Cells no finer than the longer side over 512: as they were.
+        assert_eq!(cells(&Grid::new(2.0, 1.0, 0.01)), (200, 100));
+        assert_eq!(cells(&Grid::new(0.052, 5.24, 0.02)), (3, 262));
+    }
 
     #[test]
     fn finds_what_it_holds_and_only_nearby() {

@@ -76,6 +76,9 @@ pub struct Arrangement {
     /// The edges near the last segment looked at, with their endpoints
     /// (scratch, reused between insertions).
     near: Vec<Near>,
+    /// Scratch slots `gather_near` writes each grid candidate to before
+    /// it knows whether to keep it (reused between insertions).
+    slots: Vec<Near>,
     /// The segment `near` was gathered along.
     gathered: [Point; 2],
     /// The part of `near` within two tolerances of where the last segment
@@ -130,6 +133,7 @@ impl Arrangement {
             stamp: 0,
             segs: Vec::new(),
             near: Vec::new(),
+            slots: Vec::new(),
             gathered: [Point::default(); 2],
             close: Vec::new(),
             separated: true,
@@ -490,14 +494,9 @@ impl Arrangement {
         self.gathered = [a, b];
         let reach = CANDIDATE_REACH * self.tolerance;
         let bounds = extend::Bounds::of(a, b).grown(reach);
-        let (edges, segs) = (&self.edges, &self.segs);
-        let mut keep = |id: u32| {
-            let [u, v] = segs[id as usize];
-            if bounds.overlaps(&extend::Bounds::of(u, v)) {
-                let edge = edges[id as usize];
-                near.push(Near { id, edge, u, v });
-            }
-        };
+        // Plain slices, captured by value: the loop below keeps them in
+        // registers rather than reloading each vector through a reference.
+        let (edges, segs) = (self.edges.as_slice(), self.segs.as_slice());
         match self.broad_phase {
             // No broad phase at all: every edge goes to the exact tests.
             BroadPhase::AllPairs => near.extend((0..edges.len()).map(|i| Near {
@@ -512,13 +511,32 @@ impl Arrangement {
                     self.stamps.iter_mut().for_each(|s| *s = 0);
                     self.stamp = 1;
                 }
-                let (stamp, stamps) = (self.stamp, &mut self.stamps);
-                self.grid.for_each(a, b, reach, |e| {
-                    if stamps[e as usize] != stamp {
-                        stamps[e as usize] = stamp;
-                        keep(e);
+                let (stamp, stamps) = (self.stamp, self.stamps.as_mut_slice());
+                // Every candidate is written to the next free slot, and
+                // the count moves past it only when it is kept: no branch
+                // on the two tests, which fail often and unpredictably
+                // (most entries are edges seen already or whose box lies
+                // elsewhere). The kept ones come out in the same order.
+                let slots = &mut self.slots;
+                let mut kept = 0usize;
+                self.grid.for_each(a, b, reach, |id| {
+                    if kept == slots.len() {
+                        slots.push(Near::NONE);
                     }
+                    let i = id as usize;
+                    let fresh = stamps[i] != stamp;
+                    stamps[i] = stamp;
+                    let [u, v] = segs[i];
+                    let overlaps = bounds.overlaps(&extend::Bounds::of(u, v));
+                    slots[kept] = Near {
+                        id,
+                        edge: edges[i],
+                        u,
+                        v,
+                    };
+                    kept += (fresh & overlaps) as usize;
                 });
+                near.extend_from_slice(&slots[..kept]);
             }
         }
         self.near = near;
