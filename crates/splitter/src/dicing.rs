@@ -217,7 +217,7 @@ fn add_voronoi_edge(
             Step::Open(v) | Step::Joined(v) => v,
             Step::Blocked => from,
         };
-        if arrangement.position(end).distance(pb) <= 2.0 * tolerance {
+        if arrangement.position(end).distance(pb) <= crate::tolerance::CLOSE * tolerance {
             if tb == 1.0 {
                 corner[fb].get_or_insert(end);
             }

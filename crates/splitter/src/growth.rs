@@ -39,7 +39,7 @@ pub(crate) fn grow(
     let centre = arrangement.position(origin);
     let (vertices, edges) = expected_size(plan, model);
     arrangement.reserve(vertices, edges);
-    let min_gap = 4.0 * arrangement.tolerance();
+    let min_gap = crate::tolerance::RING_GAP * arrangement.tolerance();
     let n = plan.radials.len();
 
     // Radials: one straight edge each (clipped where it meets something),

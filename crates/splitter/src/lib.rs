@@ -34,6 +34,7 @@ mod pane;
 mod punch;
 mod rng;
 pub mod solid;
+mod tolerance;
 mod triangulate;
 
 pub use arrangement::{

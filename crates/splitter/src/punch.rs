@@ -46,7 +46,7 @@ pub(crate) fn cut(
     fallen: &[Fragment],
     (strike, centre): (u32, Point),
 ) {
-    let reach = 2.0 * arrangement.tolerance();
+    let reach = crate::tolerance::CLOSE * arrangement.tolerance();
     // The vertex the cut has reached at the end of the last side, when it
     // ran over glass up to that corner.
     let mut reached: Option<VertexId> = None;

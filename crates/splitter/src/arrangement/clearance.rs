@@ -3,21 +3,9 @@
 //! come within half the tolerance of an edge are checked, and the claim is
 //! dropped when one has.
 
-use super::extend::SNAP_REACH;
 use super::{Arrangement, VertexId};
 use crate::geometry::{closest_on_segment, Point};
-
-/// How far (in tolerances) from the line a segment was aimed along the end
-/// it gets may lie: a split point moved by up to the tolerance onto the
-/// edge it ends beside, then snapped to a vertex up to `SNAP_REACH` away,
-/// and a little to spare. A vertex farther than this from the line is
-/// never within half the tolerance of the new edge.
-pub(super) const FAN_REACH: f64 = SNAP_REACH + 2.0;
-
-/// How near (in tolerances) the line of an edge at a segment's start the
-/// aimed end may lie before [`fan_crowds`] suspects it: half, and a little
-/// for rounding.
-pub(super) const FAN_END: f64 = 0.51;
+use crate::tolerance::{FAN_END, FAN_REACH, SEPARATION};
 
 /// True when the edge from a segment's start `a` to `a + d` may crowd the
 /// new edge aimed from `a` at `a + e`, where `o` is
@@ -67,7 +55,7 @@ impl Arrangement {
     /// well separated.
     pub(super) fn note_clearance(&mut self, from: VertexId, to: VertexId) {
         let (a, q) = (self.position(from), self.position(to));
-        let limit = 0.5 * self.tolerance;
+        let limit = SEPARATION * self.tolerance;
         let close = self
             .close
             .iter()
@@ -99,7 +87,7 @@ impl Arrangement {
             return;
         }
         let (a, q) = (self.position(from), self.position(to));
-        let limit = 0.5 * self.tolerance;
+        let limit = SEPARATION * self.tolerance;
         let crowded = self.near.iter().any(|n| {
             let (w, o) = match (n.edge.a == from, n.edge.b == from) {
                 (true, _) => (n.edge.b, n.v),

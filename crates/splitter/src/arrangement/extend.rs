@@ -1,11 +1,9 @@
 //! Growing a crack by one straight segment.
 
-use super::clearance::{fan_crowds, fan_overlaps, FAN_END, FAN_REACH};
+use super::clearance::{fan_crowds, fan_overlaps};
 use super::{Arrangement, EdgeId, EdgeKind, Formation, Front, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
-
-/// How far (in tolerances) a crowded split point may move to a vertex.
-pub(super) const SNAP_REACH: f64 = 8.0;
+use crate::tolerance::{CLOSE, FAN_END, FAN_REACH, SEPARATION, SNAP_REACH};
 
 /// The result of [`Arrangement::extend`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -113,7 +111,7 @@ impl Arrangement {
                     let (t, d) = closest_on_segment(a, p, wp);
                     if d <= tol && t * len > tol {
                         consider(t, Hit::Vertex(w), &mut best);
-                    } else if d < 0.5 * tol && w != from && wp.distance(a) > tol {
+                    } else if d < SEPARATION * tol && w != from && wp.distance(a) > tol {
                         // Too near the start along the segment to be its
                         // hit, yet beside it: the segment passes closer
                         // than half the tolerance to a vertex (campaign
@@ -287,10 +285,10 @@ impl Arrangement {
             return false;
         }
         let [g0, g1] = self.gathered;
-        if g0 != a || closest_on_segment(g0, g1, q).1 > 2.0 * tol {
+        if g0 != a || closest_on_segment(g0, g1, q).1 > CLOSE * tol {
             self.gather_near(a, q);
         }
-        let limit = 0.5 * tol;
+        let limit = SEPARATION * tol;
         let span = Bounds::of(a, q).grown(limit);
         // Cheapest test first: most ends lie outside the span (a vertex on
         // `a q` lies inside it too).
@@ -351,7 +349,7 @@ impl Arrangement {
     /// Fills `self.close` with the entries of `self.near` that come within
     /// two tolerances of `q`.
     pub(super) fn gather_close(&mut self, q: Point) {
-        let reach = 2.0 * self.tolerance;
+        let reach = CLOSE * self.tolerance;
         let around = Bounds::of(q, q).grown(reach);
         self.close.clear();
         let near = self.near.iter().filter(|n| {

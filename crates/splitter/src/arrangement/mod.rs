@@ -24,6 +24,7 @@ pub use grid::BroadPhase;
 use crate::error::{check_range, Error};
 use crate::geometry::Point;
 use crate::pane::Pane;
+use crate::tolerance::{CANDIDATE_REACH, SEPARATION};
 use grid::Grid;
 
 /// Index of a vertex in an [`Arrangement`].
@@ -100,11 +101,6 @@ pub struct Arrangement {
 /// points closer than this are one point. 1e-7 of 2 m is 0.2 µm:
 /// numerically significant, visually nothing.
 pub const RELATIVE_TOLERANCE: f64 = 1e-7;
-
-/// How far (in tolerances) from a new segment candidates are gathered: a hit
-/// may move the segment's end by one tolerance, and the checks after it look
-/// two tolerances around that end.
-pub(crate) const CANDIDATE_REACH: f64 = 3.0;
 
 impl Arrangement {
     /// An uncracked pane: four corners, four frame edges. `cell` is the grid's
@@ -463,7 +459,7 @@ impl Arrangement {
     /// True when an edge other than `e` passes within half the tolerance of
     /// `q`.
     fn crowds(&mut self, e: EdgeId, q: Point) -> bool {
-        let limit = 0.5 * self.tolerance;
+        let limit = SEPARATION * self.tolerance;
         self.gather_near(q, q);
         self.gather_close(q);
         self.close
@@ -576,7 +572,7 @@ impl Arrangement {
                 let [a, b] = self.segment(e);
                 let (t, _) = crate::geometry::closest_on_segment(a, b, p);
                 let x = a + (b - a) * t;
-                let limit = 0.5 * self.tolerance;
+                let limit = SEPARATION * self.tolerance;
                 let crowded = self.near.iter().any(|n| {
                     n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, x).1 < limit
                 });

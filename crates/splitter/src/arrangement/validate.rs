@@ -99,7 +99,7 @@ impl Arrangement {
         // closer than half the tolerance to an edge, among the candidates
         // of a broad phase of its own.
         let clearance = if self.separated {
-            0.5 * self.tolerance
+            crate::tolerance::SEPARATION * self.tolerance
         } else {
             0.0
         };

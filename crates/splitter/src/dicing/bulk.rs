@@ -77,7 +77,7 @@ pub(super) fn dice(
     let pane = *arrangement.pane();
     let (w, h) = (pane.width, pane.height);
     let tol = arrangement.tolerance();
-    let band = 2.0 * tol;
+    let band = crate::tolerance::CLOSE * tol;
 
     // Corners, merged.
     let faces = delaunay.num_all_faces();

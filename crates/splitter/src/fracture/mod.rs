@@ -108,7 +108,7 @@ impl Fracture {
     pub fn strike(&mut self, strike: &Strike) -> Result<&StrikeOutcome, Error> {
         let pane = *self.arrangement.pane();
         strike.validate(&pane)?;
-        let reach = 2.0 * self.arrangement.tolerance();
+        let reach = crate::tolerance::CLOSE * self.arrangement.tolerance();
         let target = locate::locate(&self.fragments, &self.fallen, strike.at, reach);
         let mut outcome = StrikeOutcome {
             strike: *strike,
@@ -301,7 +301,7 @@ impl Fracture {
 
     /// The triangulator's integer grid step, metres.
     fn quantum(&self) -> f64 {
-        self.arrangement.tolerance() / 8.0
+        self.arrangement.tolerance() / crate::tolerance::GRID_STEPS
     }
 
     /// The pane.
