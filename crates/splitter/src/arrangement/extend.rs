@@ -1,11 +1,9 @@
 //! Growing a crack by one straight segment.
 
-use super::clearance::{fan_crowds, fan_overlaps, FAN_END, FAN_REACH};
+use super::clearance::{fan_crowds, fan_overlaps};
 use super::{Arrangement, EdgeId, EdgeKind, Formation, Front, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
-
-/// How far (in tolerances) a crowded split point may move to a vertex.
-pub(super) const SNAP_REACH: f64 = 8.0;
+use crate::tolerance::{CLOSE, FAN_END, FAN_REACH, SEPARATION, SNAP_REACH};
 
 /// The result of [`Arrangement::extend`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -113,7 +111,7 @@ impl Arrangement {
                     let (t, d) = closest_on_segment(a, p, wp);
                     if d <= tol && t * len > tol {
                         consider(t, Hit::Vertex(w), &mut best);
-                    } else if d < 0.5 * tol && w != from && wp.distance(a) > tol {
+                    } else if d < SEPARATION * tol && w != from && wp.distance(a) > tol {
                         // Too near the start along the segment to be its
                         // hit, yet beside it: the segment passes closer
                         // than half the tolerance to a vertex (campaign
@@ -287,10 +285,10 @@ impl Arrangement {
             return false;
         }
         let [g0, g1] = self.gathered;
-        if g0 != a || closest_on_segment(g0, g1, q).1 > 2.0 * tol {
+        if g0 != a || closest_on_segment(g0, g1, q).1 > CLOSE * tol {
             self.gather_near(a, q);
         }
-        let limit = 0.5 * tol;
+        let limit = SEPARATION * tol;
         let span = Bounds::of(a, q).grown(limit);
         // Cheapest test first: most ends lie outside the span (a vertex on
         // `a q` lies inside it too).
@@ -351,7 +349,7 @@ impl Arrangement {
     /// Fills `self.close` with the entries of `self.near` that come within
     /// two tolerances of `q`.
     pub(super) fn gather_close(&mut self, q: Point) {
-        let reach = 2.0 * self.tolerance;
+        let reach = CLOSE * self.tolerance;
         let around = Bounds::of(q, q).grown(reach);
         self.close.clear();
         let near = self.near.iter().filter(|n| {
@@ -408,6 +406,20 @@ pub(super) struct Near {
     pub v: Point,
 }
 
+impl Near {
+    /// A placeholder (edge 0 from vertex 0 to itself at the origin).
+    pub const NONE: Near = Near {
+        id: 0,
+        edge: super::Edge {
+            a: VertexId(0),
+            b: VertexId(0),
+            kind: EdgeKind::Frame,
+        },
+        u: Point::new(0.0, 0.0),
+        v: Point::new(0.0, 0.0),
+    };
+}
+
 /// An axis-aligned box, for cheap rejection before exact tests.
 #[derive(Clone, Copy)]
 pub(super) struct Bounds {
@@ -416,10 +428,17 @@ pub(super) struct Bounds {
 }
 
 impl Bounds {
+    /// The box spanned by `a` and `b` (finite points). Plain comparisons
+    /// rather than `f64::min`/`max`, whose NaN rules cost instructions in
+    /// the candidate loops; for finite coordinates the box is the same
+    /// (up to the sign of a zero, which no comparison sees).
+    #[inline]
     pub fn of(a: Point, b: Point) -> Self {
+        let min = |p: f64, q: f64| if p < q { p } else { q };
+        let max = |p: f64, q: f64| if p > q { p } else { q };
         Bounds {
-            lo: Point::new(a.x.min(b.x), a.y.min(b.y)),
-            hi: Point::new(a.x.max(b.x), a.y.max(b.y)),
+            lo: Point::new(min(a.x, b.x), min(a.y, b.y)),
+            hi: Point::new(max(a.x, b.x), max(a.y, b.y)),
         }
     }
 
@@ -430,9 +449,15 @@ impl Bounds {
         }
     }
 
-    /// True when the closed boxes share a point.
+    /// True when the closed boxes share a point. All four comparisons are
+    /// made, with no branch between them: the candidate loops call this
+    /// for boxes that miss often and unpredictably.
+    #[inline]
     pub fn overlaps(&self, o: &Bounds) -> bool {
-        self.lo.x <= o.hi.x && o.lo.x <= self.hi.x && self.lo.y <= o.hi.y && o.lo.y <= self.hi.y
+        (self.lo.x <= o.hi.x)
+            & (o.lo.x <= self.hi.x)
+            & (self.lo.y <= o.hi.y)
+            & (o.lo.y <= self.hi.y)
     }
 }
 

@@ -24,6 +24,7 @@ pub use grid::BroadPhase;
 use crate::error::{check_range, Error};
 use crate::geometry::Point;
 use crate::pane::Pane;
+use crate::tolerance::{CANDIDATE_REACH, SEPARATION};
 use grid::Grid;
 
 /// Index of a vertex in an [`Arrangement`].
@@ -76,6 +77,9 @@ pub struct Arrangement {
     /// The edges near the last segment looked at, with their endpoints
     /// (scratch, reused between insertions).
     near: Vec<Near>,
+    /// Scratch slots `gather_near` writes each grid candidate to before
+    /// it knows whether to keep it (reused between insertions).
+    slots: Vec<Near>,
     /// The segment `near` was gathered along.
     gathered: [Point; 2],
     /// The part of `near` within two tolerances of where the last segment
@@ -97,11 +101,6 @@ pub struct Arrangement {
 /// points closer than this are one point. 1e-7 of 2 m is 0.2 µm:
 /// numerically significant, visually nothing.
 pub const RELATIVE_TOLERANCE: f64 = 1e-7;
-
-/// How far (in tolerances) from a new segment candidates are gathered: a hit
-/// may move the segment's end by one tolerance, and the checks after it look
-/// two tolerances around that end.
-pub(crate) const CANDIDATE_REACH: f64 = 3.0;
 
 impl Arrangement {
     /// An uncracked pane: four corners, four frame edges. `cell` is the grid's
@@ -130,6 +129,7 @@ impl Arrangement {
             stamp: 0,
             segs: Vec::new(),
             near: Vec::new(),
+            slots: Vec::new(),
             gathered: [Point::default(); 2],
             close: Vec::new(),
             separated: true,
@@ -459,7 +459,7 @@ impl Arrangement {
     /// True when an edge other than `e` passes within half the tolerance of
     /// `q`.
     fn crowds(&mut self, e: EdgeId, q: Point) -> bool {
-        let limit = 0.5 * self.tolerance;
+        let limit = SEPARATION * self.tolerance;
         self.gather_near(q, q);
         self.gather_close(q);
         self.close
@@ -490,14 +490,9 @@ impl Arrangement {
         self.gathered = [a, b];
         let reach = CANDIDATE_REACH * self.tolerance;
         let bounds = extend::Bounds::of(a, b).grown(reach);
-        let (edges, segs) = (&self.edges, &self.segs);
-        let mut keep = |id: u32| {
-            let [u, v] = segs[id as usize];
-            if bounds.overlaps(&extend::Bounds::of(u, v)) {
-                let edge = edges[id as usize];
-                near.push(Near { id, edge, u, v });
-            }
-        };
+        // Plain slices, captured by value: the loop below keeps them in
+        // registers rather than reloading each vector through a reference.
+        let (edges, segs) = (self.edges.as_slice(), self.segs.as_slice());
         match self.broad_phase {
             // No broad phase at all: every edge goes to the exact tests.
             BroadPhase::AllPairs => near.extend((0..edges.len()).map(|i| Near {
@@ -512,13 +507,32 @@ impl Arrangement {
                     self.stamps.iter_mut().for_each(|s| *s = 0);
                     self.stamp = 1;
                 }
-                let (stamp, stamps) = (self.stamp, &mut self.stamps);
-                self.grid.for_each(a, b, reach, |e| {
-                    if stamps[e as usize] != stamp {
-                        stamps[e as usize] = stamp;
-                        keep(e);
+                let (stamp, stamps) = (self.stamp, self.stamps.as_mut_slice());
+                // Every candidate is written to the next free slot, and
+                // the count moves past it only when it is kept: no branch
+                // on the two tests, which fail often and unpredictably
+                // (most entries are edges seen already or whose box lies
+                // elsewhere). The kept ones come out in the same order.
+                let slots = &mut self.slots;
+                let mut kept = 0usize;
+                self.grid.for_each(a, b, reach, |id| {
+                    if kept == slots.len() {
+                        slots.push(Near::NONE);
                     }
+                    let i = id as usize;
+                    let fresh = stamps[i] != stamp;
+                    stamps[i] = stamp;
+                    let [u, v] = segs[i];
+                    let overlaps = bounds.overlaps(&extend::Bounds::of(u, v));
+                    slots[kept] = Near {
+                        id,
+                        edge: edges[i],
+                        u,
+                        v,
+                    };
+                    kept += (fresh & overlaps) as usize;
                 });
+                near.extend_from_slice(&slots[..kept]);
             }
         }
         self.near = near;
@@ -558,7 +572,7 @@ impl Arrangement {
                 let [a, b] = self.segment(e);
                 let (t, _) = crate::geometry::closest_on_segment(a, b, p);
                 let x = a + (b - a) * t;
-                let limit = 0.5 * self.tolerance;
+                let limit = SEPARATION * self.tolerance;
                 let crowded = self.near.iter().any(|n| {
                     n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, x).1 < limit
                 });
