@@ -37,7 +37,7 @@ Limits: pane sides 0.01 to 100 m, the longer at most 100 times the shorter; thic
 0.5 to 100 mm (thinner sheets bend rather than crack as modelled); velocity 0 to 2000
 m/s. A strike makes at most 250 000 pieces (tempered dicing coarsens beyond that;
 annealed and laminated strikes make a few thousand at most). The slowest strike
-measured is a capped tempered pane of aspect 100:1 at the least thickness: about 9 s
+measured is a capped tempered pane of aspect 100:1 at the least thickness: about 3 s
 (README: Limits).
 
 Exit codes: 0 success; 1 a file could not be written (I/O failure: disk full, no
