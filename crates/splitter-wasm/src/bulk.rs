@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::*;
 /// Every shard of a set (the pieces in place, or the fallen ones) in flat
 /// arrays, shard after shard: `splitter::solid::ShardBuffers`, documented
 /// in `docs/bulk-shards.md`, with each shard's convex parts
-/// ([`ConvexParts`]). Pane frame, metres, kg. Each getter returns a fresh
+/// (`convex.rs`). Pane frame, metres, kg. Each getter returns a fresh
 /// copy, owned by JS.
 #[wasm_bindgen]
 pub struct ShardBuffers(Buffers, ConvexParts);
