@@ -150,6 +150,7 @@ function malformedCalls() {
     [{ ccdSubsteps: 1e20 }, RangeError, /^ccdSubsteps = \d+ is out of range: 0 to 16/],
     [{ softCcd: -0.1 }, RangeError, /^softCcd = -0.1\d* is out of range/],
     [{ contactSkin: 1 }, RangeError, /^contactSkin = 1 is out of range: 0 to 0.01 m/],
+    [{ contactClustering: 0 }, TypeError, /^contactClustering must be a boolean, got the number 0/],
     [{ lengthUnit: 0 }, RangeError, /^lengthUnit = 0 is out of range/],
     [{ sleepSpeed: 1e300 }, RangeError, /^sleepSpeed = \S+ is out of range: 0 to 10 m\/s/],
     [{ timeUntilSleep: -1 }, RangeError, /^timeUntilSleep = -1 is out of range/],

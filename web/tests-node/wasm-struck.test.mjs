@@ -22,6 +22,7 @@ const DEFAULTS = {
   ccdSubsteps: 1,
   softCcd: 0,
   contactSkin: 0,
+  contactClustering: true,
   lengthUnit: 0.5,
   sleepSpeed: 0.025,
   timeUntilSleep: 0.5,

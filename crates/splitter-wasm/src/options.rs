@@ -16,7 +16,7 @@ use wasm_bindgen::JsValue;
 
 /// The JS option names and the `Settings` field each one sets, in the
 /// order of the TypeScript interface.
-pub(crate) const NAMES: [(&str, &str); 17] = [
+pub(crate) const NAMES: [(&str, &str); 18] = [
     ("release", "release"),
     ("projectileMass", "projectile_mass"),
     ("pushRadius", "push_radius"),
@@ -30,6 +30,7 @@ pub(crate) const NAMES: [(&str, &str); 17] = [
     ("ccdSubsteps", "ccd_substeps"),
     ("softCcd", "soft_ccd"),
     ("contactSkin", "contact_skin"),
+    ("contactClustering", "contact_clustering"),
     ("lengthUnit", "length_unit"),
     ("sleepSpeed", "sleep_speed"),
     ("timeUntilSleep", "time_until_sleep"),
@@ -172,6 +173,9 @@ pub(crate) fn settings(options: &JsValue) -> Result<Settings, JsValue> {
     if let Some(v) = single("contactSkin")? {
         s.contact_skin = v;
     }
+    if let Some(v) = boolean("contactClustering")? {
+        s.contact_clustering = v;
+    }
     if let Some(v) = single("lengthUnit")? {
         s.length_unit = v;
     }
@@ -240,6 +244,7 @@ pub(crate) fn to_js(settings: &Settings, release: Release) -> JsValue {
     set("ccdSubsteps", (s.ccd_substeps as f64).into());
     set("softCcd", f64::from(s.soft_ccd).into());
     set("contactSkin", f64::from(s.contact_skin).into());
+    set("contactClustering", s.contact_clustering.into());
     set("lengthUnit", f64::from(s.length_unit).into());
     set("sleepSpeed", f64::from(s.sleep_speed).into());
     set("timeUntilSleep", f64::from(s.time_until_sleep).into());

@@ -44,6 +44,8 @@ export interface WorldOptions {
   softCcd?: number;
   /** Contact skin, m, 0–0.01. Default 0. */
   contactSkin?: number;
+  /** Contacts between two colliders that share (nearly) one normal are merged into one of at most 4 points (rapier's contact clustering). Default true. */
+  contactClustering?: boolean;
   /** Rapier's length unit, m. Default 0.5. */
   lengthUnit?: number;
   /** Speed under which a body may fall asleep, m/s, 0–10. Default 0.025. */
