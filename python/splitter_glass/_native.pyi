@@ -136,9 +136,22 @@ class Shards:
     @property
     def inertia(self) -> npt.NDArray[np.float64]:
         """About the centre of mass, kg·m², (n, 6): Ixx Iyy Izz Ixy Ixz Iyz."""
+    @property
+    def convex_points(self) -> npt.NDArray[np.float32]:
+        """Corners of every convex part, x y, m, (P, 2): each part a
+        counter-clockwise ring in the pane's plane, a convex prism through
+        the thickness."""
+    @property
+    def convex_point_offsets(self) -> npt.NDArray[np.uint32]:
+        """Part j's corners start at ``convex_point_offsets[j]``, (parts + 1,)."""
+    @property
+    def convex_part_offsets(self) -> npt.NDArray[np.uint32]:
+        """Shard i's parts start at ``convex_part_offsets[i]``, (n + 1,)."""
     def __len__(self) -> int: ...
     def mesh(self, index: int) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.uint32]]:
         """Shard ``index``: vertices (k, 3) and triangles (t, 3), views."""
+    def convex_parts(self, index: int) -> List[npt.NDArray[np.float32]]:
+        """Shard ``index``'s convex parts: corner rings (k, 2), views."""
 
 @final
 class Pane:

@@ -9,7 +9,7 @@ use numpy::{PyArray1, PyArray3};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use splitter::solid::ShardBuffers;
-use splitter::{Fracture, Model, Point, Shard, Strike};
+use splitter::{Fracture, Model, Point, Strike};
 
 /// A glass pane and every strike it took, under the engine's default
 /// model (the 2004 report's, `Model::splitter_2004()`).
@@ -125,19 +125,15 @@ impl Pane {
     #[pyo3(signature = (fallen = false))]
     fn shards(&self, py: Python<'_>, fallen: bool) -> Shards {
         let fracture = &self.fracture;
-        let buffers: ShardBuffers = py.detach(|| {
-            if fallen {
-                let pane = fracture.pane();
-                fracture
-                    .fallen()
-                    .iter()
-                    .map(|f| Shard::of(f, pane))
-                    .collect()
+        let (buffers, parts) = py.detach(|| {
+            let pieces = if fallen {
+                fracture.fallen()
             } else {
-                fracture.shards().collect()
-            }
+                fracture.fragments()
+            };
+            ShardBuffers::with_convex_parts(pieces, fracture.pane())
         });
-        Shards::new(py, buffers)
+        Shards::new(py, buffers, parts)
     }
 
     /// Knocks every loose piece still in place out of the pane; returns

@@ -5,7 +5,7 @@ use crate::arrays::{self, matrix, rows, vector};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use splitter::solid::ShardBuffers;
+use splitter::solid::{ConvexParts, ShardBuffers};
 
 /// Every shard (each fragment as a solid slab of glass) in bulk arrays,
 /// shard after shard: the layout of the npm package's bulk form, see
@@ -14,7 +14,10 @@ use splitter::solid::ShardBuffers;
 ///
 /// Shard `i` owns vertices `vertex_offsets[i]:vertex_offsets[i + 1]` and
 /// indices `index_offsets[i]:index_offsets[i + 1]`; its indices count from
-/// its own first vertex (`mesh(i)` gives both as views).
+/// its own first vertex (`mesh(i)` gives both as views). Shard `i`'s
+/// convex parts are parts `convex_part_offsets[i]:convex_part_offsets[i +
+/// 1]`, part `j` the corners `convex_point_offsets[j]:convex_point_offsets[j
+/// + 1]` of `convex_points` (`convex_parts(i)` gives them as views).
 #[pyclass(module = "splitter_glass", frozen)]
 pub struct Shards {
     /// Vertex positions, `float32 (V, 3)`, metres.
@@ -57,13 +60,28 @@ pub struct Shards {
     /// `Ixx, Iyy, Izz, Ixy, Ixz, Iyz` (the tensor's entries).
     #[pyo3(get)]
     inertia: Py<PyArray2<f64>>,
-    /// The offsets again, for `mesh(i)`.
+    /// Corners of every convex part, `float32 (P, 2)`, metres: x y in the
+    /// pane's plane, each part a counter-clockwise ring (not closed), a
+    /// convex prism through the thickness; together a shard's parts are
+    /// the shard.
+    #[pyo3(get)]
+    convex_points: Py<PyArray2<f32>>,
+    /// Part `j`'s first corner, `uint32 (parts + 1,)`; the last is `P`.
+    #[pyo3(get)]
+    convex_point_offsets: Py<PyArray1<u32>>,
+    /// Shard `i`'s first part, `uint32 (n + 1,)`; the last is the number
+    /// of parts.
+    #[pyo3(get)]
+    convex_part_offsets: Py<PyArray1<u32>>,
+    /// The offsets again, for `mesh(i)` and `convex_parts(i)`.
     vertex_at: Vec<u32>,
     index_at: Vec<u32>,
+    corner_at: Vec<u32>,
+    part_at: Vec<u32>,
 }
 
 impl Shards {
-    pub(crate) fn new(py: Python<'_>, b: ShardBuffers) -> Self {
+    pub(crate) fn new(py: Python<'_>, b: ShardBuffers, parts: ConvexParts) -> Self {
         let loose = b.loose.iter().map(|&l| l != 0).collect();
         Shards {
             positions: matrix(py, b.positions, 3),
@@ -78,8 +96,13 @@ impl Shards {
             mass: vector(py, b.mass),
             center: matrix(py, b.center, 3),
             inertia: matrix(py, b.inertia, 6),
+            convex_points: matrix(py, parts.points, 2),
+            convex_point_offsets: vector(py, parts.point_offsets.clone()),
+            convex_part_offsets: vector(py, parts.part_offsets.clone()),
             vertex_at: b.vertex_offsets,
             index_at: b.index_offsets,
+            corner_at: parts.point_offsets,
+            part_at: parts.part_offsets,
         }
     }
 
@@ -104,6 +127,16 @@ impl Shards {
         let triangles = rows(self.indices.bind(py).as_any(), i0, i1)?
             .call_method1("reshape", ((-1isize, 3isize),))?;
         PyTuple::new(py, [vertices, triangles])
+    }
+
+    /// Shard `index`'s convex parts: a list of corner rings, each `float32
+    /// (k, 2)`, views into `convex_points`.
+    fn convex_parts<'py>(&self, py: Python<'py>, index: isize) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        let i = arrays::index("shard", index, self.count())?;
+        let points = self.convex_points.bind(py).as_any();
+        (self.part_at[i] as usize..self.part_at[i + 1] as usize)
+            .map(|j| rows(points, self.corner_at[j], self.corner_at[j + 1]))
+            .collect()
     }
 
     fn __repr__(&self) -> String {

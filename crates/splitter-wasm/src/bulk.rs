@@ -3,16 +3,15 @@
 //! `splitter.fracture/1` JSON document. The npm package reads its
 //! `Pane.shards()`, `Pane.fallen()` and `Pane.toJSON()` from here.
 
-use crate::convex::ConvexParts;
 use crate::pane::Pane;
 use js_sys::{Float32Array, Float64Array, Uint32Array, Uint8Array};
-use splitter::solid::ShardBuffers as Buffers;
+use splitter::solid::{ConvexParts, ShardBuffers as Buffers};
 use wasm_bindgen::prelude::*;
 
 /// Every shard of a set (the pieces in place, or the fallen ones) in flat
 /// arrays, shard after shard: `splitter::solid::ShardBuffers`, documented
 /// in `docs/bulk-shards.md`, with each shard's convex parts
-/// (`convex.rs`). Pane frame, metres, kg. Each getter returns a fresh
+/// (`splitter::solid::ConvexParts`). Pane frame, metres, kg. Each getter returns a fresh
 /// copy, owned by JS.
 #[wasm_bindgen]
 pub struct ShardBuffers(Buffers, ConvexParts);
@@ -20,7 +19,8 @@ pub struct ShardBuffers(Buffers, ConvexParts);
 impl ShardBuffers {
     /// The solids and convex parts of `fragments`.
     fn of(fragments: &[splitter::Fragment], pane: &splitter::Pane) -> ShardBuffers {
-        ShardBuffers(Buffers::of(fragments, pane), ConvexParts::of(fragments))
+        let (buffers, parts) = Buffers::with_convex_parts(fragments, pane);
+        ShardBuffers(buffers, parts)
     }
 }
 

@@ -19,7 +19,6 @@
 
 mod args;
 mod bulk;
-mod convex;
 mod error;
 mod mesh;
 #[cfg(feature = "physics")]

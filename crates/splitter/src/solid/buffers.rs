@@ -2,7 +2,7 @@
 //! package and the npm package hand out (documented in
 //! `docs/bulk-shards.md`).
 
-use super::{mass_of, MassProperties, Shard, ShardMesh};
+use super::{mass_of, ConvexParts, MassProperties, Shard, ShardMesh};
 use crate::fragments::Fragment;
 use crate::pane::Pane;
 
@@ -61,9 +61,6 @@ pub struct ShardBuffers {
     /// numbers per shard, kg·m²: `Ixx, Iyy, Izz, Ixy, Ixz, Iyz`, the
     /// tensor's own entries (so `Ixy` is minus the product of inertia).
     pub inertia: Vec<f64>,
-    // The convex parts of each shard (for compound colliders) join here
-    // once `Shard::convex_parts` is on main: flat x y points, the points of
-    // each part, and the parts of each shard, as offsets like the above.
 }
 
 impl Default for ShardBuffers {
@@ -106,6 +103,20 @@ impl ShardBuffers {
     /// each (as `fracture.shards().collect()`), without a mesh per shard
     /// in between, so several times faster for many small pieces.
     pub fn of(fragments: &[Fragment], pane: &Pane) -> ShardBuffers {
+        ShardBuffers::build(fragments, pane, |_| ())
+    }
+
+    /// [`ShardBuffers::of`] `fragments` and their [`ConvexParts::of`], in
+    /// one pass over them.
+    pub fn with_convex_parts(fragments: &[Fragment], pane: &Pane) -> (ShardBuffers, ConvexParts) {
+        let mut parts = ConvexParts::default();
+        parts.part_offsets.reserve(fragments.len());
+        let buffers = ShardBuffers::build(fragments, pane, |f| parts.push(f));
+        (buffers, parts)
+    }
+
+    /// [`ShardBuffers::of`], calling `also` with each fragment in turn.
+    fn build(fragments: &[Fragment], pane: &Pane, mut also: impl FnMut(&Fragment)) -> ShardBuffers {
         let (vertices, indices) = fragments
             .iter()
             .map(ShardMesh::counts)
@@ -142,6 +153,7 @@ impl ShardBuffers {
             buffers.index_offsets.push(mesh.indices.len() as u32);
             let mass = mass_of(fragment, pane);
             buffers.push_properties(fragment.id, fragment.loose, fragment.area, &mass);
+            also(fragment);
         }
         ShardBuffers {
             positions: mesh.positions,
@@ -222,6 +234,10 @@ mod tests {
             holes |= fracture.fragments().iter().any(|f| !f.holes.is_empty());
             let collected: ShardBuffers = fracture.shards().collect();
             assert_eq!(ShardBuffers::of(fracture.fragments(), &pane), collected);
+            assert_eq!(
+                ShardBuffers::with_convex_parts(fracture.fragments(), &pane),
+                (collected, ConvexParts::of(fracture.fragments()))
+            );
             fracture.knock_out_loose();
             let fallen: ShardBuffers = fracture
                 .fallen()
@@ -230,6 +246,8 @@ mod tests {
                 .collect();
             assert!(!fallen.is_empty());
             assert_eq!(ShardBuffers::of(fracture.fallen(), &pane), fallen);
+            let (bulk, parts) = ShardBuffers::with_convex_parts(fracture.fallen(), &pane);
+            assert_eq!((bulk, parts.len()), (fallen, fracture.fallen().len()));
         }
         assert!(
             holes,

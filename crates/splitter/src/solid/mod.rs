@@ -7,11 +7,13 @@
 
 mod buffers;
 mod convex;
+mod convex_buffers;
 mod mass;
 mod mesh;
 
 pub use buffers::ShardBuffers;
 pub use convex::convex_parts;
+pub use convex_buffers::ConvexParts;
 pub use mass::MassProperties;
 pub use mesh::ShardMesh;
 

@@ -1,18 +1,34 @@
-//! The convex parts of many shards, flat: what a compound collider of
-//! convex prisms needs, read out with the rest of a `ShardBuffers`.
+//! The convex parts of many shards in flat arrays: what a compound
+//! collider of convex prisms needs, built alongside a [`super::ShardBuffers`]
+//! (the bulk layout of `docs/bulk-shards.md`).
 
-use splitter::{convex_parts, orient, Fragment, Point};
+use super::convex_parts;
+use crate::fragments::Fragment;
+use crate::geometry::{orient, Point};
 
 /// Each shard's convex parts, shard after shard, part after part:
-/// counter-clockwise rings of corners in the pane's plane (x y, metres),
-/// each to be extruded through the thickness (z from −t/2 to +t/2). A
-/// shard whose face is convex already (no holes; most of them: every die
-/// of tempered glass) is one part, its outline; the others have
-/// [`splitter::convex_parts`] of their triangles.
+/// counter-clockwise rings of corners in the pane's plane (x y, metres,
+/// pane frame), each to be extruded through the thickness (z from −t/2 to
+/// +t/2). A shard whose face is convex already (no holes, and every corner
+/// turning left or going straight on, decided exactly; most shards: every
+/// die of tempered glass) is one part, its outline; any other has
+/// [`convex_parts`] of its triangles (Hertel–Mehlhorn).
 ///
 /// Part `j`'s corners are points `point_offsets[j] .. point_offsets[j + 1]`
 /// (in points: two floats each); shard `i`'s parts are
 /// `part_offsets[i] .. part_offsets[i + 1]`.
+///
+/// ```
+/// use splitter::{Fracture, Model, Pane, Strike, solid::{ConvexParts, ShardBuffers}};
+/// let pane = Pane::default();
+/// let fracture = Fracture::of(&pane, &Strike::new(pane.center(), 25.0, 7), &Model::splitter_2004())?;
+/// let (bulk, parts) = ShardBuffers::with_convex_parts(fracture.fragments(), &pane);
+/// assert_eq!(bulk, ShardBuffers::of(fracture.fragments(), &pane));
+/// assert_eq!(parts, ConvexParts::of(fracture.fragments()));
+/// assert_eq!(parts.len(), bulk.len());
+/// assert!(parts.part_count() >= parts.len());
+/// # Ok::<(), splitter::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConvexParts {
     /// x y per corner, metres (pane frame).
@@ -23,32 +39,57 @@ pub struct ConvexParts {
     pub part_offsets: Vec<u32>,
 }
 
+impl Default for ConvexParts {
+    fn default() -> Self {
+        ConvexParts {
+            points: Vec::new(),
+            point_offsets: vec![0],
+            part_offsets: vec![0],
+        }
+    }
+}
+
 impl ConvexParts {
     /// The parts of each of `fragments`, in their order.
     pub fn of(fragments: &[Fragment]) -> ConvexParts {
-        let mut parts = ConvexParts {
-            points: Vec::new(),
-            point_offsets: vec![0],
-            part_offsets: Vec::with_capacity(fragments.len() + 1),
-        };
-        parts.part_offsets.push(0);
+        let mut parts = ConvexParts::default();
+        parts.part_offsets.reserve(fragments.len());
         for fragment in fragments {
-            if let Some(outline) = convex_outline(fragment) {
-                parts.push(outline);
-            } else {
-                for part in convex_parts(&fragment.triangles) {
-                    parts.push(&part);
-                }
-            }
-            parts
-                .part_offsets
-                .push((parts.point_offsets.len() - 1) as u32);
+            parts.push(fragment);
         }
         parts
     }
 
+    /// Appends the parts of `fragment`, one more shard. Counts are kept in
+    /// `u32`, as the other offsets of the bulk form.
+    pub fn push(&mut self, fragment: &Fragment) {
+        if let Some(outline) = convex_outline(fragment) {
+            self.push_part(outline);
+        } else {
+            for part in convex_parts(&fragment.triangles) {
+                self.push_part(&part);
+            }
+        }
+        self.part_offsets.push(self.part_count() as u32);
+    }
+
+    /// Number of shards.
+    pub fn len(&self) -> usize {
+        self.part_offsets.len() - 1
+    }
+
+    /// True when there are no shards.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Number of parts, of all shards.
+    pub fn part_count(&self) -> usize {
+        self.point_offsets.len() - 1
+    }
+
     /// Appends one part.
-    fn push(&mut self, corners: &[Point]) {
+    fn push_part(&mut self, corners: &[Point]) {
         for p in corners {
             self.points.extend_from_slice(&[p.x as f32, p.y as f32]);
         }
@@ -83,7 +124,7 @@ fn convex_outline(fragment: &Fragment) -> Option<&[Point]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use splitter::{Fracture, Glass, Model, Pane, Shard, Strike, Triangles};
+    use crate::{Fracture, Glass, Model, Pane, Shard, Strike, Triangles};
 
     #[test]
     fn flat_parts_are_the_outline_of_convex_shards_and_the_convex_parts_of_the_others() {
@@ -93,6 +134,7 @@ mod tests {
         let fragments = fracture.fragments();
         let flat = ConvexParts::of(fragments);
         assert_eq!(flat.part_offsets.len(), fragments.len() + 1);
+        assert_eq!(flat.len(), fragments.len());
         let (mut several, mut outlines) = (false, 0);
         for (i, fragment) in fragments.iter().enumerate() {
             let own = match convex_outline(fragment) {
@@ -128,6 +170,8 @@ mod tests {
             *flat.point_offsets.last().unwrap() as usize,
             flat.points.len() / 2
         );
+        assert_eq!(ConvexParts::of(&[]), ConvexParts::default());
+        assert!(ConvexParts::default().is_empty());
     }
 
     #[test]
