@@ -36,7 +36,8 @@ pub use material::{
 };
 pub use overlap::Overlaps;
 pub use room::{
-    BoxKind, Room, RoomBox, FRAME_WIDTH, SILL_HEIGHT, WALL_THICKNESS, WINDOW_WALL_THICKNESS,
+    BoxKind, Room, RoomBox, FLOOR_THICKNESS, FRAME_WIDTH, SILL_HEIGHT, WALL_THICKNESS,
+    WINDOW_WALL_THICKNESS,
 };
 pub use settings::{Release, Settings};
 pub use world::{Body, Motion, World};

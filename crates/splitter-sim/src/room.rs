@@ -8,8 +8,13 @@ use splitter::Pane;
 pub const SILL_HEIGHT: f64 = 0.85;
 /// Width of a frame bar in the pane's plane, metres.
 pub const FRAME_WIDTH: f64 = 0.04;
-/// Thickness of the floor, ceiling and outer walls, metres.
-pub const WALL_THICKNESS: f64 = 0.3;
+/// Thickness of the ceiling and outer walls, metres. Thick, so that a
+/// small shard that sinks into one on a hard hit is pushed back out on the
+/// room's side rather than through (at 0.3 m, pieces of 1–3 g pushed at
+/// 8–20 m/s ended outside; `tests/escape.rs`, ARCHITECTURE.md).
+pub const WALL_THICKNESS: f64 = 1.0;
+/// Thickness of the floor, metres (the floor guard keeps shards above it).
+pub const FLOOR_THICKNESS: f64 = 0.3;
 /// Thickness of the inner wall that holds the window, metres. Thin, like an
 /// interior wall, so that the window's sill is a narrow ledge.
 pub const WINDOW_WALL_THICKNESS: f64 = 0.08;
@@ -123,9 +128,14 @@ impl Room {
 fn shell(lo: [f64; 3], hi: [f64; 3]) -> Vec<RoomBox> {
     let t = WALL_THICKNESS;
     let (x0, x1, z0, z1) = (lo[0] - t, hi[0] + t, lo[2] - t, hi[2] + t);
+    let f = FLOOR_THICKNESS;
     let b = RoomBox::from_corners;
     vec![
-        b([x0, lo[1] - t, z0], [x1, lo[1], z1], BoxKind::Floor),
+        b(
+            [lo[0] - f, lo[1] - f, lo[2] - f],
+            [hi[0] + f, lo[1], hi[2] + f],
+            BoxKind::Floor,
+        ),
         b([x0, hi[1], z0], [x1, hi[1] + t, z1], BoxKind::Ceiling),
         b([x0, lo[1], z0], [lo[0], hi[1], z1], BoxKind::Wall),
         b([hi[0], lo[1], z0], [x1, hi[1], z1], BoxKind::Wall),

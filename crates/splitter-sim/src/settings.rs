@@ -53,11 +53,16 @@ pub struct Settings {
     /// under the floor during falls and up to 5 mm at rest (see
     /// ARCHITECTURE.md).
     pub floor_guard: bool,
-    /// Rapier's solver iterations a step. Default 4.
+    /// Rapier's solver iterations (substeps) a step. Default 4. A shard
+    /// faster than [`crate::World::FAST`] gets [`crate::World::FAST_SUBSTEPS`]
+    /// more (see ARCHITECTURE.md).
     pub solver_iterations: usize,
     /// Rapier's stabilization iterations within each solver iteration.
     /// Default 1.
     pub stabilization_iterations: usize,
+    /// Rapier's velocity (PGS) iterations within each solver iteration
+    /// (`num_internal_pgs_iterations`). Default 1.
+    pub pgs_iterations: usize,
     /// Full ("bullet") continuous collision detection for every shard.
     /// Rapier always sweeps fast bodies against fixed colliders; a bullet
     /// also sweeps moving bodies, but never other bullets, so with every
@@ -105,6 +110,7 @@ impl Default for Settings {
             floor_guard: true,
             solver_iterations: 4,
             stabilization_iterations: 1,
+            pgs_iterations: 1,
             ccd: false,
             ccd_substeps: 1,
             soft_ccd: 0.0,
@@ -122,7 +128,7 @@ impl Settings {
     /// Checks every value: finite and in its range. The error names the
     /// field.
     pub fn validate(&self) -> Result<(), Error> {
-        let ranges: [(&'static str, f64, f64, f64, &'static str); 12] = [
+        let ranges: [(&'static str, f64, f64, f64, &'static str); 13] = [
             (
                 "ccd_substeps",
                 self.ccd_substeps as f64,
@@ -152,6 +158,13 @@ impl Settings {
                 0.0,
                 64.0,
                 "0 to 64",
+            ),
+            (
+                "pgs_iterations",
+                self.pgs_iterations as f64,
+                1.0,
+                64.0,
+                "1 to 64",
             ),
             ("soft_ccd", f64::from(self.soft_ccd), 0.0, 10.0, "0 to 10 m"),
             (

@@ -314,8 +314,21 @@ impl World {
         count
     }
 
+    /// Speed above which a shard is stepped with [`World::FAST_SUBSTEPS`]
+    /// more solver substeps, m/s. With rapier's 4, a shard of 1–3 g
+    /// hitting a wall face-on at 8–20 m/s (the projectile's push at 30–40
+    /// m/s) sank up to 0.1 m into it within one step (rapier's CCD skips a
+    /// pair that starts the step touching), and some went through the
+    /// wall or the ceiling (`tests/escape.rs`). Above what a knocked-out
+    /// shard reaches falling from the top of a 1.4 m pane (6.8 m/s), so
+    /// slower falls are stepped as before.
+    pub const FAST: f32 = 8.0;
+    /// Extra solver substeps of a shard faster than [`World::FAST`].
+    pub const FAST_SUBSTEPS: usize = 4;
+
     /// Advances the simulation by one fixed step of 1/60 s.
     pub fn step(&mut self) {
+        self.substep_fast_shards();
         if self.settings.floor_guard {
             let bodies = &self.physics.bodies;
             self.before.clear();
@@ -326,6 +339,27 @@ impl World {
         self.clear_leaving();
         if self.settings.floor_guard {
             self.keep_above_floor();
+        }
+    }
+
+    /// Gives the awake shards faster than [`World::FAST`] their extra
+    /// solver substeps for this step (rapier runs an island's bodies with
+    /// the largest of its bodies' extras), and the others none.
+    fn substep_fast_shards(&mut self) {
+        let bodies = &mut self.physics.bodies;
+        for body in &self.bodies {
+            let rb = &mut bodies[body.handle];
+            if rb.is_sleeping() {
+                continue;
+            }
+            let extra = if rb.linvel().length() > Self::FAST {
+                Self::FAST_SUBSTEPS
+            } else {
+                0
+            };
+            if rb.additional_solver_iterations() != extra {
+                rb.set_additional_solver_iterations(extra);
+            }
         }
     }
 
@@ -419,6 +453,13 @@ impl World {
         })
     }
 
+    /// Body `index`'s centre of mass, world frame, metres; `None` out of
+    /// range.
+    pub fn center_of_mass(&self, index: usize) -> Option<[f64; 3]> {
+        let rb = &self.physics.bodies[self.bodies.get(index)?.handle];
+        Some(rb.center_of_mass().to_array().map(f64::from))
+    }
+
     /// Writes 7 floats per body, in body order, into `out` (cleared first):
     /// `tx, ty, tz, qx, qy, qz, qw`, mapping the body's local coordinates
     /// (= pane frame, metres) to the world: `world = q · local + t`.
@@ -499,6 +540,7 @@ impl World {
         p.normalized_allowed_linear_error = ALLOWED_OVERLAP / s.length_unit;
         p.num_solver_iterations = s.solver_iterations;
         p.num_internal_stabilization_iterations = s.stabilization_iterations;
+        p.num_internal_pgs_iterations = s.pgs_iterations;
         p.max_ccd_substeps = s.ccd_substeps;
         p.contact_clustering = s.contact_clustering;
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
