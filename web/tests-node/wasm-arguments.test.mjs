@@ -147,6 +147,7 @@ function malformedCalls() {
     [{ solverIterations: 2.5 }, RangeError, /^solverIterations must be a non-negative integer, got 2.5/],
     [{ solverIterations: 0 }, RangeError, /^solverIterations = 0 is out of range: 1 to 64/],
     [{ stabilizationIterations: -1 }, RangeError, /^stabilizationIterations must be a non-negative integer/],
+    [{ pgsIterations: 0 }, RangeError, /^pgsIterations = 0 is out of range: 1 to 64/],
     [{ ccdSubsteps: 1e20 }, RangeError, /^ccdSubsteps = \d+ is out of range: 0 to 16/],
     [{ softCcd: -0.1 }, RangeError, /^softCcd = -0.1\d* is out of range/],
     [{ contactSkin: 1 }, RangeError, /^contactSkin = 1 is out of range: 0 to 0.01 m/],

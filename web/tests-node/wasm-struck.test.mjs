@@ -18,6 +18,7 @@ const DEFAULTS = {
   floorGuard: true,
   solverIterations: 4,
   stabilizationIterations: 1,
+  pgsIterations: 1,
   ccd: false,
   ccdSubsteps: 1,
   softCcd: 0,

@@ -16,7 +16,7 @@ use wasm_bindgen::JsValue;
 
 /// The JS option names and the `Settings` field each one sets, in the
 /// order of the TypeScript interface.
-pub(crate) const NAMES: [(&str, &str); 18] = [
+pub(crate) const NAMES: [(&str, &str); 19] = [
     ("release", "release"),
     ("projectileMass", "projectile_mass"),
     ("pushRadius", "push_radius"),
@@ -26,6 +26,7 @@ pub(crate) const NAMES: [(&str, &str); 18] = [
     ("floorGuard", "floor_guard"),
     ("solverIterations", "solver_iterations"),
     ("stabilizationIterations", "stabilization_iterations"),
+    ("pgsIterations", "pgs_iterations"),
     ("ccd", "ccd"),
     ("ccdSubsteps", "ccd_substeps"),
     ("softCcd", "soft_ccd"),
@@ -161,6 +162,9 @@ pub(crate) fn settings(options: &JsValue) -> Result<Settings, JsValue> {
     if let Some(v) = count("stabilizationIterations")? {
         s.stabilization_iterations = v;
     }
+    if let Some(v) = count("pgsIterations")? {
+        s.pgs_iterations = v;
+    }
     if let Some(v) = boolean("ccd")? {
         s.ccd = v;
     }
@@ -240,6 +244,7 @@ pub(crate) fn to_js(settings: &Settings, release: Release) -> JsValue {
         "stabilizationIterations",
         (s.stabilization_iterations as f64).into(),
     );
+    set("pgsIterations", (s.pgs_iterations as f64).into());
     set("ccd", s.ccd.into());
     set("ccdSubsteps", (s.ccd_substeps as f64).into());
     set("softCcd", f64::from(s.soft_ccd).into());

@@ -36,6 +36,8 @@ export interface WorldOptions {
   solverIterations?: number;
   /** Rapier's stabilization iterations, 0–64. Default 1. */
   stabilizationIterations?: number;
+  /** Rapier's velocity (PGS) iterations within each solver iteration, 1–64. Default 1. */
+  pgsIterations?: number;
   /** Full CCD for every shard. Default false. */
   ccd?: boolean;
   /** Rapier's largest number of CCD substeps, 0–16. Default 1. */
