@@ -3,7 +3,7 @@
 //! arguments.
 //!
 //! `undefined` or `null` is every default. Anything else must be a plain
-//! object whose keys are among [`NAMES`] (else a `TypeError` naming the
+//! object whose keys are among [`OPTIONS`] (else a `TypeError` naming the
 //! unknown key); each value is of its option's type or `undefined` (the
 //! default), else a `TypeError` naming the option. A value of the right
 //! type out of range is a `RangeError` naming the option by its JS name,
@@ -12,38 +12,127 @@
 use crate::args;
 use crate::error::{self, js_error};
 use splitter_sim::{Release, Settings};
+use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsValue;
 
-/// The JS option names and the `Settings` field each one sets, in the
-/// order of the TypeScript interface.
-pub(crate) const NAMES: [(&str, &str); 19] = [
-    ("release", "release"),
-    ("projectileMass", "projectile_mass"),
-    ("pushRadius", "push_radius"),
-    ("pushFraction", "push_fraction"),
-    ("convexParts", "convex_parts"),
-    ("shardContacts", "shard_contacts"),
-    ("floorGuard", "floor_guard"),
-    ("solverIterations", "solver_iterations"),
-    ("stabilizationIterations", "stabilization_iterations"),
-    ("pgsIterations", "pgs_iterations"),
-    ("ccd", "ccd"),
-    ("ccdSubsteps", "ccd_substeps"),
-    ("softCcd", "soft_ccd"),
-    ("contactSkin", "contact_skin"),
-    ("contactClustering", "contact_clustering"),
-    ("lengthUnit", "length_unit"),
-    ("sleepSpeed", "sleep_speed"),
-    ("timeUntilSleep", "time_until_sleep"),
-    ("angularDamping", "angular_damping"),
-];
+/// The TypeScript type of `World`'s options object (its keys are [`OPTIONS`], in order; a test checks it).
+const WORLD_OPTIONS_TS: &str = r#"
+/** When the loose pieces a strike frees leave the pane. */
+export type Release = "onStrike" | "onKnockOut";
+
+/** The physics settings of a `World`; every one is optional. */
+export interface WorldOptions {
+  /** When freed pieces fall: right after the strike (`World.struck`), or
+   * only when knocked out. Default "onStrike". */
+  release?: Release;
+  /** Mass of the projectile, kg, 0–1000. Default 0.1. */
+  projectileMass?: number;
+  /** Distance at which the push on a freed piece falls to 1/e, m. Default 0.1. */
+  pushRadius?: number;
+  /** Fraction of the projectile's momentum handed to the freed pieces, 0–1. Default 0.5. */
+  pushFraction?: number;
+  /** A loose shard collides as its convex parts (else its hull). Default false. */
+  convexParts?: boolean;
+  /** Shards collide with each other. Default false. */
+  shardContacts?: boolean;
+  /** Corners that went through the floor are moved back after each step. Default true. */
+  floorGuard?: boolean;
+  /** Rapier's solver iterations a step, 1–64. Default 4. */
+  solverIterations?: number;
+  /** Rapier's stabilization iterations, 0–64. Default 1. */
+  stabilizationIterations?: number;
+  /** Rapier's velocity (PGS) iterations within each solver iteration, 1–64. Default 1. */
+  pgsIterations?: number;
+  /** Full CCD for every shard. Default false. */
+  ccd?: boolean;
+  /** Rapier's largest number of CCD substeps, 0–16. Default 1. */
+  ccdSubsteps?: number;
+  /** Soft-CCD prediction distance, m, 0–10. Default 0. */
+  softCcd?: number;
+  /** Contact skin, m, 0–0.01. Default 0. */
+  contactSkin?: number;
+  /** Contacts between two colliders that share (nearly) one normal are merged into one of at most 4 points (rapier's contact clustering). Default true. */
+  contactClustering?: boolean;
+  /** Rapier's length unit, m. Default 0.5. */
+  lengthUnit?: number;
+  /** Speed under which a body may fall asleep, m/s, 0–10. Default 0.025. */
+  sleepSpeed?: number;
+  /** Time under that speed before a body sleeps, s, 0–60. Default 0.5. */
+  timeUntilSleep?: number;
+  /** Angular damping of a falling shard, 1/s. Default 1. */
+  angularDamping?: number;
+}
+"#;
+
+#[wasm_bindgen(typescript_custom_section)]
+const _: &str = WORLD_OPTIONS_TS;
+
+/// How one option's JS value is read and written, with the `Settings`
+/// field it sets (a plain function, so the table below can be a `const`).
+#[derive(Clone, Copy)]
+pub(crate) enum Field {
+    /// `"onStrike"` or `"onKnockOut"`.
+    Release(fn(&mut Settings) -> &mut Release),
+    /// A finite number.
+    Number(fn(&mut Settings) -> &mut f64),
+    /// A finite number stored as `f32`.
+    Single(fn(&mut Settings) -> &mut f32),
+    /// A non-negative integer (iterations, substeps).
+    Count(fn(&mut Settings) -> &mut usize),
+    /// A boolean.
+    Flag(fn(&mut Settings) -> &mut bool),
+}
+
+/// One option of `WorldOptions`: its JS name, the `Settings` field it
+/// sets, and how.
+#[derive(Clone, Copy)]
+pub(crate) struct Opt {
+    pub js: &'static str,
+    pub rust: &'static str,
+    pub field: Field,
+}
+
+/// Lists each option once, as `"jsName" => settings_field: Kind`.
+macro_rules! options {
+    ($($js:literal => $field:ident : $kind:ident),* $(,)?) => {
+        /// Every option, in the order of the TypeScript interface: the one
+        /// list that parsing, [`to_js`] and the tests read.
+        pub(crate) const OPTIONS: &[Opt] = &[$(Opt {
+            js: $js,
+            rust: stringify!($field),
+            field: Field::$kind(|s| &mut s.$field),
+        }),*];
+    };
+}
+
+options! {
+    "release" => release: Release,
+    "projectileMass" => projectile_mass: Number,
+    "pushRadius" => push_radius: Number,
+    "pushFraction" => push_fraction: Number,
+    "convexParts" => convex_parts: Flag,
+    "shardContacts" => shard_contacts: Flag,
+    "floorGuard" => floor_guard: Flag,
+    "solverIterations" => solver_iterations: Count,
+    "stabilizationIterations" => stabilization_iterations: Count,
+    "pgsIterations" => pgs_iterations: Count,
+    "ccd" => ccd: Flag,
+    "ccdSubsteps" => ccd_substeps: Count,
+    "softCcd" => soft_ccd: Single,
+    "contactSkin" => contact_skin: Single,
+    "contactClustering" => contact_clustering: Flag,
+    "lengthUnit" => length_unit: Single,
+    "sleepSpeed" => sleep_speed: Single,
+    "timeUntilSleep" => time_until_sleep: Single,
+    "angularDamping" => angular_damping: Single,
+}
 
 /// The JS name of `Settings` field `field` (itself when unknown).
 pub(crate) fn js_name(field: &str) -> &str {
-    NAMES
+    OPTIONS
         .iter()
-        .find(|(_, rust)| *rust == field)
-        .map_or(field, |(js, _)| js)
+        .find(|o| o.rust == field)
+        .map_or(field, |o| o.js)
 }
 
 /// The JS name of a release mode.
@@ -81,7 +170,7 @@ pub(crate) fn settings(options: &JsValue) -> Result<Settings, JsValue> {
     if options.is_undefined() || options.is_null() {
         return Ok(s);
     }
-    let listed = NAMES.map(|(js, _)| js).join(", ");
+    let listed = OPTIONS.iter().map(|o| o.js).collect::<Vec<_>>().join(", ");
     if !options.is_object() || js_sys::Array::is_array(options) {
         return Err(args::type_error(
             "options",
@@ -96,7 +185,7 @@ pub(crate) fn settings(options: &JsValue) -> Result<Settings, JsValue> {
     {
         let known = key
             .as_string()
-            .is_some_and(|k| NAMES.iter().any(|(js, _)| *js == k));
+            .is_some_and(|k| OPTIONS.iter().any(|o| o.js == k));
         if !known {
             let shown = key.as_string().unwrap_or_else(|| "a symbol".into());
             return Err(js_sys::TypeError::new(&format!(
@@ -105,95 +194,43 @@ pub(crate) fn settings(options: &JsValue) -> Result<Settings, JsValue> {
             .into());
         }
     }
-    let get = |name: &str| -> Result<Option<JsValue>, JsValue> {
+    for option in OPTIONS {
+        let name = option.js;
         let value =
             js_sys::Reflect::get(options, &JsValue::from_str(name)).map_err(not_an_object)?;
-        Ok((!value.is_undefined()).then_some(value))
-    };
-    let number = |name: &str| -> Result<Option<f64>, JsValue> {
-        get(name)?
-            .map(|v| args::number(name, &v))
-            .transpose()?
-            .map(|x| error::finite(name, x).map_err(js_error))
-            .transpose()
-    };
-    let boolean = |name: &str| -> Result<Option<bool>, JsValue> {
-        get(name)?
-            .map(|v| {
-                v.as_bool()
-                    .ok_or_else(|| args::type_error(name, "a boolean", &v))
-            })
-            .transpose()
-    };
-    let count = |name: &str| -> Result<Option<usize>, JsValue> {
-        number(name)?
-            .map(|x| whole(name, x).map_err(js_error))
-            .transpose()
-    };
-    // f32 settings: out-of-f32-range values become ±f32::MAX so that the
-    // range check below names them rather than calling them infinite.
-    let single = |name: &str| -> Result<Option<f32>, JsValue> {
-        Ok(number(name)?.map(|x| x.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32))
-    };
-    if let Some(v) = get("release")? {
-        s.release = release(&v)?;
-    }
-    if let Some(v) = number("projectileMass")? {
-        s.projectile_mass = v;
-    }
-    if let Some(v) = number("pushRadius")? {
-        s.push_radius = v;
-    }
-    if let Some(v) = number("pushFraction")? {
-        s.push_fraction = v;
-    }
-    if let Some(v) = boolean("convexParts")? {
-        s.convex_parts = v;
-    }
-    if let Some(v) = boolean("shardContacts")? {
-        s.shard_contacts = v;
-    }
-    if let Some(v) = boolean("floorGuard")? {
-        s.floor_guard = v;
-    }
-    if let Some(v) = count("solverIterations")? {
-        s.solver_iterations = v;
-    }
-    if let Some(v) = count("stabilizationIterations")? {
-        s.stabilization_iterations = v;
-    }
-    if let Some(v) = count("pgsIterations")? {
-        s.pgs_iterations = v;
-    }
-    if let Some(v) = boolean("ccd")? {
-        s.ccd = v;
-    }
-    if let Some(v) = count("ccdSubsteps")? {
-        s.ccd_substeps = v;
-    }
-    if let Some(v) = single("softCcd")? {
-        s.soft_ccd = v;
-    }
-    if let Some(v) = single("contactSkin")? {
-        s.contact_skin = v;
-    }
-    if let Some(v) = boolean("contactClustering")? {
-        s.contact_clustering = v;
-    }
-    if let Some(v) = single("lengthUnit")? {
-        s.length_unit = v;
-    }
-    if let Some(v) = single("sleepSpeed")? {
-        s.sleep_speed = v;
-    }
-    if let Some(v) = single("timeUntilSleep")? {
-        s.time_until_sleep = v;
-    }
-    if let Some(v) = single("angularDamping")? {
-        s.angular_damping = v;
+        if !value.is_undefined() {
+            read(option.field, name, &value, &mut s)?;
+        }
     }
     validate(&s).map_err(js_error)?;
     Ok(s)
+}
+
+/// Sets `field` of `settings` from the JS `value` of option `name`: a
+/// `TypeError` for a value of the wrong type, a `RangeError` for a
+/// non-finite number or a count that is not a non-negative integer (the
+/// ranges themselves are checked by `Settings::validate`).
+fn read(field: Field, name: &str, value: &JsValue, settings: &mut Settings) -> Result<(), JsValue> {
+    let number = || -> Result<f64, JsValue> {
+        let x = args::number(name, value)?;
+        error::finite(name, x).map_err(js_error)
+    };
+    match field {
+        Field::Release(slot) => *slot(settings) = release(value)?,
+        Field::Number(slot) => *slot(settings) = number()?,
+        // Out-of-f32-range values become ±f32::MAX, so that the range
+        // check names them rather than calling them infinite.
+        Field::Single(slot) => {
+            *slot(settings) = number()?.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
+        }
+        Field::Count(slot) => *slot(settings) = whole(name, number()?).map_err(js_error)?,
+        Field::Flag(slot) => {
+            *slot(settings) = value
+                .as_bool()
+                .ok_or_else(|| args::type_error(name, "a boolean", value))?
+        }
+    }
+    Ok(())
 }
 
 /// `Settings::validate`, its message naming the option by its JS name.
@@ -227,33 +264,21 @@ pub(crate) fn whole(what: &str, value: f64) -> Result<usize, String> {
 /// `World.options` returns).
 pub(crate) fn to_js(settings: &Settings, release: Release) -> JsValue {
     let object = js_sys::Object::new();
-    let set = |name: &str, value: JsValue| {
-        // A fresh plain object: setting a property cannot fail.
-        let _ = js_sys::Reflect::set(&object, &JsValue::from_str(name), &value);
+    let mut s = Settings {
+        release,
+        ..*settings
     };
-    let s = settings;
-    set("release", JsValue::from_str(release_name(release)));
-    set("projectileMass", s.projectile_mass.into());
-    set("pushRadius", s.push_radius.into());
-    set("pushFraction", s.push_fraction.into());
-    set("convexParts", s.convex_parts.into());
-    set("shardContacts", s.shard_contacts.into());
-    set("floorGuard", s.floor_guard.into());
-    set("solverIterations", (s.solver_iterations as f64).into());
-    set(
-        "stabilizationIterations",
-        (s.stabilization_iterations as f64).into(),
-    );
-    set("pgsIterations", (s.pgs_iterations as f64).into());
-    set("ccd", s.ccd.into());
-    set("ccdSubsteps", (s.ccd_substeps as f64).into());
-    set("softCcd", f64::from(s.soft_ccd).into());
-    set("contactSkin", f64::from(s.contact_skin).into());
-    set("contactClustering", s.contact_clustering.into());
-    set("lengthUnit", f64::from(s.length_unit).into());
-    set("sleepSpeed", f64::from(s.sleep_speed).into());
-    set("timeUntilSleep", f64::from(s.time_until_sleep).into());
-    set("angularDamping", f64::from(s.angular_damping).into());
+    for option in OPTIONS {
+        let value = match option.field {
+            Field::Release(slot) => JsValue::from_str(release_name(*slot(&mut s))),
+            Field::Number(slot) => (*slot(&mut s)).into(),
+            Field::Single(slot) => f64::from(*slot(&mut s)).into(),
+            Field::Count(slot) => (*slot(&mut s) as f64).into(),
+            Field::Flag(slot) => (*slot(&mut s)).into(),
+        };
+        // A fresh plain object: setting a property cannot fail.
+        let _ = js_sys::Reflect::set(&object, &JsValue::from_str(option.js), &value);
+    }
     object.into()
 }
 
@@ -263,19 +288,79 @@ mod tests {
 
     #[test]
     fn every_settings_field_has_one_js_name() {
-        let s = Settings::default();
-        // Each name once, on both sides.
-        for (i, (js, rust)) in NAMES.iter().enumerate() {
-            assert!(NAMES[i + 1..].iter().all(|(j, r)| j != js && r != rust));
+        for (i, o) in OPTIONS.iter().enumerate() {
+            assert!(OPTIONS[i + 1..]
+                .iter()
+                .all(|p| p.js != o.js && p.rust != o.rust));
         }
         assert_eq!(js_name("projectile_mass"), "projectileMass");
         assert_eq!(js_name("time_until_sleep"), "timeUntilSleep");
         // The Debug print names every field: all are in the table.
-        let debug = format!("{s:?}");
-        let fields = debug.matches(": ").count();
-        assert_eq!(fields, NAMES.len(), "{debug}");
-        for (_, rust) in NAMES {
-            assert!(debug.contains(&format!("{rust}: ")), "{rust} in {debug}");
+        let debug = format!("{:?}", Settings::default());
+        assert_eq!(debug.matches(": ").count(), OPTIONS.len(), "{debug}");
+        for o in OPTIONS {
+            assert!(
+                debug.contains(&format!("{}: ", o.rust)),
+                "{} in {debug}",
+                o.rust
+            );
+        }
+    }
+
+    /// The `name?:` keys of the TypeScript interface.
+    fn typescript_keys() -> Vec<&'static str> {
+        let body = WORLD_OPTIONS_TS
+            .split("export interface WorldOptions {")
+            .nth(1)
+            .expect("the interface");
+        body.lines()
+            .filter_map(|line| line.trim().split_once("?:").map(|(key, _)| key))
+            .collect()
+    }
+
+    #[test]
+    fn the_typescript_interface_and_the_docs_list_every_option() {
+        let table: Vec<&str> = OPTIONS.iter().map(|o| o.js).collect();
+        assert_eq!(typescript_keys(), table);
+        let docs = include_str!("../../../docs/wasm-api.md");
+        for js in table {
+            assert!(
+                docs.contains(&format!("`{js}`")),
+                "docs/wasm-api.md names `{js}`"
+            );
+        }
+    }
+
+    #[test]
+    fn each_option_sets_its_own_field() {
+        for o in OPTIONS {
+            let mut s = Settings::default();
+            match o.field {
+                Field::Release(slot) => {
+                    *slot(&mut s) = match *slot(&mut s) {
+                        Release::OnStrike => Release::OnKnockOut,
+                        Release::OnKnockOut => Release::OnStrike,
+                    }
+                }
+                Field::Number(slot) => *slot(&mut s) += 1.0,
+                Field::Single(slot) => *slot(&mut s) += 1.0,
+                Field::Count(slot) => *slot(&mut s) += 1,
+                Field::Flag(slot) => *slot(&mut s) ^= true,
+            }
+            let before = format!("{:?}", Settings::default());
+            let after = format!("{s:?}");
+            let changed: Vec<&str> = before
+                .split(", ")
+                .zip(after.split(", "))
+                .filter(|(a, b)| a != b)
+                .map(|(a, _)| a)
+                .collect();
+            assert_eq!(changed.len(), 1, "{}: {changed:?}", o.js);
+            assert!(
+                changed[0].contains(&format!("{}: ", o.rust)),
+                "{}: {changed:?}",
+                o.js
+            );
         }
     }
 

@@ -9,56 +9,6 @@ use splitter::Fracture;
 use splitter_sim::{Release, Settings};
 use wasm_bindgen::prelude::*;
 
-/// The TypeScript type of `World`'s options object (see `options.rs`).
-#[wasm_bindgen(typescript_custom_section)]
-const WORLD_OPTIONS: &str = r#"
-/** When the loose pieces a strike frees leave the pane. */
-export type Release = "onStrike" | "onKnockOut";
-
-/** The physics settings of a `World`; every one is optional. */
-export interface WorldOptions {
-  /** When freed pieces fall: right after the strike (`World.struck`), or
-   * only when knocked out. Default "onStrike". */
-  release?: Release;
-  /** Mass of the projectile, kg, 0–1000. Default 0.1. */
-  projectileMass?: number;
-  /** Distance at which the push on a freed piece falls to 1/e, m. Default 0.1. */
-  pushRadius?: number;
-  /** Fraction of the projectile's momentum handed to the freed pieces, 0–1. Default 0.5. */
-  pushFraction?: number;
-  /** A loose shard collides as its convex parts (else its hull). Default false. */
-  convexParts?: boolean;
-  /** Shards collide with each other. Default false. */
-  shardContacts?: boolean;
-  /** Corners that went through the floor are moved back after each step. Default true. */
-  floorGuard?: boolean;
-  /** Rapier's solver iterations a step, 1–64. Default 4. */
-  solverIterations?: number;
-  /** Rapier's stabilization iterations, 0–64. Default 1. */
-  stabilizationIterations?: number;
-  /** Rapier's velocity (PGS) iterations within each solver iteration, 1–64. Default 1. */
-  pgsIterations?: number;
-  /** Full CCD for every shard. Default false. */
-  ccd?: boolean;
-  /** Rapier's largest number of CCD substeps, 0–16. Default 1. */
-  ccdSubsteps?: number;
-  /** Soft-CCD prediction distance, m, 0–10. Default 0. */
-  softCcd?: number;
-  /** Contact skin, m, 0–0.01. Default 0. */
-  contactSkin?: number;
-  /** Contacts between two colliders that share (nearly) one normal are merged into one of at most 4 points (rapier's contact clustering). Default true. */
-  contactClustering?: boolean;
-  /** Rapier's length unit, m. Default 0.5. */
-  lengthUnit?: number;
-  /** Speed under which a body may fall asleep, m/s, 0–10. Default 0.025. */
-  sleepSpeed?: number;
-  /** Time under that speed before a body sleeps, s, 0–60. Default 0.5. */
-  timeUntilSleep?: number;
-  /** Angular damping of a falling shard, 1/s. Default 1. */
-  angularDamping?: number;
-}
-"#;
-
 /// The physics of one window: a room sized for the pane, the glass still
 /// held by the frame as one fixed body, and the shards knocked out of it
 /// falling under gravity, stepped at a fixed 1/60 s. World frame: metres,
