@@ -16,6 +16,9 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsValue;
 
 /// The TypeScript type of `World`'s options object (its keys are [`OPTIONS`], in order; a test checks it).
+// Read by the custom section below (which rustc does not count as a use)
+// and by the tests.
+#[allow(dead_code)]
 const WORLD_OPTIONS_TS: &str = r#"
 /** When the loose pieces a strike frees leave the pane. */
 export type Release = "onStrike" | "onKnockOut";
