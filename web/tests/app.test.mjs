@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
 import { readFile } from 'node:fs/promises';
 import validator from 'gltf-validator';
-import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
+import { clickPane, debugFields, frames, openPanel, sleep, useApp } from './harness.mjs';
 import { decodePng, diffShare } from './png.mjs';
 
 // A fixed, reduced render scale: cheap in software GL, and no dynamic
@@ -17,17 +17,12 @@ const VIEW = { width: 800, height: 500 };
 let page;
 let problems;
 
-const dbg = (expr) => page.evaluate(expr);
-const state = () =>
-  dbg(() => {
-    const d = window.splitterDebug;
-    return { fragments: d.fragments, loose: d.loose, bodies: d.bodies, sleeping: d.sleeping, strikes: d.strikes, velocity: d.velocity };
-  });
+const state = () => debugFields(page, ['fragments', 'loose', 'bodies', 'sleeping', 'strikes', 'velocity']);
 
 /** Presses + or − until the HUD velocity is v. */
 async function setVelocity(v) {
   for (let i = 0; i < 60; i++) {
-    const now = await dbg(() => window.splitterDebug.velocity);
+    const now = await page.evaluate(() => window.splitterDebug.velocity);
     if (now === v) return;
     await page.keyboard.press(now < v ? 'Equal' : 'Minus');
   }
@@ -52,7 +47,7 @@ describe('simulator', () => {
     assert.equal(s.bodies, 0);
     assert.equal(s.velocity, 20);
     assert.match(await page.textContent('#velocity'), /impact 20 m\/s/);
-    const r = await dbg(() => window.splitterDebug.paneRegion());
+    const r = await page.evaluate(() => window.splitterDebug.paneRegion());
     // The pane is in view, around the crosshair at the screen centre.
     assert.ok(r.width > 100 && r.height > 100, `pane region ${JSON.stringify(r)}`);
     assert.ok(r.x < VIEW.width / 2 && r.x + r.width > VIEW.width / 2);
@@ -83,7 +78,7 @@ describe('simulator', () => {
   });
 
   test('a click on the pane cracks it at once, and only the pane region changes', async () => {
-    const region = await dbg(() => window.splitterDebug.paneRegion());
+    const region = await page.evaluate(() => window.splitterDebug.paneRegion());
     const before = await screenshotPane();
     await clickPane(page, 0.5, 0.5);
     const s = await state();
@@ -102,18 +97,18 @@ describe('simulator', () => {
   });
 
   test('a drag looks around without striking; a click off the glass is a miss', async () => {
-    const cam0 = await dbg(() => window.splitterDebug.camera);
+    const cam0 = await page.evaluate(() => window.splitterDebug.camera);
     const strikes0 = (await state()).strikes;
     await page.mouse.move(400, 250);
     await page.mouse.down();
     await page.mouse.move(430, 250, { steps: 3 });
     await page.mouse.move(460, 250, { steps: 3 });
     await page.mouse.up();
-    const cam1 = await dbg(() => window.splitterDebug.camera);
+    const cam1 = await page.evaluate(() => window.splitterDebug.camera);
     assert.ok(Math.abs(cam1.yaw - cam0.yaw) > 0.1, `yaw ${cam0.yaw} → ${cam1.yaw}`);
     assert.equal((await state()).strikes, strikes0);
     // Look back at the pane's centre; a click on the wall far left misses.
-    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await page.evaluate(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await page.mouse.click(20, 250);
     assert.equal((await state()).strikes, strikes0);
     assert.match(await page.textContent('#message'), /missed/);
@@ -126,8 +121,8 @@ describe('simulator', () => {
     let s = await state();
     assert.equal(s.loose, 0, 'no loose piece waits in the pane');
     assert.ok(s.bodies > 0, 'the pieces the hit cut loose fall');
-    const start = await dbg(() => window.splitterDebug.paneOrigin[1]);
-    const h0 = await dbg(() => window.splitterDebug.bodyHeights());
+    const start = await page.evaluate(() => window.splitterDebug.paneOrigin[1]);
+    const h0 = await page.evaluate(() => window.splitterDebug.bodyHeights());
     assert.equal(h0.length, s.bodies);
     await clickPane(page, 0.5, 0.5, 'right');
     assert.equal((await state()).bodies, s.bodies, 'nothing was left to knock out');
@@ -138,7 +133,7 @@ describe('simulator', () => {
     const end = Date.now() + 240_000;
     while (Date.now() < end) {
       await sleep(2000);
-      const h = await dbg(() => window.splitterDebug.bodyHeights());
+      const h = await page.evaluate(() => window.splitterDebug.bodyHeights());
       s = await state();
       const still = h.every((y, i) => Math.abs(y - last[i]) < 0.002);
       last = h;
@@ -148,8 +143,8 @@ describe('simulator', () => {
       }
     }
     assert.ok(settled, `pieces still moving after 4 min (${s.sleeping}/${s.bodies} asleep)`);
-    const bottoms = await dbg(() => window.splitterDebug.bodyBottoms());
-    const heights = await dbg(() => window.splitterDebug.bodyHeights());
+    const bottoms = await page.evaluate(() => window.splitterDebug.bodyBottoms());
+    const heights = await page.evaluate(() => window.splitterDebug.bodyHeights());
     // They started in the pane (above its lower edge, at paneOrigin y).
     const fell = heights.filter((y) => y < start - 0.3).length;
     console.log(JSON.stringify({ bodies: heights.length, fell, h0: [Math.min(...h0), Math.max(...h0)], h: [Math.min(...heights), Math.max(...heights)] }));
@@ -197,20 +192,20 @@ describe('simulator', () => {
 
   test('walking: W moves towards the window but not through it', async () => {
     await page.keyboard.press('Space');
-    const origin = await dbg(() => window.splitterDebug.paneOrigin);
-    const z0 = (await dbg(() => window.splitterDebug.camera)).position[2];
+    const origin = await page.evaluate(() => window.splitterDebug.paneOrigin);
+    const z0 = (await page.evaluate(() => window.splitterDebug.camera)).position[2];
     await page.keyboard.down('KeyW');
     await sleep(2500);
-    const zMid = (await dbg(() => window.splitterDebug.camera)).position[2];
+    const zMid = (await page.evaluate(() => window.splitterDebug.camera)).position[2];
     await sleep(2500);
     await page.keyboard.up('KeyW');
-    const z1 = (await dbg(() => window.splitterDebug.camera)).position[2];
+    const z1 = (await page.evaluate(() => window.splitterDebug.camera)).position[2];
     assert.ok(zMid < z0 - 0.2, `walked forward: z ${z0} → ${zMid}`);
     assert.ok(z1 > origin[2] + 0.2, `stopped in front of the wall: z ${z1}`);
     await page.keyboard.down('KeyS');
     await sleep(800);
     await page.keyboard.up('KeyS');
-    assert.ok((await dbg(() => window.splitterDebug.camera)).position[2] > z1, 'S walks back');
+    assert.ok((await page.evaluate(() => window.splitterDebug.camera)).position[2] > z1, 'S walks back');
   });
 
   test('pointer lock: the look button or L locks, the mouse turns the view, a click hits at the crosshair', async () => {
@@ -222,12 +217,12 @@ describe('simulator', () => {
     await page.keyboard.press('KeyL');
     await page.waitForFunction(() => window.splitterDebug.locked);
     await page.mouse.move(400, 250);
-    const yaw0 = (await dbg(() => window.splitterDebug.camera)).yaw;
+    const yaw0 = (await page.evaluate(() => window.splitterDebug.camera)).yaw;
     await page.mouse.move(450, 250);
-    const yaw1 = (await dbg(() => window.splitterDebug.camera)).yaw;
+    const yaw1 = (await page.evaluate(() => window.splitterDebug.camera)).yaw;
     assert.ok(yaw1 < yaw0 - 0.05, `moving right turns right: yaw ${yaw0} → ${yaw1}`);
     // Crosshair on a point left of the centre; the mouse stays put while clicking.
-    await dbg(() => window.splitterDebug.aim(0.3, window.splitterDebug.pane.height / 2));
+    await page.evaluate(() => window.splitterDebug.aim(0.3, window.splitterDebug.pane.height / 2));
     await page.mouse.click(450, 250);
     const s = await state();
     assert.equal(s.strikes, 1);

@@ -13,9 +13,8 @@ let chrome;
 let page;
 let problems;
 
-const dbg = (f, arg) => page.evaluate(f, arg);
-const breakSound = (opts) => dbg((o) => window.splitterDebug.renderBreakSound(o), opts);
-const impactSound = (groups) => dbg((g) => window.splitterDebug.renderImpactSound(g), groups);
+const breakSound = (opts) => page.evaluate((o) => window.splitterDebug.renderBreakSound(o), opts);
+const impactSound = (groups) => page.evaluate((g) => window.splitterDebug.renderImpactSound(g), groups);
 
 before(async () => {
   server = await serve();
@@ -79,16 +78,16 @@ describe('sound', () => {
   });
 
   test('live: sound starts at the first gesture, a break plays, M mutes, and there are no audio errors', async () => {
-    assert.equal((await dbg(() => window.splitterDebug.audio)).state, 'waiting');
+    assert.equal((await page.evaluate(() => window.splitterDebug.audio)).state, 'waiting');
     await clickPane(page, 0.5, 0.5);
     await page.waitForFunction(() => window.splitterDebug.audio.state === 'on');
-    assert.ok((await dbg(() => window.splitterDebug.audio)).played >= 1, 'the break played');
+    assert.ok((await page.evaluate(() => window.splitterDebug.audio)).played >= 1, 'the break played');
     await page.keyboard.press('KeyM');
-    assert.equal((await dbg(() => window.splitterDebug.audio)).state, 'muted');
-    const played = (await dbg(() => window.splitterDebug.audio)).played;
+    assert.equal((await page.evaluate(() => window.splitterDebug.audio)).state, 'muted');
+    const played = (await page.evaluate(() => window.splitterDebug.audio)).played;
     await page.keyboard.press('Space');
     await clickPane(page, 0.5, 0.5);
-    assert.equal((await dbg(() => window.splitterDebug.audio)).played, played, 'muted: nothing plays');
+    assert.equal((await page.evaluate(() => window.splitterDebug.audio)).played, played, 'muted: nothing plays');
     await page.keyboard.press('KeyM');
     assert.deepEqual(problems, []);
   });

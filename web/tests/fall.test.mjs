@@ -14,7 +14,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { before, describe, test } from 'node:test';
-import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
+import { clickPane, debugFields, frames, openPanel, sleep, useApp } from './harness.mjs';
 import { decodePng } from './png.mjs';
 
 const VIEW = { width: 960, height: 600 };
@@ -23,12 +23,7 @@ const OUT = join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'target', 
 let page;
 let problems;
 
-const dbg = (f, arg) => page.evaluate(f, arg);
-const state = () =>
-  dbg(() => {
-    const d = window.splitterDebug;
-    return { fragments: d.fragments, loose: d.loose, bodies: d.bodies, fallen: d.fallen, sleeping: d.sleeping, release: d.release };
-  });
+const state = () => debugFields(page, ['fragments', 'loose', 'bodies', 'fallen', 'sleeping', 'release']);
 
 before(() => mkdirSync(OUT, { recursive: true }));
 
@@ -40,8 +35,8 @@ useApp({
 
 /** Stands at `eye` looking at `at` (world) and waits for that view to be drawn. */
 async function look(eye, at) {
-  const r = await dbg(() => window.splitterDebug.renders);
-  await dbg(([e, a]) => window.splitterDebug.look(e, a), [eye, at]);
+  const r = await page.evaluate(() => window.splitterDebug.renders);
+  await page.evaluate(([e, a]) => window.splitterDebug.look(e, a), [eye, at]);
   await page.waitForFunction((n) => window.splitterDebug.renders > n, r, { timeout: 60_000 });
   await frames(page, 2);
 }
@@ -54,8 +49,8 @@ async function shot(name) {
 
 /** The views: in front of the window, behind it looking back at it, and down at the floor behind it. */
 async function views() {
-  const o = await dbg(() => window.splitterDebug.paneOrigin);
-  const p = await dbg(() => window.splitterDebug.pane);
+  const o = await page.evaluate(() => window.splitterDebug.paneOrigin);
+  const p = await page.evaluate(() => window.splitterDebug.pane);
   const cx = o[0] + p.width / 2;
   return {
     front: { eye: [cx, 1.6, o[2] + 1.8], at: [cx, o[1] + p.height / 2, o[2]] },
@@ -83,36 +78,36 @@ describe('loose pieces fall at the strike', () => {
     await landed();
     await shot('released');
     const s = await state();
-    const timing = await dbg(() => window.splitterDebug.lastStrike);
+    const timing = await page.evaluate(() => window.splitterDebug.lastStrike);
     assert.equal(timing.released, s.bodies, 'the strike released every piece that falls');
     assert.ok(Number.isFinite(timing.releaseMs));
     assert.ok(s.fragments > 1);
     assert.equal(s.loose, 0, 'no loose piece waits in the pane');
     assert.ok(s.bodies > 10, `${s.bodies} pieces fall`);
     assert.equal(s.fallen, s.bodies, 'every piece that left the pane is a body');
-    const o = await dbg(() => window.splitterDebug.paneOrigin);
+    const o = await page.evaluate(() => window.splitterDebug.paneOrigin);
     // Two thirds of a second of physics at once (the loop's own steps come on top).
-    await dbg(() => window.splitterDebug.advance(40));
+    await page.evaluate(() => window.splitterDebug.advance(40));
     await frames(page, 2);
     await shot('falling');
-    const flying = await dbg(() => window.splitterDebug.bodyCenters());
+    const flying = await page.evaluate(() => window.splitterDebug.bodyCenters());
     const into = flying.filter((c) => c[2] < o[2] - 0.1).length;
     const dropped = flying.filter((c) => c[1] < o[1]).length;
     assert.ok(into >= 0.9 * s.bodies, `${into} of ${s.bodies} pieces are 10 cm or more into the room`);
     assert.ok(dropped >= 0.9 * s.bodies, `${dropped} of ${s.bodies} pieces dropped below the pane's lower edge`);
     // Ten seconds of physics: at rest on the floor.
-    await dbg(() => window.splitterDebug.advance(600));
+    await page.evaluate(() => window.splitterDebug.advance(600));
     await look(v.floor.eye, v.floor.at);
     const rest = await shot('at-rest');
-    const bottoms = await dbg(() => window.splitterDebug.bodyBottoms());
+    const bottoms = await page.evaluate(() => window.splitterDebug.bodyBottoms());
     const median = [...bottoms].sort((a, b) => a - b)[bottoms.length >> 1];
     assert.ok(Math.min(...bottoms) > -0.01 && median < 0.05, `bottoms: lowest ${Math.min(...bottoms)}, median ${median}`);
     // Each body's centre on screen: did the picture change there?
-    const centers = await dbg(() => window.splitterDebug.bodyCenters());
+    const centers = await page.evaluate(() => window.splitterDebug.bodyCenters());
     let seen = 0;
     let changed = 0;
     for (const c of centers) {
-      const p = await dbg(([x, y, z]) => window.splitterDebug.screenOf(x, y, z), [c[0] - o[0], c[1] - o[1], c[2] - o[2]]);
+      const p = await page.evaluate(([x, y, z]) => window.splitterDebug.screenOf(x, y, z), [c[0] - o[0], c[1] - o[1], c[2] - o[2]]);
       const [x, y] = [Math.round(p.x), Math.round(p.y)];
       if (x < 3 || y < 3 || x >= VIEW.width - 3 || y >= VIEW.height - 3) continue;
       seen++;
@@ -175,9 +170,9 @@ describe('loose pieces fall at the strike', () => {
     }
     const s = await state();
     assert.ok(s.bodies > 512, `${s.bodies} pieces fall`);
-    await dbg(() => window.splitterDebug.advance(120));
+    await page.evaluate(() => window.splitterDebug.advance(120));
     await frames(page, 3);
-    const bottoms = await dbg(() => window.splitterDebug.bodyBottoms());
+    const bottoms = await page.evaluate(() => window.splitterDebug.bodyBottoms());
     assert.equal(bottoms.length, s.bodies);
     assert.deepEqual(problems, []);
   });

@@ -6,33 +6,18 @@
 
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
-import { clickPane, frames, openPanel, sleep, useApp } from './harness.mjs';
+import { clickPane, debugFields, frames, openPanel, sleep, useApp } from './harness.mjs';
 
 const VIEW = { width: 800, height: 500 };
 
 let page;
 let problems;
 
-const dbg = (f, arg) => page.evaluate(f, arg);
-const state = () =>
-  dbg(() => {
-    const d = window.splitterDebug;
-    return {
-      fragments: d.fragments,
-      loose: d.loose,
-      bodies: d.bodies,
-      fallen: d.fallen,
-      debris: d.debris,
-      strikes: d.strikes,
-      velocity: d.velocity,
-      glass: d.glass,
-      lastHit: d.lastHit,
-    };
-  });
+const state = () => debugFields(page, ['fragments', 'loose', 'bodies', 'fallen', 'debris', 'strikes', 'velocity', 'glass', 'lastHit']);
 
 /** Clicks a pane-frame point (it must be on screen). */
 async function clickAt(x, y, button = 'left') {
-  const p = await dbg(([px, py]) => window.splitterDebug.screenOf(px, py), [x, y]);
+  const p = await page.evaluate(([px, py]) => window.splitterDebug.screenOf(px, py), [x, y]);
   await page.mouse.click(p.x, p.y, { button });
 }
 
@@ -65,7 +50,7 @@ async function hudHasNoNaN() {
 /** Time (ms) until the page renders another frame of its loop. */
 async function nextFrameMs() {
   const t0 = Date.now();
-  const f = await dbg(() => window.splitterDebug.frames);
+  const f = await page.evaluate(() => window.splitterDebug.frames);
   await page.waitForFunction((s) => window.splitterDebug.frames > s, f, { timeout: 60_000 });
   return Date.now() - t0;
 }
@@ -85,7 +70,7 @@ describe('repeated strikes and glass kinds', () => {
     assert.equal(one.lastHit.hit, 'glass');
     assert.ok(one.fragments > 1, `first hit: ${one.fragments} fragments`);
     // Far from the first impact, on glass the frame still holds.
-    await clickAt(0.2 * (await dbg(() => window.splitterDebug.pane.width)), 0.25);
+    await clickAt(0.2 * (await page.evaluate(() => window.splitterDebug.pane.width)), 0.25);
     const two = await state();
     assert.equal(two.strikes, 2);
     assert.equal(two.lastHit.hit, 'glass', JSON.stringify(two.lastHit));
@@ -93,7 +78,7 @@ describe('repeated strikes and glass kinds', () => {
     assert.ok(two.fragments > one.fragments, `fragments ${one.fragments} → ${two.fragments}`);
     // The merged pane mesh catches up with the engine within a few frames.
     await page.waitForFunction(() => !window.splitterDebug.building && window.splitterDebug.meshFragments === window.splitterDebug.fragments);
-    const segs = await dbg(() => window.splitterDebug.crackSegments);
+    const segs = await page.evaluate(() => window.splitterDebug.crackSegments);
     assert.ok(segs > 0);
     await hudHasNoNaN();
     assert.deepEqual(problems, []);
@@ -103,7 +88,7 @@ describe('repeated strikes and glass kinds', () => {
     const first = await state();
     assert.ok(first.loose > 1, 'the hits cut loose pieces');
     assert.equal(first.bodies, 0);
-    const centers = await dbg(() => window.splitterDebug.looseCenters());
+    const centers = await page.evaluate(() => window.splitterDebug.looseCenters());
     // Any loose piece whose centre of mass lies in it will do, so try a
     // few (a centre can lie outside its piece, on held glass or a hole).
     let s0 = first;
@@ -119,7 +104,7 @@ describe('repeated strikes and glass kinds', () => {
     assert.equal(s1.loose, s0.loose - 1, 'the other loose pieces stay in place');
     assert.equal(s1.fragments, s0.fragments - 1);
     assert.equal(s1.fallen, s0.fallen + 1);
-    const body = await dbg(() => window.splitterDebug.bodyIds());
+    const body = await page.evaluate(() => window.splitterDebug.bodyIds());
     assert.equal(body.at(-1), s1.lastHit.fragment, 'the body is the struck piece');
     assert.match(await page.textContent('#message'), /knocked out a loose piece: it falls \(\d+ loose pieces? still in place\)/);
     // It falls, and nothing else does.
@@ -160,11 +145,11 @@ describe('repeated strikes and glass kinds', () => {
     for (const v of [12, 24, 38]) {
       await page.keyboard.press('Space');
       await frames(page, 2);
-      assert.equal(await dbg(() => window.splitterDebug.impacts), 0, 'a new pane has no crushed spot');
+      assert.equal(await page.evaluate(() => window.splitterDebug.impacts), 0, 'a new pane has no crushed spot');
       assert.equal(await panelVelocity(v), v);
       await clickPane(page, 0.5, 0.5);
       await page.waitForFunction(() => window.splitterDebug.impacts === 1);
-      const r = await dbg(() => window.splitterDebug.impactRadii());
+      const r = await page.evaluate(() => window.splitterDebug.impactRadii());
       assert.equal(r.length, 1);
       radii.push(r[0]);
     }
@@ -190,7 +175,7 @@ describe('repeated strikes and glass kinds', () => {
     const hard = await state();
     assert.ok(hard.loose > 0, `a 32 m/s hit cuts loose pieces (${hard.loose})`);
     const { x, y } = hard.lastHit;
-    const centers = await dbg(() => window.splitterDebug.looseCenters());
+    const centers = await page.evaluate(() => window.splitterDebug.looseCenters());
     assert.equal(centers.length, hard.loose);
     const far = Math.max(...centers.map(([cx, cy]) => Math.hypot(cx - x, cy - y)));
     console.log(JSON.stringify({ laminated: { fragments: hard.fragments, loose: hard.loose, farthestLooseCentreM: far } }));
@@ -202,7 +187,7 @@ describe('repeated strikes and glass kinds', () => {
 
   test('tempered: 120 m/s range; a hard hit dices the pane into > 20 000 pieces and the page keeps answering', async () => {
     await chooseGlass('tempered');
-    assert.equal(await dbg(() => window.splitterDebug.maxVelocity), 120);
+    assert.equal(await page.evaluate(() => window.splitterDebug.maxVelocity), 120);
     assert.equal(await panelVelocity(150), 120, 'tempered range ends at 120 m/s');
     assert.equal(await panelVelocity(100), 100);
     const t0 = Date.now();
@@ -216,19 +201,19 @@ describe('repeated strikes and glass kinds', () => {
     // The merged mesh of every die is built a slice per frame.
     const b0 = Date.now();
     const gaps = [];
-    while (await dbg(() => window.splitterDebug.building)) gaps.push(await nextFrameMs());
+    while (await page.evaluate(() => window.splitterDebug.building)) gaps.push(await nextFrameMs());
     const buildMs = Date.now() - b0;
-    assert.equal(await dbg(() => window.splitterDebug.meshFragments), s.fragments);
-    assert.equal(await dbg(() => window.splitterDebug.crackSegments) > 3 * 20_000, true, 'the diced pattern is drawn');
+    assert.equal(await page.evaluate(() => window.splitterDebug.meshFragments), s.fragments);
+    assert.equal(await page.evaluate(() => window.splitterDebug.crackSegments) > 3 * 20_000, true, 'the diced pattern is drawn');
     const laterFrameMs = await nextFrameMs();
-    const timing = await dbg(() => window.splitterDebug.lastStrike);
+    const timing = await page.evaluate(() => window.splitterDebug.lastStrike);
     // Walk sideways a moment: every frame is drawn (the diced pane included).
-    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r0 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     const w0 = Date.now();
     await page.keyboard.down('KeyA');
     await sleep(3000);
     await page.keyboard.up('KeyA');
-    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r1 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     const ws = (Date.now() - w0) / 1000;
     console.log(
       JSON.stringify({
@@ -257,7 +242,7 @@ describe('repeated strikes and glass kinds', () => {
   });
 
   test('tempered: a struck die falls alone (no physics bodies); right click lets every die fall and the page keeps answering', async () => {
-    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await page.evaluate(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await frames(page, 1);
     const s0 = await state();
     assert.ok(s0.loose === s0.fragments && s0.fragments > 20_000, 'every die is loose');
@@ -276,10 +261,10 @@ describe('repeated strikes and glass kinds', () => {
     assert.equal(s2.bodies, 0);
     const gaps = [];
     for (let i = 0; i < 5; i++) gaps.push(await nextFrameMs());
-    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r0 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     const w0 = Date.now();
     await sleep(3000);
-    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r1 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     const ws = (Date.now() - w0) / 1000;
     console.log(JSON.stringify({ temperedFall: { dice: s2.debris, knockOutMs: knockMs, frameGapsMs: gaps, loopFps: (r1[0] - r0[0]) / ws, renderFps: (r1[1] - r0[1]) / ws } }));
     // Frames keep coming while the dice fall (each nextFrameMs above resolved,

@@ -159,6 +159,14 @@ export async function openPanel(page, open = true) {
 }
 
 /**
+ * The named fields of the page's `window.splitterDebug` (the app's debug
+ * getters), read in one evaluation, as one plain object.
+ */
+export function debugFields(page, names) {
+  return page.evaluate((keys) => Object.fromEntries(keys.map((k) => [k, window.splitterDebug[k]])), names);
+}
+
+/**
  * The usual fixture of a test file: before its tests, serve the build,
  * launch Chromium at `view` and open the app at `query`, waiting for two
  * frames; after them, close both. `opened({ page, problems, context })`

@@ -17,8 +17,7 @@ const VIEW = { width: 1280, height: 720 };
 let page;
 let problems;
 
-const dbg = (f, arg) => page.evaluate(f, arg);
-const velocity = () => dbg(() => window.splitterDebug.velocity);
+const velocity = () => page.evaluate(() => window.splitterDebug.velocity);
 
 function overlaps(a, b) {
   return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
@@ -33,7 +32,7 @@ async function rect(selector) {
 
 /** The glass's screen rectangle, shrunk by the frame that covers its edges. */
 async function glassRect() {
-  const r = await dbg(() => window.splitterDebug.paneRegion());
+  const r = await page.evaluate(() => window.splitterDebug.paneRegion());
   return { x: r.x + 4, y: r.y + 4, width: r.width - 8, height: r.height - 8 };
 }
 
@@ -56,13 +55,13 @@ describe('keys, HUD and panel', () => {
   });
 
   test('the quality tier: fast in software GL by default, switched in the panel, and the glass is drawn differently', async () => {
-    assert.equal(await dbg(() => window.splitterDebug.quality), 'fast', 'SwiftShader gets the fast tier');
+    assert.equal(await page.evaluate(() => window.splitterDebug.quality), 'fast', 'SwiftShader gets the fast tier');
     const region = await glassRect();
     const shot = async () => decodePng(await page.screenshot({ clip: region }));
     const fast = await shot();
     const choose = async (label, tier) => {
       await openPanel(page);
-      const r0 = await dbg(() => window.splitterDebug.renders);
+      const r0 = await page.evaluate(() => window.splitterDebug.renders);
       await page.locator('.lil-controller', { hasText: /^quality/ }).locator('select').selectOption(label);
       await openPanel(page, false);
       await page.waitForFunction((t) => window.splitterDebug.quality === t, tier);
@@ -98,7 +97,7 @@ describe('keys, HUD and panel', () => {
     await page.keyboard.press('Equal');
     await openPanel(page, false);
     await clickPane(page, 0.5, 0.5);
-    assert.ok((await dbg(() => window.splitterDebug.fragments)) > 1);
+    assert.ok((await page.evaluate(() => window.splitterDebug.fragments)) > 1);
     await openPanel(page);
     let downloads = 0;
     page.on('download', () => downloads++);
@@ -108,7 +107,7 @@ describe('keys, HUD and panel', () => {
     await page.keyboard.press('Space');
     await sleep(1500);
     assert.equal(downloads, 1, 'Space did not press Export again');
-    assert.equal(await dbg(() => window.splitterDebug.fragments), 1, 'Space gave a new pane');
+    assert.equal(await page.evaluate(() => window.splitterDebug.fragments), 1, 'Space gave a new pane');
     await openPanel(page, false);
     assert.deepEqual(problems, []);
   });
@@ -139,21 +138,21 @@ describe('keys, HUD and panel', () => {
       await page.mouse.move(r.x + r.width / 2 + 8 * (i + 1), r.y + r.height / 2);
       await sleep(100);
     }
-    const moving = await dbg(() => window.splitterDebug.renderFps);
+    const moving = await page.evaluate(() => window.splitterDebug.renderFps);
     const text = await page.textContent('#stats');
     await page.mouse.up();
-    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await page.evaluate(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     assert.ok(moving > 0, `rendered frames per second while looking around: ${moving}`);
     assert.match(text, /frames?\/s drawn/);
     // Still: the loop runs, no frame is drawn, and the HUD says so.
     await sleep(2500);
-    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r0 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     await sleep(2000);
-    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r1 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     assert.ok(r1[0] > r0[0] + 20, 'the loop keeps running');
     assert.equal(r1[1], r0[1], 'no frame drawn while nothing moves');
     assert.match(await page.textContent('#stats'), /still: nothing to draw/);
-    assert.equal(await dbg(() => window.splitterDebug.renderFps), 0);
+    assert.equal(await page.evaluate(() => window.splitterDebug.renderFps), 0);
   });
 
   /** Types `seed` into the panel's seed field (and unticks "random seed", which an earlier test ticked). */
@@ -173,17 +172,17 @@ describe('keys, HUD and panel', () => {
     await setSeed(seed);
     await page.keyboard.press('Space');
     for (let v = await velocity(); v !== 20; v = await velocity()) await page.keyboard.press(v < 20 ? 'Equal' : 'Minus');
-    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await page.evaluate(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await frames(page, 2);
     // The click on the pixel nearest the image of the centre (checked below: within 3 mm).
-    const c = await dbg(() => window.splitterDebug.screenOf(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    const c = await page.evaluate(() => window.splitterDebug.screenOf(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await page.mouse.click(Math.round(c.x), Math.round(c.y));
     await page.waitForFunction(() => !window.splitterDebug.building);
-    const hit = await dbg(() => window.splitterDebug.lastHit);
-    const pane = await dbg(() => window.splitterDebug.pane);
+    const hit = await page.evaluate(() => window.splitterDebug.lastHit);
+    const pane = await page.evaluate(() => window.splitterDebug.pane);
     const off = Math.hypot(hit.x - pane.width / 2, hit.y - pane.height / 2);
     assert.ok(off < 0.003, `the strike landed ${(1000 * off).toFixed(2)} mm from the centre`);
-    const s = await dbg(() => ({ bodies: window.splitterDebug.bodies, loose: window.splitterDebug.loose }));
+    const s = await page.evaluate(() => ({ bodies: window.splitterDebug.bodies, loose: window.splitterDebug.loose }));
     console.log(JSON.stringify({ break: { seed, offMm: 1000 * off, ...s } }));
     assert.ok(s.bodies > 0 && s.loose === 0, `the loose pieces fall at the strike: ${JSON.stringify(s)}`);
   }
@@ -193,7 +192,7 @@ describe('keys, HUD and panel', () => {
     const rested = await page
       .waitForFunction(() => window.splitterDebug.sleeping === window.splitterDebug.bodies, null, { timeout: ms })
       .then(() => true, () => false);
-    return { rested, bodies: await dbg(() => window.splitterDebug.bodies), sleeping: await dbg(() => window.splitterDebug.sleeping) };
+    return { rested, bodies: await page.evaluate(() => window.splitterDebug.bodies), sleeping: await page.evaluate(() => window.splitterDebug.sleeping) };
   }
 
   test('once every piece has come to rest, nothing more is drawn', async () => {
@@ -205,9 +204,9 @@ describe('keys, HUD and panel', () => {
     const counts = await rest(120_000);
     assert.ok(counts.rested, `every piece comes to rest within 120 s: ${JSON.stringify(counts)}`);
     await sleep(1500);
-    const r0 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r0 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     await sleep(2000);
-    const r1 = await dbg(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
+    const r1 = await page.evaluate(() => [window.splitterDebug.frames, window.splitterDebug.renders]);
     assert.ok(r1[0] > r0[0] + 20, 'the loop keeps running');
     assert.equal(r1[1], r0[1], 'no frame drawn once the pieces rest');
     assert.match(await page.textContent('#stats'), /still: nothing to draw/);
@@ -228,7 +227,7 @@ describe('keys, HUD and panel', () => {
   });
 
   test('the HUD and the messages hide no glass, and the HUD says how velocity shapes the break', async () => {
-    await dbg(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
+    await page.evaluate(() => window.splitterDebug.aim(window.splitterDebug.pane.width / 2, window.splitterDebug.pane.height / 2));
     await frames(page, 2);
     await page.mouse.click(12, 400); // the wall: "missed the glass"
     await page.waitForSelector('#message.shown');
@@ -257,11 +256,11 @@ describe('keys, HUD and panel', () => {
     }
     // M mutes and unmutes; the HUD says so.
     await page.keyboard.press('KeyM');
-    assert.equal((await dbg(() => window.splitterDebug.audio)).muted, true);
+    assert.equal((await page.evaluate(() => window.splitterDebug.audio)).muted, true);
     await frames(page, 1);
     assert.match(await page.textContent('#status'), /muted/);
     await page.keyboard.press('KeyM');
-    assert.equal((await dbg(() => window.splitterDebug.audio)).muted, false);
+    assert.equal((await page.evaluate(() => window.splitterDebug.audio)).muted, false);
     assert.deepEqual(problems, []);
   });
 });

@@ -28,16 +28,15 @@ let page;
 let problems;
 const scenes = {};
 
-const dbg = (f, arg) => page.evaluate(f, arg);
 
 /** Stands at `eye` looking at `at` (world), then waits for the new view to be drawn. */
 async function look(eye, at) {
-  await change(() => dbg(([e, a]) => window.splitterDebug.look(e, a), [eye, at]));
+  await change(() => page.evaluate(([e, a]) => window.splitterDebug.look(e, a), [eye, at]));
 }
 
 /** Does `act` and waits until the view has been drawn since (nothing is drawn while it is still). */
 async function change(act) {
-  const r = await dbg(() => window.splitterDebug.renders);
+  const r = await page.evaluate(() => window.splitterDebug.renders);
   await act();
   await page.waitForFunction((n) => window.splitterDebug.renders > n, r, { timeout: 120_000 });
   await settled();
@@ -52,8 +51,8 @@ async function settled() {
 
 /** The pane's centre and a point `distance` m from it, `degrees` off its normal, at eye height `y`. */
 async function poseAt(degrees, distance, y = 1.6, fx = 0.5, fy = 0.5) {
-  const o = await dbg(() => window.splitterDebug.paneOrigin);
-  const p = await dbg(() => window.splitterDebug.pane);
+  const o = await page.evaluate(() => window.splitterDebug.paneOrigin);
+  const p = await page.evaluate(() => window.splitterDebug.pane);
   const c = [o[0] + p.width * fx, o[1] + p.height * fy, o[2]];
   const a = (degrees * Math.PI) / 180;
   return { eye: [c[0] + distance * Math.sin(a), y, c[2] + distance * Math.cos(a)], at: c };
@@ -64,7 +63,7 @@ async function screenshot(name, note) {
   writeFileSync(join(OUT, `${name}.png`), png);
   // The README's copies (scripts/readme-pictures.sh): the same frame, smaller.
   writeFileSync(join(OUT, `${name}.jpg`), await page.screenshot({ type: 'jpeg', quality: 84 }));
-  const info = await dbg(() => ({
+  const info = await page.evaluate(() => ({
     ...window.splitterDebug.renderInfo,
     fragments: window.splitterDebug.fragments,
     crackSegments: window.splitterDebug.crackSegments,
@@ -77,7 +76,7 @@ async function screenshot(name, note) {
 
 async function setVelocity(v) {
   for (let i = 0; i < 150; i++) {
-    const now = await dbg(() => window.splitterDebug.velocity);
+    const now = await page.evaluate(() => window.splitterDebug.velocity);
     if (now === v) return;
     await page.keyboard.press(now < v ? 'Equal' : 'Minus');
   }
@@ -120,7 +119,7 @@ useApp({
   view: VIEW,
   opened: async (app) => {
     ({ page, problems } = app);
-    assert.equal(await dbg(() => window.splitterDebug.quality), 'high');
+    assert.equal(await page.evaluate(() => window.splitterDebug.quality), 'high');
   },
 });
 
@@ -133,11 +132,11 @@ describe('the look, in the high tier at 1280×720', () => {
   test('intact glass at 30°: the pane changes its screen rectangle clearly, and only there', async () => {
     const { eye, at } = await poseAt(30, 1.8);
     await look(eye, at);
-    const region = await dbg(() => window.splitterDebug.paneRegion());
+    const region = await page.evaluate(() => window.splitterDebug.paneRegion());
     const withGlass = await screenshot('intact-angle', 'intact pane, 30° off its normal, 1.8 m away');
-    await change(() => dbg(() => window.splitterDebug.showGlass(false)));
+    await change(() => page.evaluate(() => window.splitterDebug.showGlass(false)));
     const without = decodePng(await page.screenshot());
-    await change(() => dbg(() => window.splitterDebug.showGlass(true)));
+    await change(() => page.evaluate(() => window.splitterDebug.showGlass(true)));
     const inside = difference(withGlass, without, region);
     const wall = { x: region.x + region.width + 40, y: region.y + region.height * 0.3, width: 80, height: region.height * 0.4 };
     const outside = difference(withGlass, without, wall);
@@ -155,10 +154,10 @@ describe('the look, in the high tier at 1280×720', () => {
     await clickPane(page, 0.5, 0.5);
     await landed();
     await settled();
-    assert.ok((await dbg(() => window.splitterDebug.fragments)) > 20);
+    assert.ok((await page.evaluate(() => window.splitterDebug.fragments)) > 20);
     await screenshot('web-20', '20 m/s at the centre, 12° off the normal, 1.5 m away');
-    const o = await dbg(() => window.splitterDebug.paneOrigin);
-    const hit = await dbg(() => window.splitterDebug.lastHit);
+    const o = await page.evaluate(() => window.splitterDebug.paneOrigin);
+    const hit = await page.evaluate(() => window.splitterDebug.lastHit);
     const c = [o[0] + hit.x, o[1] + hit.y, o[2]];
     await look([c[0] + 0.11, c[1] + 0.06, c[2] + 0.24], [c[0] + 0.02, c[1] - 0.01, c[2]]);
     await screenshot('cracks-close', 'the same web from 25 cm, at an angle: crack walls through the 6 mm glass, the crushed spot');
@@ -168,19 +167,19 @@ describe('the look, in the high tier at 1280×720', () => {
   test('the break in slow motion: the pane changes more as the front runs out from the impact', async () => {
     const front = await poseAt(0, 1.3);
     await look(front.eye, front.at);
-    const region = await dbg(() => window.splitterDebug.paneRegion());
+    const region = await page.evaluate(() => window.splitterDebug.paneRegion());
     await page.keyboard.press('Space');
     await settled();
     const intact = decodePng(await page.screenshot());
     await page.keyboard.press('KeyY');
-    assert.equal((await dbg(() => window.splitterDebug.replay)).enabled, true);
+    assert.equal((await page.evaluate(() => window.splitterDebug.replay)).enabled, true);
     await clickPane(page, 0.5, 0.5);
-    const r = await dbg(() => window.splitterDebug.replay);
+    const r = await page.evaluate(() => window.splitterDebug.replay);
     assert.ok(r.active && r.duration > 2e-4 && r.duration < 3e-3, JSON.stringify(r));
     await landed();
     const shares = [];
     for (const f of [0.08, 0.3, 0.6, 1]) {
-      await change(() => dbg((x) => window.splitterDebug.replayAt(x), f));
+      await change(() => page.evaluate((x) => window.splitterDebug.replayAt(x), f));
       const png = f === 0.3 ? await screenshot('slow-motion', 'a 20 m/s break at 30 % of its 0.5 ms, slowed 2000 times') : decodePng(await page.screenshot());
       shares.push(difference(intact, png, region).changed);
     }
@@ -198,17 +197,17 @@ describe('the look, in the high tier at 1280×720', () => {
     await clickPane(page, 0.5, 0.5);
     await landed();
     // Knocked out towards the player (the push follows the view): look back into the room.
-    const o = await dbg(() => window.splitterDebug.paneOrigin);
-    const p = await dbg(() => window.splitterDebug.pane);
+    const o = await page.evaluate(() => window.splitterDebug.paneOrigin);
+    const p = await page.evaluate(() => window.splitterDebug.pane);
     const cx = o[0] + p.width / 2;
     await look(front.eye, [cx, 1.0, o[2] + 3]);
     await page.keyboard.press('KeyR');
-    const bodies = await dbg(() => window.splitterDebug.bodies);
+    const bodies = await page.evaluate(() => window.splitterDebug.bodies);
     assert.ok(bodies > 100, `${bodies} pieces fall`);
-    await dbg(() => window.splitterDebug.advance(480));
+    await page.evaluate(() => window.splitterDebug.advance(480));
     await look([cx + 0.3, 0.42, o[2] + 1.45], [cx - 0.12, 0.0, o[2] + 0.85]);
     await screenshot('shards-floor', `${bodies} pieces of a 30 m/s hit at rest on the floor (one merged mesh)`);
-    const shardCalls = await dbg(() => window.splitterDebug.drawCalls('shards'));
+    const shardCalls = await page.evaluate(() => window.splitterDebug.drawCalls('shards'));
     scenes['shards-floor'].shardCalls = shardCalls;
     assert.ok(shardCalls <= 10, `${bodies} falling pieces take ${shardCalls} draw calls`);
     assert.deepEqual(problems, []);
@@ -223,14 +222,14 @@ describe('the look, in the high tier at 1280×720', () => {
     await setVelocity(18);
     await clickPane(page, 0.5, 0.5);
     await landed();
-    assert.equal(await dbg(() => window.splitterDebug.loose), 0, 'the film holds every piece');
+    assert.equal(await page.evaluate(() => window.splitterDebug.loose), 0, 'the film holds every piece');
     await setVelocity(34);
     await clickPane(page, 0.5, 0.5);
     await landed();
-    assert.ok((await dbg(() => window.splitterDebug.loose)) > 0, 'the second hit punches a hole');
+    assert.ok((await page.evaluate(() => window.splitterDebug.loose)) > 0, 'the second hit punches a hole');
     await page.keyboard.press('KeyR');
-    await change(() => dbg(() => window.splitterDebug.advance(240)));
-    assert.ok((await dbg(() => window.splitterDebug.fragments)) > 20, 'the film holds the cracked glass around the hole');
+    await change(() => page.evaluate(() => window.splitterDebug.advance(240)));
+    assert.ok((await page.evaluate(() => window.splitterDebug.fragments)) > 20, 'the film holds the cracked glass around the hole');
     await screenshot('laminated-punch', 'laminated glass hit at 18 m/s, then at 34 m/s at the same spot: the web held in the film, the punched disc knocked out');
     assert.deepEqual(problems, []);
   });
@@ -243,16 +242,16 @@ describe('the look, in the high tier at 1280×720', () => {
     await clickPane(page, 0.45, 0.55);
     await landed();
     await settled();
-    assert.ok((await dbg(() => window.splitterDebug.fragments)) > 20_000);
+    assert.ok((await page.evaluate(() => window.splitterDebug.fragments)) > 20_000);
     await screenshot('tempered', '100 m/s on tempered glass: the whole pane diced, still in the frame');
     // The diced pane's own draw calls, and those of the dice falling (one
     // merged mesh moved on the GPU); the transmission pass that draws the
     // room again for all glass is the room's.
-    const paneCalls = await dbg(() => window.splitterDebug.drawCalls('pane'));
+    const paneCalls = await page.evaluate(() => window.splitterDebug.drawCalls('pane'));
     await change(() => page.keyboard.press('KeyR'));
-    const dice = await dbg(() => window.splitterDebug.debris);
-    const debrisCalls = await dbg(() => window.splitterDebug.drawCalls('debris'));
-    const scene = await dbg(() => window.splitterDebug.renderInfo);
+    const dice = await page.evaluate(() => window.splitterDebug.debris);
+    const debrisCalls = await page.evaluate(() => window.splitterDebug.drawCalls('debris'));
+    const scene = await page.evaluate(() => window.splitterDebug.renderInfo);
     console.log(JSON.stringify({ temperedCalls: { pane: paneCalls, fallingDice: debrisCalls, dice, scene } }));
     assert.ok(paneCalls <= 10, `the 40 000-dice pane takes ${paneCalls} draw calls`);
     assert.ok(dice > 20_000 && debrisCalls <= 10, `${dice} falling dice take ${debrisCalls} draw calls`);
