@@ -1,5 +1,5 @@
 // The simulator: ties the engine to the views, the input and the frame
-// loop. One App per page; a pane-size or glass change swaps the engine and
+// loop (its parts with one job each are in app/). One App per page; a pane-size or glass change swaps the engine and
 // the views that depend on it.
 //
 // A strike is handled in two parts. In the click handler: the engine's
@@ -17,9 +17,8 @@ import * as THREE from 'three';
 import { Engine, type GlassKind, type HitKind, type Release, type Room, type Vec3 } from './engine';
 import { BreakFx, crackLook } from './fx';
 import { Hud, type HudState } from './hud';
-import { rayDistance, type Aabb } from './input/collide';
+import type { Aabb } from './input/collide';
 import { Controls } from './input/controls';
-import { isTyping } from './input/focus';
 import { Panel, type PanelParams } from './panel';
 import type { Quality } from './quality';
 import { DebrisView } from './scene/debris';
@@ -29,8 +28,12 @@ import { PaneBuild, ShardCache } from './scene/shardCache';
 import { splitShard, type SplitShard } from './scene/shardGeometry';
 import { ShardsView } from './scene/shards';
 import { Stage } from './scene/stage';
-import { Recent } from './stats';
 import { fence, type StrikeTiming } from './timing';
+import { FrameRates } from './app/frameRates';
+import { bindKeys } from './app/keys';
+import { MeshSchedule } from './app/meshSchedule';
+import { PhysicsClock, STEP } from './app/physicsClock';
+import { placeBeforePane, walkerColliders } from './app/walkerView';
 
 export type { StrikeTiming } from './timing';
 
@@ -41,23 +44,6 @@ export function maxVelocity(glass: GlassKind): number {
   // at the centre, some seeds above 55): 40 m/s would rarely break it.
   return glass === 'tempered' ? 120 : 40;
 }
-const STEP = 1 / 60;
-const MAX_STEPS_PER_FRAME = 8;
-/**
- * Physics time per frame (ms) after which the rest waits for the next frame:
- * at least 14 ms, up to 60 % of a slow frame (so slow rendering does not
- * also slow the fall to a crawl), at most 120 ms.
- */
-function stepBudgetMs(frameMs: number): number {
-  return Math.min(120, Math.max(14, 0.6 * frameMs));
-}
-/** Time per frame for reading new fragments after a strike, ms. */
-function buildBudgetMs(frameMs: number): number {
-  return Math.min(60, Math.max(8, 0.5 * frameMs));
-}
-/** Simulated time the physics may lag behind before it slows down instead. */
-const MAX_LAG = 0.25;
-
 export type HitResult =
   | { kind: 'miss' }
   | { kind: 'hole' }
@@ -105,28 +91,15 @@ export class App {
   private debris: DebrisView;
   private readonly cache = new ShardCache();
   /** The pane mesh being rebuilt after a strike, a slice per frame. */
-  private build: PaneBuild | null = null;
-  private buildFrames = 0;
-  private buildSyncMs = 0;
-  /** The strike whose deferred work is still running (its timing is completed then). */
-  private buildTiming: StrikeTiming | null = null;
+  private readonly meshBuild = new MeshSchedule();
   /** A strike broke the glass and the pieces it freed leave the pane when its build lands. */
   private releasePending = false;
   private colliders: Aabb[] = [];
   private readonly raycaster = new THREE.Raycaster();
   private readonly fenced: boolean;
   private lastTime = -1;
-  private acc = 0;
-  private frames = 0;
-  private rendered = 0;
-  /** Frames that had something new to draw (drawn, or waiting for the GPU). */
-  private wanted = 0;
-  private fpsTime = 0;
-  /** Frames (of the loop) per second over the last full second. */
-  fps = 0;
-  /** Full renders per second over the last full second (0 while the view is still). */
-  renderFps = 0;
-  readonly stepTimes = new Recent(120);
+  private readonly clock = new PhysicsClock();
+  private readonly rates = new FrameRates();
   lastStrike: StrikeTiming | null = null;
   /** Filled in place each frame (no allocation in the loop). */
   private readonly hudState: HudState = {
@@ -143,8 +116,6 @@ export class App {
     replaying: false,
   };
   lastHit: LastHit | null = null;
-  /** Frames rendered so far. */
-  frameCount = 0;
 
   constructor(canvas: HTMLCanvasElement, hudRoot: HTMLElement, quality: Quality, release: Release = 'onStrike') {
     this.params.release = release;
@@ -187,11 +158,44 @@ export class App {
     this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
     this.debris = new DebrisView(this.fx.mats, this.engine.room);
     this.attach();
-    this.bindKeys();
+    bindKeys(this.stage.renderer.domElement, {
+      effectsKey: (e) => {
+        if (!this.fx.key(e)) return false;
+        this.params.slowMotion = this.fx.replay.enabled;
+        this.params.muted = this.fx.audio.muted;
+        this.panel.refresh();
+        return true;
+      },
+      reset: () => this.reset(),
+      knockOut: () => this.knockOut(),
+      lock: () => this.controls.lock(),
+      unlock: () => this.controls.unlock(),
+      nudgeVelocity: (delta) => this.setVelocity(this.params.velocity + delta),
+    });
     window.addEventListener('resize', () => this.stage.resize());
   }
 
   // ---- state read by the HUD and the debug hooks ----
+
+  /** Frames (of the loop) per second over the last full second. */
+  get fps(): number {
+    return this.rates.fps;
+  }
+
+  /** Full renders per second over the last full second (0 while the view is still). */
+  get renderFps(): number {
+    return this.rates.renderFps;
+  }
+
+  /** Frames of the loop so far. */
+  get frameCount(): number {
+    return this.rates.frameCount;
+  }
+
+  /** Duration of the recent physics steps, ms. */
+  get stepTimes(): PhysicsClock['stepTimes'] {
+    return this.clock.stepTimes;
+  }
 
   get room(): Room {
     return this.engine.room;
@@ -251,7 +255,7 @@ export class App {
 
   /** True while the merged pane mesh is behind the engine. */
   get building(): boolean {
-    return this.build !== null;
+    return this.meshBuild.pending;
   }
 
   /** Centre of mass (pane frame x, y) of every loose piece still in place. */
@@ -506,7 +510,7 @@ export class App {
           height,
         });
         this.shardsView.sync(bodies);
-        this.acc = 0;
+        this.clock.reset();
       }
     }
     if (n > 0) {
@@ -534,13 +538,7 @@ export class App {
 
   /** Takes n physics steps at once, timing each (ms); for benchmarks. */
   stepTimed(n: number): number[] {
-    const times: number[] = [];
-    for (let i = 0; i < n; i++) {
-      const t0 = performance.now();
-      this.engine.step();
-      times.push(performance.now() - t0);
-    }
-    for (const t of times) this.stepTimes.push(t);
+    const times = this.clock.timed(n, () => this.engine.step());
     this.shardsView.sync(this.engine.bodies());
     this.debris.advance(n * STEP);
     this.stage.shadowsDirty();
@@ -579,8 +577,7 @@ export class App {
     this.shardsView.dispose();
     this.debris.dispose();
     this.cache.clear();
-    this.build = null;
-    this.buildTiming = null;
+    this.meshBuild.clear();
     this.releasePending = false;
     this.engine = engine;
     this.roomView = buildRoom(engine.room);
@@ -616,31 +613,24 @@ export class App {
 
   /** Starts rebuilding the merged pane mesh from the engine's fragments. */
   private startBuild(timing: StrikeTiming | null): void {
-    this.build = new PaneBuild(this.engine, this.cache);
-    this.buildFrames = 0;
-    this.buildSyncMs = 0;
-    this.buildTiming = timing;
+    this.meshBuild.start(new PaneBuild(this.engine, this.cache), timing);
+  }
+
+  /** Syncs the held glass, unless a pending release does it itself (`Engine.struck`). */
+  private get syncHeld(): (() => number) | null {
+    return this.releasePending ? null : () => this.engine.syncWorld();
   }
 
   /** One frame's share of the deferred work. */
   private continueBuild(frameMs: number): void {
-    const build = this.build;
-    if (!build) return;
-    this.buildFrames++;
-    const t0 = performance.now();
-    // A pending release syncs the held glass itself (`Engine.struck`).
-    if (!this.releasePending) this.buildSyncMs += this.engine.syncWorld();
-    const spent = performance.now() - t0;
-    if (build.step(Math.max(0, buildBudgetMs(frameMs) - spent))) this.landBuild(build);
+    const done = this.meshBuild.slice(frameMs, this.syncHeld);
+    if (done) this.landBuild(done);
   }
 
   /** Finishes any deferred work now (before reading or dropping pieces). */
   private finishBuild(): void {
-    const build = this.build;
-    if (!build) return;
-    if (!this.releasePending) this.buildSyncMs += this.engine.syncWorld();
-    build.step(Infinity);
-    this.landBuild(build);
+    const done = this.meshBuild.finish(this.syncHeld);
+    if (done) this.landBuild(done);
   }
 
   private landBuild(build: PaneBuild): void {
@@ -649,15 +639,7 @@ export class App {
     this.cache.prune(build.ids);
     build.ms += performance.now() - t0;
     this.stage.invalidate();
-    const timing = this.buildTiming;
-    if (timing) {
-      timing.syncMs = this.buildSyncMs;
-      timing.meshMs = build.ms;
-      timing.meshRead = build.read;
-      timing.meshFrames = this.buildFrames;
-    }
-    this.build = null;
-    this.buildTiming = null;
+    const timing = this.meshBuild.landed(build);
     if (this.releasePending) {
       // Every fragment's solid is in the cache now, the freed pieces' too.
       this.releasePending = false;
@@ -692,20 +674,8 @@ export class App {
     if (this.debris.advance(dt)) this.stage.invalidate();
     if (this.fx.advance(dt)) this.stage.invalidate();
     const drawn = this.stage.renderIfNeeded(stepped ? 2 : 1);
-    if (drawn === 'drawn') this.rendered++;
-    if (drawn !== 'still') this.wanted++;
-    this.frameCount++;
-    this.frames++;
-    if (now - this.fpsTime >= 1000) {
-      this.fps = (this.frames * 1000) / (now - this.fpsTime);
-      this.renderFps = (this.rendered * 1000) / (now - this.fpsTime);
-      // Resolution follows the render rate while the view keeps changing.
-      if (this.fpsTime > 0 && this.wanted >= 0.8 * this.frames) this.stage.adapt(this.renderFps);
-      this.frames = 0;
-      this.rendered = 0;
-      this.wanted = 0;
-      this.fpsTime = now;
-    }
+    // Resolution follows the render rate while the view keeps changing.
+    this.rates.count(now, drawn, (fps) => this.stage.adapt(fps));
     const h = this.hudState;
     h.velocity = this.params.velocity;
     h.glass = this.engine.glass;
@@ -724,21 +694,10 @@ export class App {
   /** Steps the falling bodies; true when it took a step. */
   private stepPhysics(dt: number): boolean {
     if (this.shardsView.count === 0 || this.engine.sleepingCount() >= this.shardsView.count) {
-      this.acc = 0;
+      this.clock.reset();
       return false;
     }
-    this.acc = Math.min(this.acc + dt, MAX_LAG);
-    let steps = 0;
-    const start = performance.now();
-    while (this.acc >= STEP && steps < MAX_STEPS_PER_FRAME) {
-      const t0 = performance.now();
-      this.engine.step();
-      const t1 = performance.now();
-      this.stepTimes.push(t1 - t0);
-      this.acc -= STEP;
-      steps++;
-      if (t1 - start > stepBudgetMs(dt * 1000)) break;
-    }
+    const steps = this.clock.advance(dt, () => this.engine.step());
     // Only a piece that moved is worth a new frame.
     const moved = steps > 0 && this.shardsView.sync({ transforms: this.engine.bodyTransforms() });
     if (moved) this.stage.shadowsDirty();
@@ -771,83 +730,16 @@ export class App {
     this.paneView.setCracks(new Float32Array(0));
     this.paneView.clearImpacts();
     this.stage.invalidate();
-    this.colliders = colliders(room, this.paneSize);
+    this.colliders = walkerColliders(room, this.paneSize);
     this.controls.setColliders(this.colliders);
-    this.placeCamera();
+    placeBeforePane(this.controls, this.stage.camera, room, this.paneSize, this.colliders);
   }
 
   private detach(): void {
     this.stage.scene.remove(this.roomView.group, this.paneView.group, this.shardsView.group, this.debris.object);
   }
-
-  /**
-   * A few steps in front of the window, looking at its centre, far enough
-   * back that the whole pane is in view below the HUD's top strip.
-   */
-  private placeCamera(): void {
-    const o = this.engine.room.paneOrigin;
-    const { width, height, thickness } = this.paneSize;
-    const cx = o[0] + width / 2;
-    const front = o[2] + thickness / 2;
-    const free = rayDistance(this.colliders, [cx, 1.2, front + 0.05], [0, 0, 1]);
-    const cam = this.stage.camera;
-    const tanV = Math.tan(THREE.MathUtils.degToRad(cam.fov / 2));
-    const fit = Math.max(height / 2 / (0.74 * tanV), width / 2 / (0.9 * tanV * cam.aspect));
-    const dist = Math.max(0.6, Math.min(Math.max(1.6, fit), free - 0.6));
-    this.controls.place(
-      new THREE.Vector3(cx, 0, front + dist),
-      new THREE.Vector3(cx, o[1] + height / 2, front),
-    );
-    this.controls.settle();
-  }
-
-  private bindKeys(): void {
-    window.addEventListener('keydown', (e) => {
-      if (isTyping(e)) return;
-      if (this.fx.key(e)) {
-        this.params.slowMotion = this.fx.replay.enabled;
-        this.params.muted = this.fx.audio.muted;
-        this.panel.refresh();
-      } else if (e.code === 'Space') {
-        e.preventDefault();
-        if (!e.repeat) this.reset();
-      } else if (e.code === 'KeyR') {
-        if (!e.repeat) this.knockOut();
-      } else if (e.code === 'KeyL') {
-        this.controls.lock();
-      } else if (e.code === 'Escape') {
-        this.controls.unlock(); // browsers do it themselves; this is for the rest
-      } else if (e.key === '+' || e.key === '=' || e.code === 'NumpadAdd') {
-        this.setVelocity(this.params.velocity + 1);
-      } else if (e.key === '-' || e.code === 'NumpadSubtract') {
-        this.setVelocity(this.params.velocity - 1);
-      }
-    });
-    this.stage.renderer.domElement.addEventListener(
-      'wheel',
-      (e) => {
-        e.preventDefault();
-        if (e.deltaY !== 0) this.setVelocity(this.params.velocity + (e.deltaY < 0 ? 1 : -1));
-      },
-      { passive: false },
-    );
-  }
 }
 
 function splitFallen(engine: Engine, index: number): SplitShard {
   return splitShard(engine.fallen(index));
-}
-
-/** The room's boxes and the glass itself, as walker colliders. */
-function colliders(room: Room, pane: { width: number; height: number; thickness: number }): Aabb[] {
-  const out: Aabb[] = room.boxes.map((b) => ({
-    min: [b.center[0] - b.half[0], b.center[1] - b.half[1], b.center[2] - b.half[2]],
-    max: [b.center[0] + b.half[0], b.center[1] + b.half[1], b.center[2] + b.half[2]],
-  }));
-  const o = room.paneOrigin;
-  out.push({
-    min: [o[0], o[1], o[2] - pane.thickness / 2],
-    max: [o[0] + pane.width, o[1] + pane.height, o[2] + pane.thickness / 2],
-  });
-  return out;
 }
