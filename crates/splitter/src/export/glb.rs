@@ -19,7 +19,7 @@ use serde_json::{json, Value};
 
 const ARRAY_BUFFER: u32 = 34962;
 const ELEMENT_ARRAY_BUFFER: u32 = 34963;
-const FLOAT: u32 = 5126;
+pub(super) const FLOAT: u32 = 5126;
 const UNSIGNED_INT: u32 = 5125;
 const GLB_MAGIC: u32 = 0x4654_6C67;
 const CHUNK_JSON: u32 = 0x4E4F_534A;
@@ -31,12 +31,12 @@ pub fn glb(fracture: &Fracture) -> Vec<u8> {
     for fragment in fracture.fragments() {
         doc.add_shard(&Shard::of(fragment, fracture.pane()));
     }
-    doc.into_glb(crack_extras(fracture))
+    doc.into_glb("pane", crack_extras(fracture), None)
 }
 
 /// The scene's extras: the cracks and when they formed (see the module
 /// docs), in single precision.
-fn crack_extras(fracture: &Fracture) -> Value {
+pub(super) fn crack_extras(fracture: &Fracture) -> Value {
     let single = |v: f64| json!(v as f32);
     let cracks: Vec<Value> = fracture
         .cracks()
@@ -57,7 +57,7 @@ fn crack_extras(fracture: &Fracture) -> Value {
 
 /// The glTF JSON being built and its binary buffer.
 #[derive(Default)]
-struct Document {
+pub(super) struct Document {
     buffer: Vec<u8>,
     views: Vec<Value>,
     accessors: Vec<Value>,
@@ -66,18 +66,37 @@ struct Document {
 }
 
 impl Document {
-    fn add_shard(&mut self, shard: &Shard) {
-        let mesh = &shard.mesh;
+    /// Adds `shard` as a node and mesh, its vertices in the pane frame;
+    /// returns the node's index.
+    pub(super) fn add_shard(&mut self, shard: &Shard) -> usize {
+        self.add_shard_mesh(shard, &shard.mesh)
+    }
+
+    /// Adds `shard` as a node with `mesh` (the shard's surface in whatever
+    /// frame the node is placed in); returns the node's index.
+    pub(super) fn add_shard_mesh(&mut self, shard: &Shard, mesh: &ShardMesh) -> usize {
         let (min, max) = bounds(mesh);
         let count = mesh.vertex_count();
-        let position = self.accessor(floats(&mesh.positions), ARRAY_BUFFER, FLOAT, count, "VEC3");
+        let position = self.accessor(
+            floats(&mesh.positions),
+            Some(ARRAY_BUFFER),
+            FLOAT,
+            count,
+            "VEC3",
+        );
         self.accessors[position]["min"] = json!(min);
         self.accessors[position]["max"] = json!(max);
-        let normal = self.accessor(floats(&mesh.normals), ARRAY_BUFFER, FLOAT, count, "VEC3");
-        let uv = self.accessor(floats(&mesh.uvs), ARRAY_BUFFER, FLOAT, count, "VEC2");
+        let normal = self.accessor(
+            floats(&mesh.normals),
+            Some(ARRAY_BUFFER),
+            FLOAT,
+            count,
+            "VEC3",
+        );
+        let uv = self.accessor(floats(&mesh.uvs), Some(ARRAY_BUFFER), FLOAT, count, "VEC2");
         let indices = self.accessor(
             mesh.indices.iter().flat_map(|i| i.to_le_bytes()).collect(),
-            ELEMENT_ARRAY_BUFFER,
+            Some(ELEMENT_ARRAY_BUFFER),
             UNSIGNED_INT,
             mesh.indices.len(),
             "SCALAR",
@@ -102,23 +121,39 @@ impl Document {
                 "mass_kg": shard.mass.mass,
             },
         }));
+        self.nodes.len() - 1
+    }
+
+    /// The accessors' JSON, to add `min` and `max` to.
+    pub(super) fn accessors_mut(&mut self) -> &mut [Value] {
+        &mut self.accessors
+    }
+
+    /// Node `index`'s JSON, to add a transform or extras to.
+    pub(super) fn node_mut(&mut self, index: usize) -> &mut Value {
+        &mut self.nodes[index]
     }
 
     /// Appends `bytes` as a buffer view with one accessor; returns its index.
-    fn accessor(
+    /// `target` is `None` for data no vertex shader reads (animation
+    /// keyframes: glTF forbids a target on their buffer views).
+    pub(super) fn accessor(
         &mut self,
         bytes: Vec<u8>,
-        target: u32,
+        target: Option<u32>,
         component: u32,
         count: usize,
         kind: &str,
     ) -> usize {
-        self.views.push(json!({
+        let mut view = json!({
             "buffer": 0,
             "byteOffset": self.buffer.len(),
             "byteLength": bytes.len(),
-            "target": target,
-        }));
+        });
+        if let Some(target) = target {
+            view["target"] = json!(target);
+        }
+        self.views.push(view);
         self.buffer.extend_from_slice(&bytes);
         self.accessors.push(json!({
             "bufferView": self.views.len() - 1,
@@ -129,12 +164,19 @@ impl Document {
         self.accessors.len() - 1
     }
 
-    fn into_glb(self, scene_extras: Value) -> Vec<u8> {
-        let root = json!({
+    /// The `.glb` bytes: one scene named `scene` of every node, with
+    /// `scene_extras`, and `animations` when given.
+    pub(super) fn into_glb(
+        self,
+        scene: &str,
+        scene_extras: Value,
+        animations: Option<Value>,
+    ) -> Vec<u8> {
+        let mut root = json!({
             "asset": { "version": "2.0", "generator": concat!("splitter ", env!("CARGO_PKG_VERSION")) },
             "scene": 0,
             "scenes": [{
-                "name": "pane",
+                "name": scene,
                 "nodes": (0..self.nodes.len()).collect::<Vec<_>>(),
                 "extras": scene_extras,
             }],
@@ -154,6 +196,9 @@ impl Document {
             "bufferViews": self.views,
             "buffers": [{ "byteLength": self.buffer.len() }],
         });
+        if let Some(animations) = animations {
+            root["animations"] = animations;
+        }
         let mut json = serde_json::to_vec(&root).unwrap_or_default();
         pad(&mut json, b' ');
         let mut bin = self.buffer;
@@ -172,7 +217,7 @@ impl Document {
     }
 }
 
-fn floats(values: &[f32]) -> Vec<u8> {
+pub(super) fn floats(values: &[f32]) -> Vec<u8> {
     values.iter().flat_map(|v| v.to_le_bytes()).collect()
 }
 
