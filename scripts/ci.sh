@@ -47,7 +47,14 @@ cargo run --release -q -p splitter-cli -- break --seed 13 -o target/gltf/laminat
     --glass laminated --velocity 35
 cargo run --release -q -p splitter-cli -- break --seed 14 -o target/gltf/tempered.glb \
     --glass tempered --velocity 100
+cargo run --release -q -p splitter-cli -- simulate --seed 2 --velocity 25 --seconds 4 \
+    -o target/gltf/fall.glb
+cargo run --release -q -p splitter-cli -- simulate --seed 6 --strike 0.7,0.7,35 \
+    --strike 0.3,1.1,12 --shard-contacts --convex-parts --seconds 2 -o target/gltf/fall-contacts.glb
 node scripts/validate-gltf.mjs target/gltf/*.glb
+
+step "animated fall plays in three.js (GLTFLoader, AnimationMixer: one clip, a track per falling shard, the simulator's final poses)"
+node scripts/check-fall-gltf.mjs target/gltf/fall.glb target/gltf/fall-contacts.glb
 
 step "browser module (wasm-bindgen, wasm-opt)"
 bash scripts/build-wasm.sh

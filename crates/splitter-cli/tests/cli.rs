@@ -339,13 +339,20 @@ fn simulate_writes_a_fall_summary_measured_from_the_final_poses() {
 fn simulate_rejects_bad_input_with_exit_code_2() {
     let dir = scratch("simulate-bad");
     let glb = dir.join("fall.glb");
+    let svg = dir.join("fall.svg");
+    let txt = dir.join("fall.txt");
     for args in [
         vec!["simulate", "--seconds", "0"],
         vec!["simulate", "--seconds", "nan"],
         vec!["simulate", "--projectile-mass", "-1"],
         vec!["simulate", "--velocity", "-3"],
         vec!["simulate", "--release", "later"],
-        vec!["simulate", "-o", glb.to_str().unwrap()],
+        vec!["simulate", "-o", svg.to_str().unwrap()],
+        vec!["simulate", "-o", txt.to_str().unwrap()],
+        vec!["simulate", "--seconds", "61", "-o", glb.to_str().unwrap()],
+        vec!["simulate", "--seconds", "-1", "-o", glb.to_str().unwrap()],
+        vec!["simulate", "--seconds", "inf", "-o", glb.to_str().unwrap()],
+        vec!["simulate", "--seconds", "nan", "-o", glb.to_str().unwrap()],
     ] {
         let out = splitter(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
@@ -356,5 +363,191 @@ fn simulate_rejects_bad_input_with_exit_code_2() {
             stderr(&out)
         );
     }
-    assert!(!glb.exists());
+    assert!(!glb.exists() && !svg.exists() && !txt.exists());
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "nothing written"
+    );
+}
+
+/// The JSON chunk of a `.glb` and its binary chunk.
+fn glb_chunks(bytes: &[u8]) -> (serde_json::Value, &[u8]) {
+    let word = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    assert_eq!(&bytes[0..4], b"glTF");
+    assert_eq!(word(8), bytes.len());
+    let json_len = word(12);
+    let json = serde_json::from_slice(&bytes[20..20 + json_len]).unwrap();
+    (json, &bytes[28 + json_len..])
+}
+
+/// Accessor `index` of a `.glb` as floats.
+fn glb_floats(json: &serde_json::Value, bin: &[u8], index: usize) -> Vec<f32> {
+    let accessor = &json["accessors"][index];
+    let view = &json["bufferViews"][accessor["bufferView"].as_u64().unwrap() as usize];
+    let start = view["byteOffset"].as_u64().unwrap() as usize;
+    let len = view["byteLength"].as_u64().unwrap() as usize;
+    bin[start..start + len]
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes(b.try_into().unwrap()))
+        .collect()
+}
+
+#[test]
+fn simulate_writes_an_animated_glb_with_a_30_hz_track_per_falling_shard() {
+    let dir = scratch("simulate-glb");
+    let path = dir.join("fall.glb");
+    let out = splitter(&[
+        "simulate",
+        "--velocity",
+        "25",
+        "--seed",
+        "2",
+        "--seconds",
+        "3",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&path).unwrap();
+    let (json, bin) = glb_chunks(&bytes);
+    let animation = &json["animations"][0];
+    assert_eq!(animation["name"], "fall");
+    assert_eq!(json["animations"].as_array().unwrap().len(), 1);
+    let nodes = json["nodes"].as_array().unwrap();
+    let falling: Vec<usize> = (0..nodes.len())
+        .filter(|&i| nodes[i]["extras"].get("end_pose").is_some())
+        .collect();
+    assert!(falling.len() > 5, "{} falling", falling.len());
+    assert!(falling.len() < nodes.len(), "some glass stays held");
+    let channels = animation["channels"].as_array().unwrap();
+    assert_eq!(channels.len(), 2 * falling.len());
+    let mut moved = 0;
+    for channel in channels {
+        let node = channel["target"]["node"].as_u64().unwrap() as usize;
+        assert!(falling.contains(&node), "held glass is static");
+        let sampler = &animation["samplers"][channel["sampler"].as_u64().unwrap() as usize];
+        assert_eq!(sampler["interpolation"], "LINEAR");
+        let input = sampler["input"].as_u64().unwrap() as usize;
+        let times = glb_floats(&json, bin, input);
+        assert_eq!(json["accessors"][input]["min"][0].as_f64(), Some(0.0));
+        assert_eq!(
+            json["accessors"][input]["max"][0].as_f64().unwrap() as f32,
+            3.0
+        );
+        assert!(times.windows(2).all(|w| w[1] > w[0]), "strictly increasing");
+        // Kept keyframes lie on the 30 Hz grid.
+        assert!(times
+            .iter()
+            .all(|t| ((t * 30.0).round() - t * 30.0).abs() < 1e-3));
+        let output = glb_floats(&json, bin, sampler["output"].as_u64().unwrap() as usize);
+        let end_pose = &nodes[node]["extras"]["end_pose"];
+        if channel["target"]["path"] == "rotation" {
+            assert_eq!(output.len(), 4 * times.len());
+            for q in output.chunks_exact(4) {
+                let norm = q.iter().map(|v| v * v).sum::<f32>().sqrt();
+                assert!((norm - 1.0).abs() < 1e-5, "{q:?}");
+            }
+            // The last keyframe is the simulator's final rotation, bit for
+            // bit (serde_json's parser may miss the nearest double by an
+            // ulp, so the JSON's numbers are compared in single precision).
+            let last = &output[output.len() - 4..];
+            let end: Vec<f32> = (0..4)
+                .map(|k| end_pose["rotation"][k].as_f64().unwrap() as f32)
+                .collect();
+            assert_eq!(last, end);
+        } else {
+            assert_eq!(output.len(), 3 * times.len());
+            let (first, last) = (&output[..3], &output[output.len() - 3..]);
+            if (0..3).any(|k| (first[k] - last[k]).abs() > 0.1) {
+                moved += 1;
+            }
+        }
+    }
+    assert!(
+        moved * 2 > falling.len(),
+        "most shards fell: {moved} of {}",
+        falling.len()
+    );
+}
+
+#[test]
+fn simulate_glb_leaves_out_only_exact_repeats_of_shards_at_rest() {
+    let dir = scratch("simulate-glb-rest");
+    let path = dir.join("fall.glb");
+    let out = splitter(&[
+        "simulate",
+        "--velocity",
+        "25",
+        "--seed",
+        "2",
+        "--seconds",
+        "8",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&path).unwrap();
+    let (json, bin) = glb_chunks(&bytes);
+    let animation = &json["animations"][0];
+    let full = 8 * 30 + 1;
+    let mut shorter = 0;
+    for channel in animation["channels"].as_array().unwrap() {
+        let sampler = &animation["samplers"][channel["sampler"].as_u64().unwrap() as usize];
+        let times = glb_floats(&json, bin, sampler["input"].as_u64().unwrap() as usize);
+        let width = if channel["target"]["path"] == "rotation" {
+            4
+        } else {
+            3
+        };
+        let values = glb_floats(&json, bin, sampler["output"].as_u64().unwrap() as usize);
+        assert!(times.len() <= full);
+        if times.len() < full {
+            shorter += 1;
+        }
+        // Where a 30 Hz keyframe was left out, the keyframes either side of
+        // the gap are equal: the shard did not move in between.
+        for (k, w) in times.windows(2).enumerate() {
+            if w[1] - w[0] > 1.5 / 30.0 {
+                let (a, b) = (
+                    &values[k * width..][..width],
+                    &values[(k + 1) * width..][..width],
+                );
+                let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(a), bits(b), "a gap over a moving shard at {} s", w[0]);
+            }
+        }
+    }
+    assert!(
+        shorter > 0,
+        "after 8 s some shard is asleep and its repeats are left out"
+    );
+}
+
+#[test]
+fn simulate_glb_is_the_same_bytes_every_run() {
+    let dir = scratch("simulate-glb-twice");
+    let run = |name: &str| {
+        let path = dir.join(name);
+        let out = splitter(&[
+            "simulate",
+            "--strike",
+            "0.7,0.7,30",
+            "--strike",
+            "0.3,1.1,12",
+            "--seed",
+            "5",
+            "--seconds",
+            "2",
+            "--shard-contacts",
+            "--convex-parts",
+            "-o",
+            path.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        std::fs::read(path).unwrap()
+    };
+    let (a, b) = (run("a.glb"), run("b.glb"));
+    assert!(a.len() > 10_000);
+    assert!(a == b, "two runs of the same fall differ");
 }
