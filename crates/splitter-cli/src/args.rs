@@ -23,7 +23,7 @@ pub enum Command {
     /// Draw the report's gallery: patterns at 10, 13, 16, 19, 22, 25, 30 and 40 m/s.
     #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Gallery(GalleryArgs),
-    /// Strike a pane as `break` does and let the pieces fall in the room (rapier3d); writes a JSON summary of the fall.
+    /// Strike a pane as `break` does and let the pieces fall in the room (rapier3d); writes a JSON summary of the fall, or with -o FILE.glb the fall as an animated glTF.
     #[command(after_help = LIMITS_AND_EXIT_CODES)]
     Simulate(SimulateArgs),
     /// Time the pipeline (break decision to triangles) over many strikes; prints one JSON line.
@@ -133,7 +133,7 @@ pub enum ReleaseArg {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub strike: BreakArgs,
-    /// Simulated time after the last strike, seconds (0.1 to 600).
+    /// Simulated time after the last strike, seconds (0.1 to 600; at most 60 for a .glb).
     #[arg(
         long,
         default_value_t = 10.0,
