@@ -27,6 +27,21 @@ enum Hit {
     Edge(EdgeId, Point),
 }
 
+impl Hit {
+    /// True when this hit, at `t` along the segment (0 at its start, 1 at
+    /// its end), comes before `other` at `other_t`: the smaller `t`; at
+    /// an equal `t` a vertex before an edge, then the smaller id. A total
+    /// order on the hits, so the one kept does not depend on the order the
+    /// broad phase lists the candidates in.
+    fn precedes(self, t: f64, other: Hit, other_t: f64) -> bool {
+        let rank = |h: Hit| match h {
+            Hit::Vertex(v) => (0u8, v.0),
+            Hit::Edge(e, _) => (1u8, e.0),
+        };
+        t < other_t || (t == other_t && rank(self) < rank(other))
+    }
+}
+
 impl Arrangement {
     /// Grows a crack from vertex `from` straight towards `to` (metres).
     ///
@@ -66,12 +81,7 @@ impl Arrangement {
         let mut best: Option<(f64, Hit)> = None;
         let mut end_on: Option<(f64, EdgeId)> = None;
         let consider = |t: f64, hit: Hit, best: &mut Option<(f64, Hit)>| {
-            let better = match best {
-                None => true,
-                Some((bt, Hit::Edge(..))) => t < *bt || (t == *bt && matches!(hit, Hit::Vertex(_))),
-                Some((bt, Hit::Vertex(_))) => t < *bt,
-            };
-            if better {
+            if best.is_none_or(|(bt, b)| hit.precedes(t, b, bt)) {
                 *best = Some((t, hit));
             }
         };
@@ -128,7 +138,7 @@ impl Arrangement {
                 consider(t, Hit::Edge(e, a + (p - a) * t), &mut best);
             } else if near_p.overlaps(&Bounds::of(u, v)) {
                 let (_, d) = closest_on_segment(u, v, p);
-                if d <= tol && end_on.is_none_or(|(bd, _)| d < bd) {
+                if d <= tol && end_on.is_none_or(|(bd, be)| (d, e) < (bd, be)) {
                     end_on = Some((d, e));
                 }
             }
@@ -207,16 +217,17 @@ impl Arrangement {
     /// endpoint of `e` or of such an edge within `SNAP_REACH` tolerances of
     /// `x`, or `Some(None)` when there is none. `None` when `x` is clear.
     ///
+    /// Of vertices at the same distance, the one with the smaller id: the
+    /// order the candidates come in decides nothing.
+    ///
     /// Looks at `self.close` (filled around `x`).
     fn crowding(&self, e: EdgeId, x: Point) -> Option<Option<VertexId>> {
         let tol = self.tolerance;
         let near_x = Bounds::of(x, x).grown(tol);
         let mut crowded = false;
         let edge = self.edges[e.0 as usize];
-        let mut best = [edge.a, edge.b]
-            .map(|w| (self.position(w).distance(x), w))
-            .into_iter()
-            .min_by(|p, q| p.0.total_cmp(&q.0));
+        let ends = [edge.a, edge.b].map(|w| (self.position(w).distance(x), w));
+        let mut best = Some(if ends[1] < ends[0] { ends[1] } else { ends[0] });
         for n in &self.close {
             if n.id == e.0 || !near_x.overlaps(&Bounds::of(n.u, n.v)) {
                 continue;
@@ -225,7 +236,7 @@ impl Arrangement {
                 crowded = true;
                 for (w, wp) in [(n.edge.a, n.u), (n.edge.b, n.v)] {
                     let d = wp.distance(x);
-                    if best.is_none_or(|(bd, _)| d < bd) {
+                    if best.is_none_or(|(bd, bw)| (d, w) < (bd, bw)) {
                         best = Some((d, w));
                     }
                 }
@@ -541,6 +552,33 @@ mod tests {
         let near = Point::new(0.4 + 1e-9, 0.4 - 1e-9);
         assert_eq!(arr.extend(b, near), Step::Joined(v));
         assert!(arr.validate().is_ok());
+    }
+
+    #[test]
+    fn an_exact_tie_goes_to_the_smaller_id_whatever_the_broad_phase() {
+        // Two crack ends 1e-7 m either side of y = 0.5 (the tolerance is
+        // 1.41e-7 m): a crack along y = 0.5 passes within the tolerance of
+        // both at exactly the same point along it. The grid lists the later
+        // edge first, the all-pairs baseline the earlier one; both must
+        // join the vertex with the smaller id.
+        for broad_phase in [BroadPhase::Grid, BroadPhase::AllPairs] {
+            let pane = Pane::new(1.0, 1.0, 0.006);
+            let mut arr = Arrangement::new(&pane, 0.1, broad_phase).unwrap();
+            let ends = [(0.2, 0.5 - 1e-7), (0.8, 0.5 + 1e-7)].map(|(y0, y1)| {
+                let start = arr.insert_point(Point::new(0.5, y0)).unwrap();
+                let Step::Open(end) = arr.extend(start, Point::new(0.5, y1)) else {
+                    panic!()
+                };
+                end
+            });
+            assert!(ends[0] < ends[1]);
+            let a = arr.insert_point(Point::new(0.2, 0.5)).unwrap();
+            let step = arr.extend(a, Point::new(0.8, 0.5));
+            assert_eq!(step, Step::Joined(ends[0]), "{broad_phase:?}");
+            // Between the two ends, the nearer one is taken.
+            assert_eq!(arr.insert_point(Point::new(0.5, 0.5 + 4e-8)), Some(ends[1]));
+            assert!(arr.validate().is_ok());
+        }
     }
 
     #[test]

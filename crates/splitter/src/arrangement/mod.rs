@@ -539,9 +539,9 @@ impl Arrangement {
     }
 
     /// Adds the point `p` (on the pane, its edge included) as a vertex and
-    /// returns it: an existing vertex within the tolerance, or a new vertex
-    /// splitting the edge it lies on, or a new free vertex. `None` when `p`
-    /// is not finite or not on the pane.
+    /// returns it: an existing vertex within the tolerance (the nearest),
+    /// or a new vertex splitting the edge it lies on (the nearest), or a
+    /// new free vertex. `None` when `p` is not finite or not on the pane.
     pub fn insert_point(&mut self, p: Point) -> Option<VertexId> {
         if !p.is_finite() || !self.pane.contains(p) {
             return None;
@@ -555,17 +555,26 @@ impl Arrangement {
         {
             return Some(w);
         }
+        // The nearest vertex within the tolerance, else the nearest edge;
+        // at equal distances the smaller id, so the order the candidates
+        // come in decides nothing.
+        let mut nearest_vertex: Option<(f64, VertexId)> = None;
         let mut nearest_edge: Option<(f64, EdgeId)> = None;
         for &Near { id, edge, u, v } in &self.near {
             for (w, wp) in [(edge.a, u), (edge.b, v)] {
-                if wp.distance(p) <= tol {
-                    return Some(w);
+                let d = wp.distance(p);
+                if d <= tol && nearest_vertex.is_none_or(|best| (d, w) < best) {
+                    nearest_vertex = Some((d, w));
                 }
             }
             let (_, d) = crate::geometry::closest_on_segment(u, v, p);
-            if d <= tol && nearest_edge.is_none_or(|(best, _)| d < best) {
-                nearest_edge = Some((d, EdgeId(id)));
+            let e = EdgeId(id);
+            if d <= tol && nearest_edge.is_none_or(|best| (d, e) < best) {
+                nearest_edge = Some((d, e));
             }
+        }
+        if let Some((_, w)) = nearest_vertex {
+            return Some(w);
         }
         match nearest_edge {
             Some((_, e)) => {
