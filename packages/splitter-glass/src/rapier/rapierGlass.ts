@@ -342,9 +342,10 @@ export class RapierGlass {
     // Angular: I⁻¹ (r × J), pane frame, with J = (0, 0, out · impulse) at
     // the kick's point on the middle plane.
     const c = fallen.center;
-    const [rx, ry, rz] = kick ? [kick.x - c[3 * i]!, kick.y - c[3 * i + 1]!, -c[3 * i + 2]!] : [0, 0, 0];
+    // r × (0, 0, j): the lever's z part does not turn a push along z.
+    const [rx, ry] = kick ? [kick.x - c[3 * i]!, kick.y - c[3 * i + 1]!] : [0, 0];
     const j = out * impulse;
-    const torque = { x: ry * j - rz * 0, y: rz * 0 - rx * j, z: 0 };
+    const torque = { x: ry * j, y: -rx * j, z: 0 };
     const spin = inverseInertiaTimes(principalAxes(fallen.inertia, 6 * i), torque);
     const rate = Math.hypot(spin.x, spin.y, spin.z);
     const keep = rate > this.#maxSpin ? this.#maxSpin / rate : 1;
