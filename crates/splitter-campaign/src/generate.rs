@@ -74,7 +74,7 @@ fn any_pane(rng: &mut Random) -> Pane {
 /// The next strike on `fracture` (which has taken `earlier`): where, how
 /// fast, with which seed.
 pub fn strike(rng: &mut Random, fracture: &Fracture, earlier: &[Strike]) -> Strike {
-    let pane = *fracture.pane();
+    let pane = fracture.pane().clone();
     let at = point(rng, fracture, earlier);
     let velocity = match rng.below(10) {
         0 => MAX_VELOCITY,

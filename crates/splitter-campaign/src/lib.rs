@@ -119,7 +119,7 @@ pub fn run(seed: u64, index: u64) -> Run {
     let mut run = Run {
         case: Case {
             title: format!("campaign seed {seed} case {index}"),
-            pane,
+            pane: pane.clone(),
             actions: Vec::new(),
         },
         strikes: 0,

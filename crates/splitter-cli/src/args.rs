@@ -1,7 +1,7 @@
 //! Command-line arguments (clap).
 
 use clap::{Args, Parser, Subcommand};
-use splitter::{Glass, Pane, Point};
+use splitter::{Glass, Pane, Point, Shape};
 use std::path::PathBuf;
 
 /// Break glass panes: crack patterns, loose pieces, images and benchmarks.
@@ -75,12 +75,59 @@ pub struct PaneArgs {
     /// pieces, all loose) or laminated (pieces stay bonded; a hard hit punches a hole).
     #[arg(long, default_value = "annealed", value_name = "KIND")]
     pub glass: Glass,
+    /// The pane's outline, "X,Y X,Y X,Y …" in metres: any simple polygon of 3 to 4096
+    /// vertices, either orientation, shifted so that its bounding box starts at the
+    /// origin (which sets the width and height). Consecutive duplicate vertices are
+    /// merged; a self-intersecting or touching outline, or vertices closer than the
+    /// tolerance (1e-7 of the box's diagonal), are refused.
+    #[arg(long, value_name = "POINTS", value_parser = parse_outline, allow_hyphen_values = true,
+          conflicts_with_all = ["width", "height", "shape"])]
+    pub outline: Option<OutlinePoints>,
+    /// A preset outline in the --width × --height box: rectangle (the default), circle
+    /// (diameter the shorter side), ellipse, arch (a rectangle under a semicircle; height
+    /// over half the width), rounded (corner radius an eighth of the shorter side) or car
+    /// (a car's side window). Curves are polygons within 0.5 mm of the curve.
+    #[arg(long, value_name = "SHAPE")]
+    pub shape: Option<Shape>,
 }
 
 impl PaneArgs {
+    /// The pane: the --outline, the --shape, or the --width × --height rectangle.
+    pub fn shaped(&self) -> Result<Pane, splitter::Error> {
+        let pane = match (&self.outline, self.shape) {
+            (Some(points), _) => Pane::with_outline(&points.0, self.thickness)?,
+            (None, Some(shape)) => Pane::shaped(shape, self.width, self.height, self.thickness)?,
+            (None, None) => Pane::new(self.width, self.height, self.thickness),
+        };
+        Ok(pane.with_glass(self.glass))
+    }
+
+    /// True when --outline or --shape (other than rectangle) was given.
+    pub fn has_outline(&self) -> bool {
+        self.outline.is_some() || self.shape.is_some_and(|s| s != Shape::Rectangle)
+    }
+
+    /// The --width × --height rectangle (`simulate`, whose room has a
+    /// rectangular frame: `main` refuses an outline for it).
     pub fn pane(&self) -> Pane {
         Pane::new(self.width, self.height, self.thickness).with_glass(self.glass)
     }
+}
+
+/// The vertices given with --outline, metres (not yet checked).
+#[derive(Clone, Debug)]
+pub struct OutlinePoints(pub Vec<Point>);
+
+/// Parses "X,Y X,Y …" into points; the outline is checked when the pane is made.
+fn parse_outline(s: &str) -> Result<OutlinePoints, String> {
+    s.split_whitespace()
+        .map(|pair| {
+            parse_point(pair).map_err(|_| {
+                format!("expected the outline as \"X,Y X,Y X,Y …\" in metres, got '{pair}' in it")
+            })
+        })
+        .collect::<Result<Vec<Point>, String>>()
+        .map(OutlinePoints)
 }
 
 /// Where and how hard the pane is hit.

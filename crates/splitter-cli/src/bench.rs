@@ -22,7 +22,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             args.step_scale
         )));
     }
-    let pane = args.pane.pane();
+    let pane = args.pane.shaped()?;
     pane.validate()?;
     let at = args.hit.at.unwrap_or(pane.center());
     let model = Model::splitter_2004().with_step_scale(args.step_scale);

@@ -10,7 +10,7 @@ pub fn run(args: &BreakArgs) -> Result<(), CliError> {
         Some(path) => Some(Format::from_path(path)?),
         None => None,
     };
-    let pane = args.pane.pane();
+    let pane = args.pane.shaped()?;
     pane.validate()?;
     let hits = if args.strikes.is_empty() {
         vec![(args.hit.at.unwrap_or(pane.center()), args.hit.velocity)]

@@ -18,7 +18,7 @@ pub fn run(args: &GalleryArgs) -> Result<(), CliError> {
             args.output.display()
         )));
     }
-    let pane = args.pane.pane();
+    let pane = args.pane.shaped()?;
     pane.validate()?;
     let model = Model::splitter_2004();
     let panel = 420.0f32;

@@ -175,7 +175,7 @@ impl World {
         let mut world = World {
             physics: PhysicsWorld::new(),
             room: Room::for_pane(pane),
-            pane: *pane,
+            pane: pane.clone(),
             settings,
             room_colliders: Vec::new(),
             held: None,

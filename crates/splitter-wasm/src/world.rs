@@ -298,7 +298,7 @@ impl World {
         Ok(World {
             world,
             release: settings.release,
-            pane: *fracture.pane(),
+            pane: fracture.pane().clone(),
             transforms: Vec::new(),
         })
     }

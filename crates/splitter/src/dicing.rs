@@ -56,8 +56,12 @@ pub(crate) fn dice(
         return None;
     };
     arrangement.refine_grid(s);
-    if let Some(pieces) = bulk::dice(arrangement, &delaunay, (strike, origin)) {
-        return Some(pieces);
+    // The bulk path clips cells to the rectangle; a shaped pane's cells
+    // go in through `extend`, clipped to its outline.
+    if arrangement.pane().is_rectangle() {
+        if let Some(pieces) = bulk::dice(arrangement, &delaunay, (strike, origin)) {
+            return Some(pieces);
+        }
     }
     dice_by_extend(arrangement, &delaunay, (strike, origin));
     None
@@ -143,7 +147,7 @@ fn seed_points(
     s: f64,
     rng: &mut Random,
 ) -> Vec<Point2<f64>> {
-    let pane = *arrangement.pane();
+    let pane = arrangement.pane().clone();
     let c = model.dice_centre_scale;
     let r = model.dice_centre_radius * model.unit_length(&pane);
     let margin = 1.5 * s;
@@ -186,7 +190,8 @@ fn warp(q: Point, origin: Point, c: f64, r: f64) -> Point {
 }
 
 /// Adds the Voronoi edge between two circumcentres (face, position),
-/// clipped to the pane. `corner` caches the vertex made for each
+/// clipped to the pane (its rectangle, or its outline: then perhaps in
+/// several parts). `corner` caches the vertex made for each
 /// circumcentre, so neighbouring cells share their corners.
 fn add_voronoi_edge(
     arrangement: &mut Arrangement,
@@ -195,9 +200,31 @@ fn add_voronoi_edge(
     (strike, origin): (u32, Point),
 ) {
     let [(fa, a), (fb, b)] = ends;
-    let Some((ta, tb)) = clip(arrangement, a, b) else {
-        return;
+    let spans = match arrangement.pane().outline() {
+        None => clip(arrangement, a, b).into_iter().collect(),
+        Some(outline) => outline.spans(a, b),
     };
+    for (ta, tb) in spans {
+        add_voronoi_span(
+            arrangement,
+            [(fa, a), (fb, b)],
+            (ta, tb),
+            corner,
+            (strike, origin),
+        );
+    }
+}
+
+/// Adds the part `[ta, tb]` of the Voronoi edge between two circumcentres
+/// (face, position) that lies on the pane.
+fn add_voronoi_span(
+    arrangement: &mut Arrangement,
+    ends: [(usize, Point); 2],
+    (ta, tb): (f64, f64),
+    corner: &mut [Option<VertexId>],
+    (strike, origin): (u32, Point),
+) {
+    let [(fa, a), (fb, b)] = ends;
     let (pa, pb) = (a + (b - a) * ta, a + (b - a) * tb);
     let start = if ta == 0.0 {
         cached(arrangement, corner, fa, pa)

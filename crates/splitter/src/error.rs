@@ -1,5 +1,6 @@
 //! Typed errors for every public entry point.
 
+use crate::outline::OutlineError;
 use core::fmt;
 
 /// Why an input was rejected. Every public function that takes user input
@@ -33,6 +34,16 @@ pub enum Error {
         /// The pane's height, metres.
         height: f64,
     },
+    /// The strike point is inside the pane's bounding box but outside its
+    /// outline.
+    StrikeOffOutline {
+        /// The strike's x, metres.
+        x: f64,
+        /// The strike's y, metres.
+        y: f64,
+    },
+    /// A pane outline was refused: what is wrong with it.
+    Outline(OutlineError),
 }
 
 impl fmt::Display for Error {
@@ -55,6 +66,11 @@ impl fmt::Display for Error {
                 f,
                 "strike at ({x}, {y}) m is off the pane: x must be in [0, {width}] and y in [0, {height}] (metres from the lower-left corner)"
             ),
+            Error::StrikeOffOutline { x, y } => write!(
+                f,
+                "strike at ({x}, {y}) m is off the pane: it is inside the bounding box but outside the outline"
+            ),
+            Error::Outline(e) => write!(f, "bad pane outline: {e}"),
         }
     }
 }

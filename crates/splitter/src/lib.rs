@@ -30,6 +30,7 @@ mod glass;
 mod growth;
 mod invalid;
 mod model;
+mod outline;
 mod pane;
 mod punch;
 mod rng;
@@ -51,6 +52,7 @@ pub use model::{
     break_limit, is_held, required_contact, strength_left, BreakDecision, CrackPlan, Model,
     RadialPlan,
 };
+pub use outline::{Outline, OutlineError, Shape, CHORD_ERROR, MAX_OUTLINE_VERTICES};
 pub use pane::{
     Pane, Strike, MAX_ASPECT_RATIO, MAX_PANE_SIDE, MAX_THICKNESS, MAX_VELOCITY, MIN_PANE_SIDE,
     MIN_THICKNESS,

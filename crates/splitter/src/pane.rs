@@ -3,9 +3,14 @@
 use crate::error::{check_range, Error};
 use crate::geometry::Point;
 use crate::glass::Glass;
+use crate::outline::{Outline, Shape};
+use std::sync::Arc;
 
-/// A rectangular glass pane held by a frame on all four sides.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A glass pane held by a frame all round: a `width × height` rectangle,
+/// or any simple polygon ([`Pane::with_outline`], [`Pane::shaped`]) whose
+/// bounding box is `width × height` with its lower-left corner at the
+/// origin.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pane {
     /// Width, metres (x extent). Default 1.4.
     pub width: f64,
@@ -15,6 +20,8 @@ pub struct Pane {
     pub thickness: f64,
     /// What it is made of. Default annealed (float) glass.
     pub glass: Glass,
+    /// The outline when it is not the rectangle (shared, immutable).
+    outline: Option<Arc<Outline>>,
 }
 
 impl Default for Pane {
@@ -52,6 +59,67 @@ impl Pane {
             height,
             thickness,
             glass: Glass::Annealed,
+            outline: None,
+        }
+    }
+
+    /// An annealed pane of `thickness` metres with the given outline
+    /// (metres, either orientation, shifted so that its bounding box
+    /// starts at the origin; see [`Outline::new`]). Four vertices that are
+    /// the corners of an axis-aligned rectangle make the plain rectangular
+    /// pane. Fails with [`Error::Outline`] naming the problem, or on a
+    /// bounding box or thickness out of range.
+    pub fn with_outline(points: &[Point], thickness: f64) -> Result<Self, Error> {
+        let outline = Outline::new(points).map_err(Error::Outline)?;
+        Self::of_outline(outline, thickness)
+    }
+
+    /// An annealed pane of `shape` in a `width × height` box, `thickness`
+    /// metres (see [`Shape::outline`]).
+    pub fn shaped(shape: Shape, width: f64, height: f64, thickness: f64) -> Result<Self, Error> {
+        match shape.outline(width, height)? {
+            None => {
+                let pane = Pane::new(width, height, thickness);
+                pane.validate()?;
+                Ok(pane)
+            }
+            Some(outline) => Self::of_outline(outline, thickness),
+        }
+    }
+
+    fn of_outline(outline: Outline, thickness: f64) -> Result<Self, Error> {
+        let mut pane = Pane::new(outline.width(), outline.height(), thickness);
+        if !outline.is_rectangle() {
+            pane.outline = Some(Arc::new(outline));
+        }
+        pane.validate()?;
+        Ok(pane)
+    }
+
+    /// The outline, or `None` for the `width × height` rectangle.
+    pub fn outline(&self) -> Option<&Outline> {
+        self.outline.as_deref()
+    }
+
+    /// True when the pane is its `width × height` rectangle.
+    pub fn is_rectangle(&self) -> bool {
+        self.outline.is_none()
+    }
+
+    /// The frame's corners, counter-clockwise: the outline's vertices, or
+    /// the rectangle's four [`Pane::corners`].
+    pub fn frame(&self) -> Vec<Point> {
+        match &self.outline {
+            Some(outline) => outline.points().to_vec(),
+            None => self.corners().to_vec(),
+        }
+    }
+
+    /// Length of the frame (the outline's perimeter), metres.
+    pub fn perimeter(&self) -> f64 {
+        match &self.outline {
+            Some(outline) => outline.perimeter(),
+            None => 2.0 * (self.width + self.height),
         }
     }
 
@@ -88,12 +156,16 @@ impl Pane {
         )
     }
 
-    /// Area, square metres.
+    /// Area, square metres (the outline's).
     pub fn area(&self) -> f64 {
-        self.width * self.height
+        match &self.outline {
+            Some(outline) => outline.area(),
+            None => self.width * self.height,
+        }
     }
 
-    /// The pane's centre, metres.
+    /// The centre of the pane's bounding box, metres: the point the break
+    /// decision measures distance from (see [`crate::break_limit`]).
     pub fn center(&self) -> Point {
         Point::new(0.5 * self.width, 0.5 * self.height)
     }
@@ -108,8 +180,13 @@ impl Pane {
         ]
     }
 
-    /// True when `p` lies on the pane, its edge included.
+    /// True when `p` lies on the pane, its edge included (exact).
     pub fn contains(&self, p: Point) -> bool {
+        self.in_box(p) && self.outline.as_ref().is_none_or(|o| o.contains(p))
+    }
+
+    /// True when `p` lies in the bounding box, its edge included.
+    pub fn in_box(&self, p: Point) -> bool {
         p.x >= 0.0 && p.x <= self.width && p.y >= 0.0 && p.y <= self.height
     }
 }
@@ -133,7 +210,8 @@ impl Strike {
     }
 
     /// Checks the strike against `pane`: finite numbers, velocity in range,
-    /// the point on the pane (its edge allowed).
+    /// the point on the pane (its edge allowed): inside its outline, not
+    /// only its bounding box.
     pub fn validate(&self, pane: &Pane) -> Result<(), Error> {
         check_range("strike x", self.at.x, f64::MIN, f64::MAX, "")?;
         check_range("strike y", self.at.y, f64::MIN, f64::MAX, "")?;
@@ -144,12 +222,18 @@ impl Strike {
             MAX_VELOCITY,
             "velocity must be between 0 and 2000 m/s",
         )?;
-        if !pane.contains(self.at) {
+        if !pane.in_box(self.at) {
             return Err(Error::StrikeOffPane {
                 x: self.at.x,
                 y: self.at.y,
                 width: pane.width,
                 height: pane.height,
+            });
+        }
+        if !pane.contains(self.at) {
+            return Err(Error::StrikeOffOutline {
+                x: self.at.x,
+                y: self.at.y,
             });
         }
         Ok(())

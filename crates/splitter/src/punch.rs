@@ -17,13 +17,18 @@ use crate::geometry::{on_segment, orient, point_in_ring, Point};
 const SIDES: usize = 16;
 
 /// The punched polygon around `centre` of `radius` metres, counter-clockwise,
-/// its corners moved onto the pane where they fall off it.
+/// its corners moved onto the pane where they fall off a rectangular one
+/// (a shaped pane's outline clips the sides instead, in [`cut`]).
 pub(crate) fn polygon(arrangement: &Arrangement, centre: Point, radius: f64) -> Vec<Point> {
     let pane = arrangement.pane();
     (0..SIDES)
         .map(|k| {
             let angle = 2.0 * core::f64::consts::PI * k as f64 / SIDES as f64;
             let p = centre + Point::from_angle(angle) * radius;
+            if !pane.is_rectangle() {
+                // An outline clips the disc's sides when they are cut.
+                return p;
+            }
             Point::new(p.x.clamp(0.0, pane.width), p.y.clamp(0.0, pane.height))
         })
         .collect()
@@ -53,7 +58,11 @@ pub(crate) fn cut(
     for k in 0..ring.len() {
         let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
         let mut at_corner = reached.take();
-        for (t0, t1) in glass_spans(fallen, a, b) {
+        let mut spans = glass_spans(fallen, a, b);
+        if let Some(outline) = arrangement.pane().outline() {
+            spans = crate::outline::intersect_spans(&spans, &outline.spans(a, b));
+        }
+        for (t0, t1) in spans {
             let (start, target) = (a + (b - a) * t0, a + (b - a) * t1);
             if t0 > 0.0 && t1 < 1.0 && start.distance(target) <= reach {
                 continue; // A sliver between two holes: nothing to cut.
@@ -109,6 +118,9 @@ fn run(
 /// were moved onto the frame, and the frame is already a crack's end there.
 fn on_frame(arrangement: &Arrangement, a: Point, b: Point) -> bool {
     let pane = arrangement.pane();
+    if !pane.is_rectangle() {
+        return false;
+    }
     let border = |u: f64, v: f64, far: f64| u == v && (u == 0.0 || u == far);
     border(a.x, b.x, pane.width) || border(a.y, b.y, pane.height)
 }

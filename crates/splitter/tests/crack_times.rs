@@ -253,7 +253,7 @@ fn tempered_dicing_spreads_straight_from_the_origin() {
     let speed = Model::splitter_2004().crack_speed;
     let pane = Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered);
     let at = Point::new(0.15, 0.1);
-    let f = struck(pane, &[(at, 100.0, 30)]);
+    let f = struck(pane.clone(), &[(at, 100.0, 30)]);
     let t = timed(&f);
     assert!(t.segments.len() > 5000);
     check_straight_line(&t, 0, at, speed);

@@ -322,6 +322,7 @@ fn a_different_seed_gives_a_different_fingerprint() {
         let b = fracture(
             &Golden {
                 hits: reseeded,
+                pane: g.pane.clone(),
                 ..*g
             },
             BroadPhase::Grid,

@@ -114,7 +114,7 @@ fn key(a: Point, b: Point) -> [u64; 4] {
 
 /// Every property a fracture must have, however it came about.
 fn check(fracture: &Fracture) -> Result<(), TestCaseError> {
-    let pane = *fracture.pane();
+    let pane = fracture.pane().clone();
     if let Err(e) = fracture.validate() {
         return Err(TestCaseError::fail(format!("validate: {e}")));
     }
@@ -209,7 +209,7 @@ fn check(fracture: &Fracture) -> Result<(), TestCaseError> {
 /// After one strike: `check`, plus what the outcome says.
 fn check_single(fracture: &Fracture) -> Result<(), TestCaseError> {
     check(fracture)?;
-    let pane = *fracture.pane();
+    let pane = fracture.pane().clone();
     let outcome = &fracture.strikes()[fracture.strikes().len() - 1];
     if outcome.broke {
         prop_assert!(outcome.radials >= 2 && outcome.radials % 2 == 0);
@@ -491,7 +491,7 @@ fn tempered_action() -> impl Strategy<Value = Action> {
 /// each.
 fn run_sequence(pane: &Pane, actions: &[Action]) -> Result<(), TestCaseError> {
     {
-        let pane = *pane;
+        let pane = pane.clone();
         let mut fracture = Fracture::new(&pane, &Model::splitter_2004()).unwrap();
         for &action in actions {
             match action {

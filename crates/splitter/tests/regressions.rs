@@ -1049,7 +1049,7 @@ fn a_punch_side_along_the_frame_cuts_nothing_even_from_a_corner_just_off_it() {
     ];
     for (pane, strikes, knock_out_after) in cases {
         let (last, earlier) = strikes.split_last().unwrap();
-        let mut f = replay(pane, earlier, &knock_out_after);
+        let mut f = replay(pane.clone(), earlier, &knock_out_after);
         let hole: f64 = f.fallen().iter().map(|p| p.area).sum();
         assert!(hole > 0.5 * pane.area(), "the earlier punch's piece fell");
         let (x, y, v, seed) = *last;

@@ -38,8 +38,31 @@ pub fn draw(pixmap: &mut Pixmap, fracture: &Fracture, at: Placement) {
         )
     };
     let (w, h) = (pane.width as f32 * at.scale, pane.height as f32 * at.scale);
-    if let Some(rect) = Rect::from_xywh(at.left, at.top, w, h) {
-        pixmap.fill_rect(rect, &paint(220, 235, 242), Transform::identity(), None);
+    // A shaped pane's outline as a closed path (the rectangle keeps its
+    // rectangle calls, so its images are as before).
+    let outline = pane.outline().and_then(|o| {
+        let mut path = PathBuilder::new();
+        for (i, &p) in o.points().iter().enumerate() {
+            let (x, y) = to_px(p);
+            if i == 0 {
+                path.move_to(x, y);
+            } else {
+                path.line_to(x, y);
+            }
+        }
+        path.close();
+        path.finish()
+    });
+    match &outline {
+        Some(path) => {
+            let glass = paint(220, 235, 242);
+            pixmap.fill_path(path, &glass, FillRule::Winding, Transform::identity(), None);
+        }
+        None => {
+            if let Some(rect) = Rect::from_xywh(at.left, at.top, w, h) {
+                pixmap.fill_rect(rect, &paint(220, 235, 242), Transform::identity(), None);
+            }
+        }
     }
     let mut loose = PathBuilder::new();
     for f in fracture.fragments().iter().filter(|f| f.loose) {
@@ -79,7 +102,9 @@ pub fn draw(pixmap: &mut Pixmap, fracture: &Fracture, at: Placement) {
             None,
         );
     }
-    if let Some(frame) = Rect::from_xywh(at.left, at.top, w, h).map(PathBuilder::from_rect) {
+    let frame =
+        outline.or_else(|| Rect::from_xywh(at.left, at.top, w, h).map(PathBuilder::from_rect));
+    if let Some(frame) = frame {
         pixmap.stroke_path(
             &frame,
             &paint(60, 60, 60),

@@ -1,4 +1,4 @@
-//! SVG drawing: the pane, loose fragments shaded, the cracks.
+//! SVG drawing: the pane (its rectangle or outline), loose fragments shaded, the cracks.
 
 use splitter::{Fracture, Point};
 use std::fmt::Write;
@@ -17,10 +17,29 @@ pub fn to_string(fracture: &Fracture) -> String {
         w + 20.0,
         h + 20.0
     );
-    let _ = writeln!(
-        s,
-        r##"<rect x="0" y="0" width="{w}" height="{h}" fill="#dcebf2" stroke="#444" stroke-width="6"/>"##
-    );
+    match pane.outline() {
+        None => {
+            let _ = writeln!(
+                s,
+                r##"<rect x="0" y="0" width="{w}" height="{h}" fill="#dcebf2" stroke="#444" stroke-width="6"/>"##
+            );
+        }
+        Some(outline) => {
+            let points: Vec<String> = outline
+                .points()
+                .iter()
+                .map(|&p| {
+                    let (x, y) = xy(p);
+                    format!("{x:.3},{y:.3}")
+                })
+                .collect();
+            let _ = writeln!(
+                s,
+                r##"<polygon points="{}" fill="#dcebf2" stroke="#444" stroke-width="6"/>"##,
+                points.join(" ")
+            );
+        }
+    }
     for f in fracture.fragments().iter().filter(|f| f.loose) {
         let mut d = String::new();
         for ring in std::iter::once(&f.outer).chain(&f.holes) {

@@ -59,6 +59,9 @@ impl Arrangement {
         };
         let tol = self.tolerance;
         self.gather_near(a, p);
+        if !self.pane.is_rectangle() && !self.points_inward(from, a, p) {
+            return Step::Blocked;
+        }
 
         let len = a.distance(p);
         let near_p = Bounds::of(p, p).grown(tol);
@@ -358,11 +361,13 @@ impl Arrangement {
         self.close.extend(near);
     }
 
-    /// Clips the segment `a → to` to the pane rectangle. Returns the end
+    /// Clips the segment `a → to` to the pane's bounding box (for a pane
+    /// with an outline, the outline's frame edges stop it further on, as
+    /// any edge does; see [`Arrangement::points_inward`]). Returns the end
     /// point, with a coordinate set exactly on the border where it was cut,
     /// or `None` when less than the tolerance of it is inside.
     fn clip_to_pane(&self, a: Point, to: Point) -> Option<Point> {
-        if self.pane.contains(to) {
+        if self.pane.in_box(to) {
             return (a.distance(to) > self.tolerance).then_some(to);
         }
         let (w, h) = (self.pane.width, self.pane.height);

@@ -14,6 +14,7 @@ mod clearance;
 mod extend;
 mod front;
 mod grid;
+mod inward;
 mod validate;
 
 use extend::Near;
@@ -103,7 +104,10 @@ pub struct Arrangement {
 pub const RELATIVE_TOLERANCE: f64 = 1e-7;
 
 impl Arrangement {
-    /// An uncracked pane: four corners, four frame edges. `cell` is the grid's
+    /// An uncracked pane: the frame's corners (the rectangle's four, or
+    /// the outline's vertices) and the frame edges between them,
+    /// counter-clockwise (every frame edge keeps the glass on its left,
+    /// also when split). `cell` is the grid's
     /// cell size in metres (about two crack steps works well; any positive
     /// size works). Fails on an invalid pane or a cell that is not a
     /// positive finite number.
@@ -118,7 +122,7 @@ impl Arrangement {
         )?;
         let diagonal = pane.width.hypot(pane.height);
         let mut arrangement = Arrangement {
-            pane: *pane,
+            pane: pane.clone(),
             tolerance: RELATIVE_TOLERANCE * diagonal,
             broad_phase,
             vertices: Vec::new(),
@@ -137,9 +141,16 @@ impl Arrangement {
             formations: Vec::new(),
             lone: Vec::new(),
         };
-        let corners = pane.corners().map(|c| arrangement.push_vertex(c));
-        for i in 0..4 {
-            let (a, b) = (corners[i], corners[(i + 1) % 4]);
+        // The frame: the rectangle's four corners or the outline's
+        // vertices, counter-clockwise, and the edges between them.
+        let corners: Vec<VertexId> = pane
+            .frame()
+            .into_iter()
+            .map(|c| arrangement.push_vertex(c))
+            .collect();
+        let n = corners.len();
+        for i in 0..n {
+            let (a, b) = (corners[i], corners[(i + 1) % n]);
             arrangement.push_edge(a, b, EdgeKind::Frame, Formation::FRAME);
         }
         Ok(arrangement)
@@ -337,7 +348,8 @@ impl Arrangement {
         separated: bool,
         (strike, origin): (u32, Point),
     ) -> bool {
-        if self.vertices.len() != 4 || self.edges.len() != 4 || self.cracks != 0 {
+        let rectangle = self.pane.is_rectangle();
+        if !rectangle || self.vertices.len() != 4 || self.edges.len() != 4 || self.cracks != 0 {
             return false;
         }
         let frame: usize = sides.iter().map(|s| s.len()).sum();
@@ -543,7 +555,7 @@ impl Arrangement {
     /// splitting the edge it lies on, or a new free vertex. `None` when `p`
     /// is not finite or not on the pane.
     pub fn insert_point(&mut self, p: Point) -> Option<VertexId> {
-        if !p.is_finite() || !self.pane.contains(p) {
+        if !p.is_finite() || !self.pane.in_box(p) {
             return None;
         }
         self.gather_near(p, p);
@@ -579,6 +591,8 @@ impl Arrangement {
                 self.separated &= !crowded;
                 Some(self.split_edge(e, x))
             }
+            // Off an outline and near none of its edges: not on the pane.
+            None if !self.pane.contains(p) => None,
             None => {
                 let w = self.push_vertex(p);
                 self.lone.push(w);

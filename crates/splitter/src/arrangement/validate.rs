@@ -53,7 +53,7 @@ impl Arrangement {
         let (w, h) = (self.pane.width, self.pane.height);
         for (i, p) in self.vertices.iter().enumerate() {
             ensure!(
-                p.is_finite() && self.pane.contains(*p),
+                p.is_finite() && self.pane.in_box(*p),
                 "vertex {i} at {p:?} is off the pane"
             );
         }
@@ -81,7 +81,11 @@ impl Arrangement {
                 self.segs.get(i).is_none_or(|s| *s == [p, q]),
                 "edge {i}'s cached endpoints are stale"
             );
-            if e.kind == EdgeKind::Frame {
+            if let (EdgeKind::Frame, Some(outline)) = (e.kind, self.pane.outline()) {
+                // A piece of one outline edge (split points are rounded).
+                let on_outline = outline.along_one_edge(p, q, self.tolerance);
+                ensure!(on_outline, "frame edge {i} is not on the outline");
+            } else if e.kind == EdgeKind::Frame {
                 let on_border = (p.x == q.x && (p.x == 0.0 || p.x == w))
                     || (p.y == q.y && (p.y == 0.0 || p.y == h));
                 ensure!(on_border, "frame edge {i} is not on the border");

@@ -74,7 +74,7 @@ pub(super) fn dice(
     if arrangement.vertices().len() != 4 || arrangement.edges().len() != 4 {
         return None;
     }
-    let pane = *arrangement.pane();
+    let pane = arrangement.pane().clone();
     let (w, h) = (pane.width, pane.height);
     let tol = arrangement.tolerance();
     let band = crate::tolerance::CLOSE * tol;

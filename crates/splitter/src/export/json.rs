@@ -52,14 +52,20 @@ fn to_value(fracture: &Fracture) -> Value {
     let crack_strikes: Vec<u32> = fracture.crack_strikes().collect();
     let fragments: Vec<Value> = fracture.fragments().iter().map(fragment).collect();
     let fallen: Vec<Value> = fracture.fallen().iter().map(fragment).collect();
+    let mut pane_value = json!({
+        "width": pane.width,
+        "height": pane.height,
+        "thickness": pane.thickness,
+        "glass": pane.glass.name(),
+    });
+    // Only a shaped pane has an outline: a rectangle's bytes stay as
+    // they were before outlines.
+    if let Some(outline) = pane.outline() {
+        pane_value["outline"] = ring(outline.points());
+    }
     json!({
         "schema": "splitter.fracture/1",
-        "pane": {
-            "width": pane.width,
-            "height": pane.height,
-            "thickness": pane.thickness,
-            "glass": pane.glass.name(),
-        },
+        "pane": pane_value,
         "strikes": strikes,
         "cracks": cracks,
         "crack_times": crack_times,

@@ -106,7 +106,7 @@ impl Fracture {
     /// cracks stop at existing cracks, and the fragments are rebuilt), a
     /// loose piece is knocked out, a hole is a miss.
     pub fn strike(&mut self, strike: &Strike) -> Result<&StrikeOutcome, Error> {
-        let pane = *self.arrangement.pane();
+        let pane = self.arrangement.pane().clone();
         strike.validate(&pane)?;
         let reach = crate::tolerance::CLOSE * self.arrangement.tolerance();
         let target = locate::locate(&self.fragments, &self.fallen, strike.at, reach);
@@ -184,7 +184,7 @@ impl Fracture {
         strike: &Strike,
         cracked: Option<f64>,
     ) -> Result<(BreakDecision, usize, bool, Option<Faces>), Error> {
-        let pane = *self.arrangement.pane();
+        let pane = self.arrangement.pane().clone();
         let model = &self.model;
         let mut rng = Random::new(strike.seed);
         let decision =
@@ -250,7 +250,7 @@ impl Fracture {
     /// made together with the cracks, identical to what
     /// [`fragments::build`] finds).
     fn rebuild_fragments(&mut self, built: Option<Faces>) {
-        let pane = *self.arrangement.pane();
+        let pane = self.arrangement.pane().clone();
         let built = built.unwrap_or_else(|| fragments::build(&self.arrangement));
         let assigned = self.ids.assign(built, pane.area());
         let (mut fragments, keys) = (assigned.fragments, assigned.keys);

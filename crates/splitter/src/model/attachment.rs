@@ -5,7 +5,8 @@
 //! - against its size: at least [`Model::min_frame_contact`] × √area, so a
 //!   piece hanging on by a shred (a corner, a sliver of edge) falls;
 //! - against its weight: the frame is built to carry the whole pane along
-//!   [`Model::weight_contact_share`] of its perimeter, so a fragment needs
+//!   [`Model::weight_contact_share`] of its perimeter (the outline's
+//!   length; `2 (width + height)` for the rectangle), so a fragment needs
 //!   that length times its share of the pane's weight (its share of the
 //!   area: the pane has one thickness).
 //!
@@ -20,7 +21,7 @@ use crate::pane::Pane;
 pub fn required_contact(model: &Model, pane: &Pane, area: f64) -> f64 {
     let area = area.max(0.0);
     let by_size = model.min_frame_contact * area.sqrt();
-    let perimeter = 2.0 * (pane.width + pane.height);
+    let perimeter = pane.perimeter();
     let by_weight = model.weight_contact_share * perimeter * area / pane.area();
     by_size.max(by_weight)
 }

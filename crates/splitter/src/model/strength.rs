@@ -25,6 +25,17 @@ impl BreakDecision {
 /// The break limit (m/s) at `at` for a pane whose strength multiplier at the
 /// centre is `strength` (mean 1): the centre's limit minus
 /// `frame_weakening` per unit of distance from the centre, never below 0.
+///
+/// Distance towards the frame is measured, for every outline, as the
+/// straight distance from the centre of the pane's bounding box
+/// ([`Pane::center`]), in units of [`Model::unit_length`] (which uses the
+/// box too). For a rectangle that is the engine's measure before outlines,
+/// bit for bit; for a circle, an ellipse or a rounded rectangle the box's
+/// centre is the shape's; on a strongly concave outline it may lie off the
+/// glass, and the weakening still grows with the distance from it.
+/// Why not the distance to the nearest frame edge: on a rectangle it is
+/// a different function (corners weaker than the middle of a side), so it
+/// could not give today's limits.
 pub fn break_limit(model: &Model, pane: &Pane, at: Point, strength: f64) -> f64 {
     let distance_units = at.distance(pane.center()) / model.unit_length(pane);
     (model.break_velocity * strength - model.frame_weakening * distance_units).max(0.0)
