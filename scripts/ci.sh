@@ -33,7 +33,7 @@ cargo build -p splitter --release --target wasm32-unknown-unknown
 
 step "determinism goldens in WebAssembly (wasm32-wasip1 under Node's WASI)"
 CARGO_TARGET_WASM32_WASIP1_RUNNER="node --no-warnings $PWD/scripts/wasi-run.mjs" \
-    cargo test -p splitter --target wasm32-wasip1 --test goldens
+    cargo test -p splitter --target wasm32-wasip1 --test goldens --test shape_goldens
 
 step "glTF export passes the Khronos glTF-Validator"
 mkdir -p target/gltf

@@ -24,6 +24,7 @@ mod mesh;
 #[cfg(feature = "physics")]
 mod options;
 mod pane;
+mod shape;
 #[cfg(feature = "physics")]
 mod world;
 

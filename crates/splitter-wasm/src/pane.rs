@@ -334,12 +334,26 @@ impl Pane {
         thickness: f64,
         glass: Option<&str>,
     ) -> Result<Pane, JsValue> {
-        let glass = match glass {
-            Some(name) => name.parse::<Glass>().map_err(js_error)?,
-            None => Glass::default(),
-        };
-        let pane = splitter::Pane::new(width, height, thickness).with_glass(glass);
-        let intact = Fracture::new(&pane, &Model::splitter_2004()).map_err(js_error)?;
+        let pane = splitter::Pane::new(width, height, thickness).with_glass(Pane::glass_of(glass)?);
+        Pane::of(&pane)
+    }
+
+    /// The engine's pane (a clone: its outline is shared).
+    pub(crate) fn engine_pane(&self) -> splitter::Pane {
+        self.fracture.borrow().pane().clone()
+    }
+
+    /// The glass named `glass` (any case), or annealed for `None`.
+    pub(crate) fn glass_of(glass: Option<&str>) -> Result<Glass, JsValue> {
+        match glass {
+            Some(name) => name.parse::<Glass>().map_err(js_error),
+            None => Ok(Glass::default()),
+        }
+    }
+
+    /// An intact `pane` (validated here).
+    pub(crate) fn of(pane: &splitter::Pane) -> Result<Pane, JsValue> {
+        let intact = Fracture::new(pane, &Model::splitter_2004()).map_err(js_error)?;
         Ok(Pane {
             fracture: Rc::new(RefCell::new(intact.clone())),
             intact,
