@@ -1,6 +1,7 @@
 //! Property tests on panes of any shape: random simple polygons (convex,
 //! star-shaped, spiky, thin slivers, many vertices, deep notches) in all
-//! three glass kinds, struck several times; after every strike the
+//! three glass kinds, struck several times (a quarter of them first on a
+//! frame vertex); after every strike the
 //! fracture validates (no crossings, pieces tiling the outline, each
 //! loose exactly when its glass's rule says), cracks stay inside the
 //! outline and the frame contact adds up to its perimeter.
@@ -169,8 +170,12 @@ proptest! {
         let model = Model::splitter_2004();
         let mut fracture = Fracture::new(&pane, &model).unwrap();
         let mut rng = Random::new(seed ^ 0x9e37);
+        let corners = pane.outline().unwrap().points().to_vec();
         for (k, &v) in velocities.iter().enumerate() {
-            let Some(at) = inside(&pane, &mut rng) else { break };
+            // A quarter of the first strikes land exactly on a frame vertex
+            // (cracks must leave it into the glass only).
+            let on_corner = (k == 0 && seed % 4 == 0).then(|| corners[(seed / 4) as usize % corners.len()]);
+            let Some(at) = on_corner.or_else(|| inside(&pane, &mut rng)) else { break };
             fracture.strike(&Strike::new(at, v, seed.wrapping_add(k as u64))).unwrap();
             if let Err(e) = fracture.validate() {
                 panic!("{family:?} {glass} size {size} seed {seed} strike {k} at {at:?}: {e}");
