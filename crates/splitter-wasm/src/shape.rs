@@ -118,6 +118,29 @@ mod tests {
         }
     }
 
+    /// The fingerprints the wasm32 module gave for the same strikes (a
+    /// Node run of the wasm-bindgen build, `Pane.shaped(shape, 1.2, 1.0,
+    /// 0.006)` struck at the box's centre at 35 m/s, seed 5): native equal
+    /// to wasm.
+    #[test]
+    fn shaped_fingerprints_equal_the_wasm_modules() {
+        let wasm = [
+            (Shape::Rectangle, "4a10c074e828249d"),
+            (Shape::Circle, "c66ccf23a080b015"),
+            (Shape::Ellipse, "f545a2cb622d3b60"),
+            (Shape::Arch, "049bca6188f96cfb"),
+            (Shape::Rounded, "4e3cc4e48b019797"),
+            (Shape::Car, "e4918ffb7036a8f1"),
+        ];
+        for (shape, expected) in wasm {
+            let engine = splitter::Pane::shaped(shape, 1.2, 1.0, 0.006).unwrap();
+            let mut pane = Pane::of(&engine).unwrap();
+            let at = engine.center();
+            pane.strike(at.x, at.y, 35.0, 5.0).unwrap();
+            assert_eq!(pane.fingerprint(), expected, "{shape}");
+        }
+    }
+
     #[test]
     fn an_odd_count_is_refused() {
         assert!(outline_points(&[0.0, 0.0, 1.0, 0.0, 0.5]).is_err());
