@@ -209,3 +209,44 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(config(400))]
+
+    /// Arbitrary point lists on a coarse grid (so that collinear points,
+    /// touching edges, duplicates and crossings are common): the outline
+    /// is accepted or refused with an error, never a panic; an accepted
+    /// one is simple, which the arrangement's own check (no two edges
+    /// cross, no vertex inside an edge) confirms independently after a
+    /// strike on one of its vertices and one inside.
+    #[test]
+    fn any_point_list_is_a_valid_outline_or_a_named_error(
+        cells in proptest::collection::vec((0u8..5, 0u8..5), 0..12),
+        seed in any::<u64>(),
+    ) {
+        let points: Vec<Point> = cells
+            .iter()
+            .map(|&(x, y)| Point::new(0.25 * x as f64, 0.25 * y as f64))
+            .collect();
+        let pane = match Pane::with_outline(&points, 0.006) {
+            Ok(pane) => pane,
+            Err(e) => {
+                prop_assert!(!e.to_string().is_empty());
+                return Ok(());
+            }
+        };
+        let model = Model::splitter_2004();
+        let mut fracture = Fracture::new(&pane, &model).unwrap();
+        fracture.validate().unwrap();
+        let frame = pane.frame();
+        let mut rng = Random::new(seed);
+        let corner = frame[(seed % frame.len() as u64) as usize];
+        let spots = [Some(corner), inside(&pane, &mut rng)];
+        for (k, at) in spots.into_iter().flatten().enumerate() {
+            fracture.strike(&Strike::new(at, 40.0, seed.wrapping_add(k as u64))).unwrap();
+            if let Err(e) = fracture.validate() {
+                panic!("{points:?} strike {k} at {at:?}: {e}");
+            }
+        }
+    }
+}
