@@ -108,6 +108,16 @@ fn bad_outlines_are_refused_with_the_problem_named() {
             count: MAX_OUTLINE_VERTICES + 1
         }
     );
+    // Finite, but spanning more than a float holds.
+    assert!(matches!(
+        outline_error(&[(-1e308, 0.0), (1e308, 0.0), (0.0, 1e308)]),
+        OutlineError::NotFinite { .. }
+    ));
+    // Finite and simple, but larger than a pane may be.
+    assert!(matches!(
+        Pane::with_outline(&pts(&[(0.0, 0.0), (1e6, 0.0), (0.0, 1e6)]), 0.006),
+        Err(Error::OutOfRange { .. })
+    ));
     // Messages name the problem.
     let text = Error::Outline(OutlineError::SelfIntersecting {
         first: 0,

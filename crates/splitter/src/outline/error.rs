@@ -17,7 +17,8 @@ pub enum OutlineError {
         /// How many were given.
         count: usize,
     },
-    /// A coordinate was NaN or infinite.
+    /// A coordinate was NaN or infinite (or so far from the others that
+    /// their distance is not a finite number).
     NotFinite {
         /// The vertex's index.
         vertex: usize,
@@ -60,7 +61,7 @@ impl fmt::Display for OutlineError {
             ),
             OutlineError::NotFinite { vertex } => write!(
                 f,
-                "outline vertex {vertex} has a coordinate that is not a finite number"
+                "outline vertex {vertex} has a coordinate that is not a finite number (or lies too far from the others to measure)"
             ),
             OutlineError::ZeroArea => write!(f, "the outline encloses no area"),
             OutlineError::SelfIntersecting { first, second } => write!(

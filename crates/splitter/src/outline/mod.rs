@@ -67,6 +67,10 @@ impl Outline {
         let mut origin: Vec<usize> = Vec::with_capacity(points.len());
         for (i, &p) in points.iter().enumerate() {
             let q = Point::new(p.x - low.x, p.y - low.y);
+            if !q.is_finite() {
+                // Finite, but the box is wider than a float holds.
+                return Err(OutlineError::NotFinite { vertex: i });
+            }
             if kept.last() != Some(&q) {
                 kept.push(q);
                 origin.push(i);
