@@ -1,26 +1,18 @@
 //! Counts the shards whose centre of mass leaves the room's inside, and
 //! prints, for each, the step it left, where and how fast:
 //! `cargo run --release -p splitter-sim --example escape_report`.
-//! Settings from the environment (each optional): CCD=0|1, SUBSTEPS=n,
-//! SECONDS=s (default 3), BREAKS="v:seed,…" (default 30–40 m/s, seeds 1–4,
+//! Settings from the environment (`common/knobs.rs`), and SECONDS=s (default 3), BREAKS="v:seed,…" (default 30–40 m/s, seeds 1–4,
 //! at the centre of the default pane).
 
 use splitter::{Fracture, Model, Pane, Strike};
-use splitter_sim::{Settings, World};
+use splitter_sim::World;
 
-fn env<T: std::str::FromStr>(name: &str) -> Option<T> {
-    std::env::var(name).ok()?.parse().ok()
-}
+#[path = "common/knobs.rs"]
+mod knobs;
+use knobs::env;
 
 fn main() {
-    let mut s = Settings::default();
-    if let Some(v) = env::<u8>("CCD") {
-        s.ccd = v != 0;
-    }
-    s.ccd_substeps = env("SUBSTEPS").unwrap_or(s.ccd_substeps);
-    s.soft_ccd = env("SOFT_CCD").unwrap_or(s.soft_ccd);
-    s.solver_iterations = env("ITER").unwrap_or(s.solver_iterations);
-    s.pgs_iterations = env("PGS").unwrap_or(s.pgs_iterations);
+    let s = knobs::settings();
     let quiet = env::<u8>("QUIET") == Some(1);
     let seconds: f64 = env("SECONDS").unwrap_or(3.0);
     let breaks: Vec<(f64, u64)> = std::env::var("BREAKS")

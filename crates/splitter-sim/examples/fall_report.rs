@@ -1,47 +1,21 @@
 //! Breaks a few panes, lets them fall and prints what the fall tests check:
 //! `cargo run --release -p splitter-sim --example fall_report`.
-//! Settings from the environment for tuning (each optional): CCD=0|1,
-//! PARTS=0|1, CONTACTS=0|1, CLUSTER=0|1, GUARD=0|1, SOFT_CCD=m, SKIN=m, ITER=n, STAB=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
-//! SUBSTEPS=n (CCD), PROJECTILE=kg, FRACTION=0–1, MODE=strike|knock, BREAKS=n (how many of the
-//! list), ONLY=i (that break alone), MAXS=s (longest run, seconds). The last line counts the
+//! Settings from the environment for tuning (`common/knobs.rs`), and
+//! MODE=strike|knock, BREAKS=n (how many of the list), ONLY=i (that break
+//! alone), MAXS=s (longest run, seconds). The last line counts the
 //! breaks that hold the bounds (no shards overlapping > 1 mm at rest, all asleep within
 //! 5 s of the last landing).
 
 use splitter::{Fracture, Glass, Model, Pane, Point, Strike};
-use splitter_sim::{Overlaps, Release, Settings, World};
+use splitter_sim::{Overlaps, Release, World};
 use std::time::Instant;
 
-fn env<T: std::str::FromStr>(name: &str) -> Option<T> {
-    std::env::var(name).ok()?.parse().ok()
-}
+#[path = "common/knobs.rs"]
+mod knobs;
+use knobs::env;
 
 fn main() {
-    let mut s = Settings::default();
-    if let Some(v) = env::<u8>("CCD") {
-        s.ccd = v != 0;
-    }
-    s.soft_ccd = env("SOFT_CCD").unwrap_or(s.soft_ccd);
-    s.contact_skin = env("SKIN").unwrap_or(s.contact_skin);
-    s.solver_iterations = env("ITER").unwrap_or(s.solver_iterations);
-    s.stabilization_iterations = env("STAB").unwrap_or(s.stabilization_iterations);
-    s.length_unit = env("UNIT").unwrap_or(s.length_unit);
-    s.sleep_speed = env("SLEEP").unwrap_or(s.sleep_speed);
-    s.time_until_sleep = env("SLEEP_T").unwrap_or(s.time_until_sleep);
-    s.ccd_substeps = env("SUBSTEPS").unwrap_or(s.ccd_substeps);
-    s.projectile_mass = env("PROJECTILE").unwrap_or(s.projectile_mass);
-    s.push_fraction = env("FRACTION").unwrap_or(s.push_fraction);
-    if let Some(v) = env::<u8>("CONTACTS") {
-        s.shard_contacts = v != 0;
-    }
-    if let Some(v) = env::<u8>("PARTS") {
-        s.convex_parts = v != 0;
-    }
-    if let Some(v) = env::<u8>("CLUSTER") {
-        s.contact_clustering = v != 0;
-    }
-    if let Some(v) = env::<u8>("GUARD") {
-        s.floor_guard = v != 0;
-    }
+    let mut s = knobs::settings();
     let only: Option<usize> = env("ONLY");
     let knock = std::env::var("MODE").map(|m| m == "knock").unwrap_or(false);
     if knock {

@@ -12,9 +12,11 @@
 //! Frames: the pane frame (metres, x right and y up from the pane's
 //! lower-left corner, z through the thickness, +z towards the player) maps
 //! into the world frame (metres, y up, floor top at y = 0) by the pure
-//! translation [`Room::pane_origin`]. A shard's local frame is the pane
-//! frame, so an unmoved shard has the identity rotation and translation
-//! `pane_origin`.
+//! translation [`Room::pane_origin`]. A shard's [`Motion`] and
+//! [`World::transforms_into`] map the pane frame, so an unmoved shard has
+//! the identity rotation and translation `pane_origin` (to f32 rounding:
+//! inside rapier, a body's own origin is its centre of mass, so that its
+//! sleep and contact-recycling tests see the shard's own motion).
 //!
 //! Deterministic per platform: the same calls give bit-identical transforms
 //! (rapier's `enhanced-determinism`; no clock, threads or randomness).

@@ -4,24 +4,39 @@
 use rapier3d::prelude::{MassProperties, Vector};
 use splitter::Point;
 
-/// Mass (kg), centre of mass and inertia of a fragment (its `outer` ring
-/// and `holes`) as a glass prism of
-/// `thickness` metres and `density` kg/m³, pane frame. Computed in f64
-/// from the rings, so the mass is exactly density × area × thickness and
-/// does not depend on how the collider is shaped.
-pub(crate) fn prism_mass(
-    outer: &[Point],
-    holes: &[Vec<Point>],
-    thickness: f64,
-    density: f64,
-) -> MassProperties {
-    // Moments about a reference point on the outline, for precision.
+/// The centroid of a fragment's solid (its `outer` ring less its
+/// `holes`), pane frame, metres; `None` when its area is not positive.
+pub(crate) fn centroid(outer: &[Point], holes: &[Vec<Point>]) -> Option<Point> {
+    let (origin, m) = moments(outer, holes);
+    (m.area > 0.0).then(|| Point::new(origin.x + m.x / m.area, origin.y + m.y / m.area))
+}
+
+/// The moments of the rings about a reference point on the outline (for
+/// precision), and that point.
+fn moments(outer: &[Point], holes: &[Vec<Point>]) -> (Point, Moments) {
     let origin = outer.first().copied().unwrap_or(Point::new(0.0, 0.0));
     let mut m = Moments::default();
     m.add_ring(outer, origin);
     for hole in holes {
         m.add_ring(hole, origin);
     }
+    (origin, m)
+}
+
+/// Mass (kg), centre of mass and inertia of a fragment (its `outer` ring
+/// and `holes`) as a glass prism of `thickness` metres and `density`
+/// kg/m³, in the pane frame moved to `frame` (the centre of mass is given
+/// relative to that point of the pane). Computed in f64 from the rings,
+/// so the mass is exactly density × area × thickness and does not depend
+/// on how the collider is shaped.
+pub(crate) fn prism_mass(
+    outer: &[Point],
+    holes: &[Vec<Point>],
+    thickness: f64,
+    density: f64,
+    frame: Point,
+) -> MassProperties {
+    let (origin, m) = moments(outer, holes);
     if m.area <= 0.0 {
         return MassProperties::default();
     }
@@ -42,7 +57,11 @@ pub(crate) fn prism_mass(
         Vector::new(ixy as f32, iyy as f32, 0.0),
         Vector::new(0.0, 0.0, izz as f32),
     );
-    let com = Vector::new((origin.x + cx) as f32, (origin.y + cy) as f32, 0.0);
+    let com = Vector::new(
+        (origin.x - frame.x + cx) as f32,
+        (origin.y - frame.y + cy) as f32,
+        0.0,
+    );
     MassProperties::with_inertia_matrix(com, mass as f32, inertia)
 }
 
@@ -90,7 +109,7 @@ mod tests {
         let p = Point::new;
         let ring = [p(0.3, 0.2), p(0.33, 0.21), p(0.31, 0.225)];
         let t = 0.006;
-        let ours = prism_mass(&ring, &[], t, 2500.0);
+        let ours = prism_mass(&ring, &[], t, 2500.0, Point::new(0.0, 0.0));
         let points: Vec<Vector> = ring
             .iter()
             .flat_map(|q| {
@@ -113,12 +132,30 @@ mod tests {
     }
 
     #[test]
+    fn in_the_frame_of_its_centroid_the_centre_of_mass_is_the_origin() {
+        let p = Point::new;
+        let outer = [p(1.0, 1.0), p(1.4, 1.0), p(1.4, 1.2), p(1.0, 1.2)];
+        let holes = [vec![p(1.1, 1.05), p(1.1, 1.1), p(1.2, 1.1), p(1.2, 1.05)]];
+        let c = centroid(&outer, &holes).unwrap();
+        // The box's centre (1.2, 1.1) moved away from the hole at (1.15, 1.075).
+        let expected = (0.08 * 1.2 - 0.005 * 1.15) / 0.075;
+        assert!((c.x - expected).abs() < 1e-12, "{c:?}");
+        let pane = prism_mass(&outer, &holes, 0.006, 2500.0, Point::new(0.0, 0.0));
+        let own = prism_mass(&outer, &holes, 0.006, 2500.0, c);
+        assert!(own.local_com.length() < 1e-6, "{:?}", own.local_com);
+        assert!((pane.local_com.x - c.x as f32).abs() < 1e-6);
+        assert_eq!(own.mass(), pane.mass());
+        assert_eq!(own.principal_inertia(), pane.principal_inertia());
+        assert!(centroid(&[p(0.0, 0.0), p(1.0, 0.0), p(2.0, 0.0)], &[]).is_none());
+    }
+
+    #[test]
     fn a_square_with_a_hole_matches_rapier_on_the_same_solid() {
         let p = Point::new;
         let outer = [p(1.0, 1.0), p(1.4, 1.0), p(1.4, 1.2), p(1.0, 1.2)];
         let holes = [vec![p(1.1, 1.05), p(1.1, 1.1), p(1.2, 1.1), p(1.2, 1.05)]];
         let t = 0.006;
-        let ours = prism_mass(&outer, &holes, t, 2500.0);
+        let ours = prism_mass(&outer, &holes, t, 2500.0, Point::new(0.0, 0.0));
         assert!((f64::from(ours.mass()) - 2500.0 * 0.075 * t).abs() < 1e-6);
         // The same solid as a box minus a box, by rapier.
         let cube = |x0: f32, y0: f32, x1: f32, y1: f32| {

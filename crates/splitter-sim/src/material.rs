@@ -13,5 +13,6 @@ pub const ROOM_FRICTION: f64 = 0.7;
 pub const ROOM_RESTITUTION: f64 = 0.1;
 /// The fixed time step, seconds.
 pub const TIME_STEP: f64 = 1.0 / 60.0;
-/// Largest spin given to a knocked-out shard about each axis, rad/s.
+/// Largest spin given to a knocked-out shard about each of the pane's
+/// in-plane axes, rad/s (none about its normal).
 pub const MAX_SPIN: f64 = 1.5;

@@ -4,12 +4,21 @@
 //! velocity, into the pane) hands [`Settings::push_fraction`] of its
 //! momentum to the freed pieces, like a pressure on the glass that falls
 //! off away from the impact. Piece `i` of area `Aᵢ` at distance `dᵢ` from
-//! the impact (0 when the impact is on it) gets the share `wᵢ / Σw` with
-//! `wᵢ = Aᵢ exp(−dᵢ / push_radius)`, applied at its point nearest the
-//! impact: every piece at the same distance gets the same speed, pieces
-//! near the impact the most, a push off a piece's centre of mass spins
-//! it, and far pieces get almost nothing and mostly drop. No piece is
-//! pushed faster than the projectile came in.
+//! the impact (0 when the impact is on it) gets the share `wᵢ / Σw` of a
+//! pressure `exp(−|x − impact| / push_radius)`: `wᵢ` is the pressure's
+//! integral over the piece (`Aᵢ exp(−dᵢ / push_radius)` for a small one),
+//! so pieces in the same place get the same speed, pieces near the impact
+//! the most, and far pieces get almost nothing and mostly drop. No piece is pushed faster than the
+//! projectile came in.
+//!
+//! The push acts at the centre of the pressure `exp(−|x − impact| /
+//! push_radius)` over the piece, so a piece with the impact on one side
+//! spins, at about its speed / `push_radius`: the rigid motion closest to
+//! the same smooth field of speeds across the pane, so neighbours leave
+//! together. Applied at a piece's point nearest the impact instead (as
+//! before), a 1–3 g piece near a 30–60 m/s impact spun at 10³–10⁵ rad/s
+//! and went through its neighbours by 4–7 mm within the first 1/60 s step
+//! (`examples/fall_report.rs`'s release figures in ARCHITECTURE.md).
 
 use splitter::{orient, Fragment, Point, Strike};
 
@@ -31,11 +40,17 @@ pub(crate) fn pushes(
     strike: &Strike,
     settings: &Settings,
 ) -> Vec<Push> {
+    let r = settings.push_radius;
     let nearest: Vec<(f64, Point)> = pieces.iter().map(|f| nearest(f, strike.at)).collect();
+    let pressure: Vec<Option<(f64, Point)>> = pieces
+        .iter()
+        .zip(&nearest)
+        .map(|(f, &(d, _))| pressure(f, strike.at, d, r))
+        .collect();
     let weights: Vec<f64> = nearest
         .iter()
-        .zip(pieces)
-        .map(|(&(d, _), f)| f.area.max(0.0) * libm::exp(-d / settings.push_radius))
+        .zip(&pressure)
+        .map(|(&(d, _), p)| p.map_or(0.0, |(area, _)| area) * libm::exp(-d / r))
         .collect();
     let total: f64 = weights.iter().sum();
     let momentum = settings.push_fraction * settings.projectile_mass * strike.velocity;
@@ -43,14 +58,47 @@ pub(crate) fn pushes(
         .iter()
         .zip(&weights)
         .zip(masses)
-        .map(|((&(_, at), &w), &mass)| {
+        .zip(&pressure)
+        .map(|(((&(_, at), &w), &mass), p)| {
             let share = if total > 0.0 { w / total } else { 0.0 };
             Push {
                 impulse: (momentum * share).min(mass * strike.velocity),
-                at,
+                at: p.map_or(at, |(_, centre)| centre),
             }
         })
         .collect()
+}
+
+/// The pressure `exp(−(|x − impact| − nearest) / radius)` over
+/// `fragment` (relative to its value at the fragment's distance `nearest`
+/// from the impact, so that far pieces do not underflow): its integral, m²
+/// (at most the fragment's area), and its centre, pane frame, metres. By
+/// the midpoint rule on each of the fragment's triangles (exact for
+/// quadratics), or on a fan of its outline when it has none. `None` if it
+/// still underflows or the fragment has no area.
+fn pressure(fragment: &Fragment, impact: Point, nearest: f64, radius: f64) -> Option<(f64, Point)> {
+    let mut sum = (0.0, 0.0, 0.0);
+    let mut add = |a: Point, b: Point, c: Point| {
+        let third = 0.5 * orient(a, b, c) / 3.0;
+        for m in
+            [(a, b), (b, c), (c, a)].map(|(p, q)| Point::new(0.5 * (p.x + q.x), 0.5 * (p.y + q.y)))
+        {
+            let w = third * libm::exp(-(m.distance(impact) - nearest) / radius);
+            sum = (sum.0 + w, sum.1 + w * m.x, sum.2 + w * m.y);
+        }
+    };
+    let t = &fragment.triangles;
+    if t.len() > 0 {
+        for abc in t.indices.chunks_exact(3) {
+            let [a, b, c] = [0, 1, 2].map(|k| t.vertices[abc[k] as usize]);
+            add(a, b, c);
+        }
+    } else if let Some((&first, rest)) = fragment.outer.split_first() {
+        for pair in rest.windows(2) {
+            add(first, pair[0], pair[1]);
+        }
+    }
+    (sum.0 > 0.0).then(|| (sum.0, Point::new(sum.1 / sum.0, sum.2 / sum.0)))
 }
 
 /// How far `p` is from `fragment` (0 inside it), metres, and the point of
@@ -129,26 +177,51 @@ mod tests {
         let strike = Strike::new(Point::new(0.55, 0.55), 30.0, 1);
         let settings = Settings::default();
         let p = pushes(&[&near, &far], &[10.0, 10.0], &strike, &settings);
-        // exp(−0.45 m / 0.1 m) ≈ 1/90.
+        // At least exp(−0.4 m / 0.1 m) ≈ 1/55 (the far square's nearest
+        // point is 0.45 m away, its farthest 0.55 m; the near one's 0.07 m).
         let ratio = p[0].impulse / p[1].impulse;
-        assert!((ratio - libm::exp(4.5)).abs() < 1e-9 * ratio, "{p:?}");
-        assert_eq!(p[0].at, strike.at);
-        assert_eq!(p[1].at, Point::new(1.0, 0.55));
+        assert!(ratio > libm::exp(4.0), "{p:?}");
+        // The pressure is centred on the impact, at the near square's centre.
+        assert!(p[0].at.distance(strike.at) < 1e-12, "{p:?}");
+        // On the far square, off its centre (1.05, 0.55) towards the impact.
+        assert!(p[1].at.x > 1.03 && p[1].at.x < 1.045, "{p:?}");
+        assert!((p[1].at.y - 0.55).abs() < 1e-12, "{p:?}");
         let total = p[0].impulse + p[1].impulse;
         let expected = settings.push_fraction * settings.projectile_mass * 30.0;
         assert!((total - expected).abs() < 1e-12 * expected);
     }
 
     #[test]
-    fn pieces_at_the_same_distance_get_the_same_speed() {
-        // Both 5 cm to the right of the impact.
-        let small = square(0.5, 0.545, 0.01);
-        let big = square(0.5, 0.5, 0.1);
+    fn pieces_in_the_same_place_get_the_same_speed_and_big_ones_less() {
+        // Two small squares 5 cm either side of the impact, and a big one
+        // whose nearest edge is 5 cm away too.
+        let left = square(0.39, 0.545, 0.01);
+        let right = square(0.5, 0.545, 0.01);
+        let big = square(0.5, 0.6, 0.1);
         let strike = Strike::new(Point::new(0.45, 0.55), 30.0, 1);
         let (ms, mb) = (2500.0 * 1e-4 * 0.006, 2500.0 * 1e-2 * 0.006);
-        let p = pushes(&[&small, &big], &[ms, mb], &strike, &Settings::default());
-        let (vs, vb) = (p[0].impulse / ms, p[1].impulse / mb);
-        assert!((vs - vb).abs() < 1e-9 * vs, "{vs} vs {vb}");
+        let p = pushes(
+            &[&left, &right, &big],
+            &[ms, ms, mb],
+            &strike,
+            &Settings::default(),
+        );
+        let v = [p[0].impulse / ms, p[1].impulse / ms, p[2].impulse / mb];
+        assert!((v[0] - v[1]).abs() < 1e-9 * v[0], "{v:?}");
+        // Most of the big square lies farther out, where the pressure is lower.
+        assert!(v[2] < 0.7 * v[1], "{v:?}");
+    }
+
+    #[test]
+    fn the_pressure_over_a_piece_is_its_area_near_the_impact_and_centred_on_it() {
+        let piece = square(0.5, 0.5, 0.1);
+        let (area, centre) = pressure(&piece, Point::new(2.0, 0.55), 1.45, 1e3).unwrap();
+        assert!((area - 0.01).abs() < 1e-6, "{area}");
+        assert!(centre.distance(Point::new(0.55, 0.55)) < 1e-5, "{centre:?}");
+        // A steep pressure from the right: centred near the right edge.
+        let (area, centre) = pressure(&piece, Point::new(0.7, 0.55), 0.1, 0.01).unwrap();
+        assert!(area < 0.002, "{area}");
+        assert!(centre.x > 0.58 && centre.x < 0.6, "{centre:?}");
     }
 
     #[test]

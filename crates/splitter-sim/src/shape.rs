@@ -1,5 +1,7 @@
 //! Collision shapes of glass: fragments extruded through the pane's
-//! thickness, in pane-frame coordinates (z from −t/2 to +t/2).
+//! thickness, in the pane frame moved to a `frame` point of the pane (a
+//! loose shard's centre of mass, so that its body's origin is its centre;
+//! the held glass's is the pane's origin), z from −t/2 to +t/2.
 
 use rapier3d::prelude::{Pose, SharedShape, Vector};
 #[cfg(test)]
@@ -22,24 +24,30 @@ pub(crate) const REACH: f64 = 5e-4;
 /// slivers: see [`REACH`]) and extruded through the thickness: with
 /// `parts`, the fragment's own shape (see [`parts_shape`]); else the convex
 /// hull of its outline, or the parts should the hull fail. `None` when
-/// nothing solid is left (every triangle degenerate).
-pub(crate) fn loose_shape(fragment: &Fragment, thickness: f64, parts: bool) -> Option<SharedShape> {
+/// nothing solid is left (every triangle degenerate). Coordinates are
+/// relative to `frame`, a point of the pane.
+pub(crate) fn loose_shape(
+    fragment: &Fragment,
+    thickness: f64,
+    parts: bool,
+    frame: Point,
+) -> Option<SharedShape> {
     if !parts {
-        if let Some(hull) = convex_prism(&shrink(&fragment.outer, INSET, REACH), thickness) {
+        if let Some(hull) = convex_prism(&shrink(&fragment.outer, INSET, REACH), thickness, frame) {
             return Some(hull);
         }
     }
-    parts_shape(fragment, thickness)
+    parts_shape(fragment, thickness, frame)
 }
 
 /// The fragment's own shape: its convex parts ([`splitter::convex_parts`],
 /// a Hertel–Mehlhorn partition of its triangles), each drawn in by
 /// [`INSET`] and extruded through the thickness, together one compound (a
 /// concave shard collides as itself, not as its hull).
-fn parts_shape(fragment: &Fragment, thickness: f64) -> Option<SharedShape> {
+fn parts_shape(fragment: &Fragment, thickness: f64, frame: Point) -> Option<SharedShape> {
     let parts: Vec<_> = convex_parts(&fragment.triangles)
         .iter()
-        .filter_map(|part| convex_prism(&shrink(part, INSET, REACH), thickness))
+        .filter_map(|part| convex_prism(&shrink(part, INSET, REACH), thickness, frame))
         .map(|prism| (Pose::IDENTITY, prism))
         .collect();
     (!parts.is_empty()).then(|| SharedShape::compound(parts))
@@ -55,7 +63,7 @@ pub(crate) fn compound<'a>(
     let mut parts = Vec::new();
     for f in fragments {
         for part in convex_parts(&f.triangles) {
-            if let Some(prism) = convex_prism(&part, thickness) {
+            if let Some(prism) = convex_prism(&part, thickness, PANE_ORIGIN) {
                 parts.push((Pose::IDENTITY, prism));
             }
         }
@@ -104,29 +112,33 @@ fn shrink(ring: &[Point], inset: f64, reach: f64) -> Vec<Point> {
         .collect()
 }
 
+/// The pane frame's origin, as a `frame` point.
+pub(crate) const PANE_ORIGIN: Point = Point { x: 0.0, y: 0.0 };
+
 /// The corners of `fragment`'s true solid (its outer ring at both faces,
-/// not drawn in), pane frame.
-pub(crate) fn corners(fragment: &Fragment, thickness: f64) -> Vec<Vector> {
+/// not drawn in), relative to `frame`, a point of the pane.
+pub(crate) fn corners(fragment: &Fragment, thickness: f64, frame: Point) -> Vec<Vector> {
     let h = 0.5 * thickness;
     fragment
         .outer
         .iter()
-        .flat_map(|&p| [lift(p, -h), lift(p, h)])
+        .flat_map(|&p| [lift(p, -h, frame), lift(p, h, frame)])
         .collect()
 }
 
-fn lift(p: Point, z: f64) -> Vector {
-    Vector::new(p.x as f32, p.y as f32, z as f32)
+/// `p` at height `z`, relative to `frame` (subtracted in f64).
+fn lift(p: Point, z: f64, frame: Point) -> Vector {
+    Vector::new((p.x - frame.x) as f32, (p.y - frame.y) as f32, z as f32)
 }
 
 /// A convex counter-clockwise ring extruded through the thickness: the
 /// convex hull of its corners at both faces (collinear corners dropped by
-/// the hull). `None` when it is degenerate.
-fn convex_prism(ring: &[Point], thickness: f64) -> Option<SharedShape> {
+/// the hull), relative to `frame`. `None` when it is degenerate.
+fn convex_prism(ring: &[Point], thickness: f64, frame: Point) -> Option<SharedShape> {
     let h = 0.5 * thickness;
     let points: Vec<Vector> = ring
         .iter()
-        .flat_map(|&p| [lift(p, -h), lift(p, h)])
+        .flat_map(|&p| [lift(p, -h, frame), lift(p, h, frame)])
         .collect();
     SharedShape::convex_hull(&points)
 }
@@ -176,7 +188,7 @@ mod tests {
     #[test]
     fn a_prism_has_the_rings_volume() {
         let t = 0.006;
-        let shape = convex_prism(&[p(0., 0.), p(0.2, 0.), p(0., 0.1)], t).unwrap();
+        let shape = convex_prism(&[p(0., 0.), p(0.2, 0.), p(0., 0.1)], t, PANE_ORIGIN).unwrap();
         let volume = shape.mass_properties(1.0).mass();
         let expected = 0.5 * 0.2 * 0.1 * t;
         assert!(
@@ -209,7 +221,7 @@ mod tests {
             frame_contact: 0.0,
             loose: true,
         };
-        let shape = loose_shape(&fragment, 0.006, true).unwrap();
+        let shape = loose_shape(&fragment, 0.006, true, PANE_ORIGIN).unwrap();
         let parts = shape.as_compound().unwrap().shapes().len();
         assert_eq!(parts, 2);
         // The notch's corner (0.15, 0.15) is outside; the hull would hold it.
@@ -217,7 +229,7 @@ mod tests {
         assert!(!inside(0.15, 0.15));
         assert!(inside(0.05, 0.15) && inside(0.15, 0.05));
         // Without parts: the hull, one convex shape holding the notch.
-        let hull = loose_shape(&fragment, 0.006, false).unwrap();
+        let hull = loose_shape(&fragment, 0.006, false, PANE_ORIGIN).unwrap();
         assert!(hull.as_compound().is_none());
         assert!(hull.contains_local_point(Vector::new(0.12, 0.12, 0.0)));
     }

@@ -5,10 +5,10 @@ use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
     Pose, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
-use splitter::{Error, Fracture, Fragment, Pane, Strike};
+use splitter::{Error, Fracture, Fragment, Pane, Point, Strike};
 
 use crate::floor;
-use crate::mass::prism_mass;
+use crate::mass::{centroid, prism_mass};
 use crate::material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
     TIME_STEP,
@@ -75,6 +75,12 @@ pub struct Body {
     pub fragment_id: u32,
     /// Mass, kg (glass density × volume).
     pub mass: f64,
+    /// Where the body's own origin lies in the pane frame, metres (its
+    /// centre of mass): its collider and corners are relative to it, so
+    /// that rapier's sleep and contact-recycling tests, which measure how
+    /// far the body's origin moves, see the shard's own motion and not its
+    /// spin carried out to the pane's origin.
+    pub(crate) origin: Vector,
     pub(crate) handle: RigidBodyHandle,
     pub(crate) collider: ColliderHandle,
 }
@@ -281,29 +287,28 @@ impl World {
             }
         });
         let thickness = fracture.pane().thickness;
-        let pieces: Vec<(&Fragment, SharedShape)> = new
+        let pieces: Vec<(&Fragment, Point, SharedShape)> = new
             .iter()
             .filter_map(|f| {
-                Some((
-                    f,
-                    shape::loose_shape(f, thickness, self.settings.convex_parts)?,
-                ))
+                let origin = centroid(&f.outer, &f.holes)?;
+                let shape = shape::loose_shape(f, thickness, self.settings.convex_parts, origin)?;
+                Some((f, origin, shape))
             })
             .collect();
         let masses: Vec<_> = pieces
             .iter()
-            .map(|(f, _)| prism_mass(&f.outer, &f.holes, thickness, GLASS_DENSITY))
+            .map(|(f, origin, _)| prism_mass(&f.outer, &f.holes, thickness, GLASS_DENSITY, *origin))
             .collect();
         let kicks = strike.map(|strike| {
-            let fragments: Vec<&Fragment> = pieces.iter().map(|(f, _)| *f).collect();
+            let fragments: Vec<&Fragment> = pieces.iter().map(|(f, _, _)| *f).collect();
             let kg: Vec<f64> = masses.iter().map(|m| f64::from(m.mass())).collect();
             pushes(&fragments, &kg, strike, &self.settings)
         });
         let count = pieces.len();
-        for (i, ((fragment, shape), mass)) in pieces.into_iter().zip(masses).enumerate() {
+        for (i, ((fragment, origin, shape), mass)) in pieces.into_iter().zip(masses).enumerate() {
             let collider = glass(shape, &self.settings).mass_properties(mass);
-            let outline = shape::corners(fragment, thickness);
-            let index = self.add_shard(fragment.id, collider, outline, push);
+            let outline = shape::corners(fragment, thickness, origin);
+            let index = self.add_shard(fragment.id, origin, collider, outline, push);
             if let Some(kick) = kicks.as_ref().map(|k| k[i]) {
                 let o = self.room.pane_origin;
                 let at = vec3([kick.at.x + o[0], kick.at.y + o[1], o[2]]);
@@ -442,8 +447,9 @@ impl World {
 
     /// Where body `index` is and how it moves; `None` out of range.
     pub fn motion(&self, index: usize) -> Option<Motion> {
-        let rb = &self.physics.bodies[self.bodies.get(index)?.handle];
-        let pose = rb.position();
+        let body = self.bodies.get(index)?;
+        let rb = &self.physics.bodies[body.handle];
+        let pose = pane_pose(rb.position(), body.origin);
         Some(Motion {
             translation: pose.translation.to_array(),
             rotation: pose.rotation.to_array(),
@@ -467,7 +473,7 @@ impl World {
         out.clear();
         out.reserve(7 * self.bodies.len());
         for body in &self.bodies {
-            let pose = self.physics.bodies[body.handle].position();
+            let pose = pane_pose(self.physics.bodies[body.handle].position(), body.origin);
             out.extend_from_slice(&pose.translation.to_array());
             out.extend_from_slice(&pose.rotation.to_array());
         }
@@ -572,18 +578,21 @@ impl World {
         Some(self.physics.insert(body, collider).0)
     }
 
-    /// Adds a falling shard whose true corners are `outline` (local
-    /// frame); returns its index.
+    /// Adds a falling shard whose body origin is the pane's point `origin`
+    /// and whose true corners are `outline` (local frame, relative to
+    /// `origin`); returns its index.
     fn add_shard(
         &mut self,
         fragment_id: u32,
+        origin: Point,
         collider: ColliderBuilder,
         outline: Vec<Vector>,
         push: [f64; 3],
     ) -> usize {
         let s = &self.settings;
+        let o = self.room.pane_origin;
         let mut body = RigidBodyBuilder::dynamic()
-            .translation(vec3(self.room.pane_origin))
+            .translation(vec3([o[0] + origin.x, o[1] + origin.y, o[2]]))
             .linvel(vec3(push))
             .angvel(vec3(spin(fragment_id)))
             .ccd_enabled(s.ccd)
@@ -607,6 +616,7 @@ impl World {
         self.bodies.push(Body {
             fragment_id,
             mass,
+            origin: Vector::new(origin.x as f32, origin.y as f32, 0.0),
             handle,
             collider,
         });
@@ -623,20 +633,32 @@ fn glass(shape: SharedShape, settings: &Settings) -> ColliderBuilder {
         .restitution(GLASS_RESTITUTION as f32)
 }
 
+/// The pose that maps the pane frame to the world, of a body whose own
+/// origin is the pane's point `origin` and whose pose is `pose`.
+fn pane_pose(pose: &Pose, origin: Vector) -> Pose {
+    Pose::from_parts(pose.translation - pose.rotation * origin, pose.rotation)
+}
+
 fn vec3(v: [f64; 3]) -> Vector {
     Vector::new(v[0] as f32, v[1] as f32, v[2] as f32)
 }
 
-/// A small spin, rad/s, from the fragment id alone (SplitMix64 bits).
+/// A small spin, rad/s, from the fragment id alone (SplitMix64 bits),
+/// about the pane's in-plane axes only: in the pane a piece is locked
+/// among its neighbours, and a spin about the pane's normal (up to
+/// [`MAX_SPIN`] as well, before) turned its edges into them: 20 m/s seed
+/// 2, shard contacts off, neighbours 4.5 mm deep after the first step with
+/// it, 0.7 mm without (`examples/release_report.rs`, push as before).
 fn spin(id: u32) -> [f64; 3] {
     let mut z = u64::from(id).wrapping_add(0x9E37_79B9_7F4A_7C15);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^= z >> 31;
-    [0, 21, 42].map(|s| {
+    let [x, y] = [0, 21].map(|s| {
         let unit = ((z >> s) & 0x1F_FFFF) as f64 / 0x1F_FFFF as f64;
         (2.0 * unit - 1.0) * MAX_SPIN
-    })
+    });
+    [x, y, 0.0]
 }
 
 #[cfg(test)]
@@ -649,6 +671,7 @@ mod tests {
         assert!(a.iter().all(|w| w.abs() <= MAX_SPIN));
         assert_ne!(a, spin(2));
         assert_eq!(a, spin(1));
+        assert_eq!(a[2], 0.0, "no spin about the pane's normal");
     }
 
     #[test]

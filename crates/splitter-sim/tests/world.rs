@@ -24,7 +24,7 @@ fn bad_panes_are_errors_not_panics() {
 }
 
 #[test]
-fn unmoved_bodies_sit_at_the_pane_origin() {
+fn unmoved_bodies_map_the_pane_frame_to_the_pane_origin() {
     let (pane, fracture) = broken(30.0, 1);
     let world = knocked_out(&pane, &fracture, [0.0, 0.0, -1.5]);
     let mut t = Vec::new();
@@ -32,7 +32,12 @@ fn unmoved_bodies_sit_at_the_pane_origin() {
     assert_eq!(t.len(), 7 * world.body_count());
     let o = world.room().pane_origin;
     for body in t.chunks_exact(7) {
-        assert_eq!(body[..3], [o[0] as f32, o[1] as f32, o[2] as f32]);
+        // A body's own origin is its centre of mass; the pane frame's origin
+        // comes back through one f32 subtraction (a rounding of ~0.1 µm).
+        for k in 0..3 {
+            let off = (f64::from(body[k]) - o[k]).abs();
+            assert!(off < 1e-6, "{:?} vs {o:?}", &body[..3]);
+        }
         assert_eq!(body[3..], [0.0, 0.0, 0.0, 1.0]);
     }
 }
