@@ -88,7 +88,7 @@ fn pressure(fragment: &Fragment, impact: Point, nearest: f64, radius: f64) -> Op
         }
     };
     let t = &fragment.triangles;
-    if t.len() > 0 {
+    if !t.is_empty() {
         for abc in t.indices.chunks_exact(3) {
             let [a, b, c] = [0, 1, 2].map(|k| t.vertices[abc[k] as usize]);
             add(a, b, c);
