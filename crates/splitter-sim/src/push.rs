@@ -8,17 +8,17 @@
 //! pressure `exp(−|x − impact| / push_radius)`: `wᵢ` is the pressure's
 //! integral over the piece (`Aᵢ exp(−dᵢ / push_radius)` for a small one),
 //! so pieces in the same place get the same speed, pieces near the impact
-//! the most, and far pieces get almost nothing and mostly drop. No piece is pushed faster than the
-//! projectile came in.
+//! the most, and far pieces get almost nothing and mostly drop. No piece
+//! is pushed faster than the projectile came in.
 //!
-//! The push acts at the centre of the pressure `exp(−|x − impact| /
-//! push_radius)` over the piece, so a piece with the impact on one side
-//! spins, at about its speed / `push_radius`: the rigid motion closest to
-//! the same smooth field of speeds across the pane, so neighbours leave
+//! The push acts at the centre of that pressure over the piece, so a piece
+//! with the impact on one side spins, at about its speed / `push_radius`
+//! (more for a piece that holds the impact): close to the rigid motion of
+//! one smooth field of speeds across the pane, so neighbours leave
 //! together. Applied at a piece's point nearest the impact instead (as
-//! before), a 1–3 g piece near a 30–60 m/s impact spun at 10³–10⁵ rad/s
-//! and went through its neighbours by 4–7 mm within the first 1/60 s step
-//! (`examples/fall_report.rs`'s release figures in ARCHITECTURE.md).
+//! before), 1–3 g pieces near a 30–60 m/s impact spun at 10³–10⁵ rad/s,
+//! and released neighbours went 4.5–6.7 mm into each other within the
+//! first 1/60 s step (`examples/release_report.rs`, ARCHITECTURE.md).
 
 use splitter::{orient, Fragment, Point, Strike};
 
