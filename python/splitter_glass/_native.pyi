@@ -4,7 +4,7 @@ Units: metres, m/s, kg; the pane frame has x right and y up from the
 pane's lower-left corner and z through the thickness (+z the front).
 """
 
-from typing import List, Literal, Optional, Tuple, final
+from typing import List, Literal, Optional, Sequence, Tuple, final
 
 import numpy as np
 import numpy.typing as npt
@@ -14,6 +14,7 @@ __all__ = ["ENGINE_VERSION", "Fragments", "Pane", "Shards", "StrikeReport"]
 ENGINE_VERSION: str
 
 _Glass = Literal["annealed", "tempered", "laminated"]
+_Shape = Literal["rectangle", "circle", "ellipse", "arch", "rounded", "car"]
 
 @final
 class StrikeReport:
@@ -159,13 +160,17 @@ class Pane:
 
     def __new__(
         cls,
-        width: float = 1.4,
-        height: float = 1.4,
+        width: Optional[float] = None,
+        height: Optional[float] = None,
         thickness: float = 0.006,
         glass: _Glass | str = "annealed",
+        outline: Optional[_Shape | str | Sequence[Sequence[float]] | npt.NDArray[np.float64]] = None,
     ) -> "Pane":
-        """Sides 0.01-100 m (at most 100:1), thickness up to 0.1 m.
-        ValueError on a bad size or glass, TypeError on a non-number."""
+        """Sides 0.01-100 m (at most 100:1, default 1.4 m), thickness up to
+        0.1 m. outline: a preset shape in the width x height box, or the
+        polygon as [x, y] points in metres (its bounding box is the pane's:
+        leave width and height out). ValueError on a bad size, glass, shape
+        or polygon, TypeError on a value of the wrong type."""
     def strike(self, x: float, y: float, velocity: float, seed: Optional[int] = None) -> StrikeReport:
         """Strike at (x, y) m with velocity m/s (0-2000), seed 0 to 2**64 - 1
         (default 0), the GIL released. ValueError on NaN, out of range or
@@ -176,6 +181,9 @@ class Pane:
     def width(self) -> float: ...
     @property
     def height(self) -> float: ...
+    @property
+    def outline(self) -> Optional[npt.NDArray[np.float64]]:
+        """The outline's vertices (N, 2), counter-clockwise; None for a rectangle."""
     @property
     def thickness(self) -> float: ...
     @property

@@ -41,6 +41,10 @@ class Case:
     height: float = 1.4
     thickness: float = 0.006
     glass: str = "annealed"
+    #: A preset shape in the ``width`` x ``height`` box (``"rectangle"``,
+    #: ``"circle"``, ``"ellipse"``, ``"arch"``, ``"rounded"``, ``"car"``),
+    #: as ``Pane(outline=...)`` and the CLI's ``--shape`` take it.
+    shape: str = "rectangle"
 
     @staticmethod
     def of(value: Union["Case", Mapping[str, Any]]) -> "Case":
@@ -58,7 +62,7 @@ class Case:
 def run_case(case: Union[Case, Mapping[str, Any]]) -> Pane:
     """The pane of ``case`` after its strikes (``ValueError`` on bad input)."""
     case = Case.of(case)
-    pane = Pane(case.width, case.height, case.thickness, case.glass)
+    pane = Pane(case.width, case.height, case.thickness, case.glass, outline=case.shape)
     base = _seed(case.seed)
     for i, strike in enumerate(case.strikes):
         if len(strike) == 3:

@@ -12,6 +12,7 @@
 mod arrays;
 mod errors;
 mod fragments;
+mod outline;
 mod pane;
 mod report;
 mod shards;

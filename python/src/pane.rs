@@ -3,9 +3,10 @@
 use crate::arrays;
 use crate::errors::{self, value_error};
 use crate::fragments::{Fragments, Gathered};
+use crate::outline;
 use crate::report::StrikeReport;
 use crate::shards::Shards;
-use numpy::{PyArray1, PyArray3};
+use numpy::{PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use splitter::solid::ShardBuffers;
@@ -25,14 +26,29 @@ pub struct Pane {
 
 #[pymethods]
 impl Pane {
-    /// An intact pane: `width` and `height` 0.01–100 m (at most 100:1),
-    /// `thickness` up to 0.1 m, `glass` `"annealed"`, `"tempered"` or
-    /// `"laminated"`. Raises `ValueError` when a size is not finite or
-    /// out of range, or the glass unknown; `TypeError` for a non-number.
+    /// An intact pane: `width` and `height` 0.01–100 m (at most 100:1,
+    /// 1.4 m each by default), `thickness` up to 0.1 m, `glass`
+    /// `"annealed"`, `"tempered"` or `"laminated"`. `outline` gives its
+    /// shape: a preset name (`"circle"`, `"ellipse"`, `"arch"`,
+    /// `"rounded"`, `"car"`, `"rectangle"`) in the `width` × `height` box,
+    /// or the polygon itself as `[x, y]` points in metres (3–4096, either
+    /// orientation, simple; an `(N, 2)` array too), whose bounding box is
+    /// the pane's (then leave out `width` and `height`). Raises
+    /// `ValueError` when a size is not finite or out of range, the glass
+    /// or shape unknown, or the polygon not simple; `TypeError` for a
+    /// value of the wrong type.
     #[new]
-    #[pyo3(signature = (width = 1.4, height = 1.4, thickness = 0.006, glass = "annealed"))]
-    fn new(py: Python<'_>, width: f64, height: f64, thickness: f64, glass: &str) -> PyResult<Self> {
-        let pane = splitter::Pane::new(width, height, thickness).with_glass(errors::glass(glass)?);
+    #[pyo3(signature = (width = None, height = None, thickness = 0.006, glass = "annealed", outline = None))]
+    fn new(
+        py: Python<'_>,
+        width: Option<f64>,
+        height: Option<f64>,
+        thickness: f64,
+        glass: &str,
+        outline: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let glass = errors::glass(glass)?;
+        let pane = outline::pane(outline, width, height, thickness)?.with_glass(glass);
         let fracture = py
             .detach(|| Fracture::new(&pane, &Model::splitter_2004()))
             .map_err(value_error)?;
@@ -81,6 +97,15 @@ impl Pane {
     #[getter]
     fn height(&self) -> f64 {
         self.fracture.pane().height
+    }
+
+    /// The outline's vertices, counter-clockwise, `float64 (N, 2)`
+    /// metres in the pane frame; `None` for a rectangle.
+    #[getter]
+    fn outline<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        let outline = self.fracture.pane().outline()?;
+        let flat = outline.points().iter().flat_map(|p| [p.x, p.y]).collect();
+        Some(arrays::matrix(py, flat, 2).into_bound(py))
     }
 
     /// Thickness, metres.
@@ -186,8 +211,11 @@ impl Pane {
 
     fn __repr__(&self) -> String {
         let pane = self.fracture.pane();
+        let shape = pane.outline().map_or(String::new(), |o| {
+            format!(", outline=<{} vertices>", o.points().len())
+        });
         format!(
-            "Pane(width={}, height={}, thickness={}, glass='{}')  # {} strikes, {} fragments, {} fallen",
+            "Pane(width={}, height={}, thickness={}, glass='{}'{shape})  # {} strikes, {} fragments, {} fallen",
             pane.width,
             pane.height,
             pane.thickness,

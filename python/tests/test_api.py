@@ -136,13 +136,6 @@ def test_the_same_case_gives_the_same_fracture() -> None:
     assert c.fingerprint() != a.fingerprint()
 
 
-def test_the_outline_keyword_is_not_there_yet() -> None:
-    # Panes of any shape are another issue; until then `outline=` is refused
-    # rather than ignored.
-    with pytest.raises(TypeError):
-        sg.Pane(outline=[(0, 0), (1, 0), (0, 1)])  # type: ignore[call-arg]
-
-
 def test_the_one_mesh_recipe_of_the_bulk_shards_doc(broken: sg.Pane) -> None:
     s = broken.shards()
     first = np.repeat(s.vertex_offsets[:-1], np.diff(s.index_offsets))

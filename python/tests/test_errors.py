@@ -33,7 +33,7 @@ def test_bad_panes_raise_value_error(kwargs: dict, message: str) -> None:
 
 @pytest.mark.parametrize(
     "kwargs",
-    [{"width": "1.4"}, {"height": None}, {"thickness": [0.006]}, {"glass": 3}, {"glass": None}],
+    [{"width": "1.4"}, {"height": [1.4]}, {"thickness": [0.006]}, {"glass": 3}, {"glass": None}, {"outline": 3}],
 )
 def test_wrong_types_raise_type_error(kwargs: dict) -> None:
     with pytest.raises(TypeError):
