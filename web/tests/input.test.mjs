@@ -213,12 +213,12 @@ describe('keys, HUD and panel', () => {
     await page.keyboard.press('Space');
   });
 
-  // Every piece of every break must fall asleep for this to hold, and with
-  // the physics defaults of main some pieces keep rocking for minutes: 20
-  // m/s at the centre, seed 1 (the first break a visitor makes) leaves 1 of
-  // 138 awake after 60 s; of the seeds 1–13 at 20 m/s, 6 breaks keep 1–8
-  // awake after 20 s (node web/tests-node/rest.mjs; issue 9, point 3: full
-  // sleep within 5 s). It runs and reports as a todo until that lands.
+  // Every piece of every break must fall asleep for this to hold. With the
+  // centred bodies and the centre-of-pressure push (branch rest), 20 m/s at
+  // the centre, seed 1 (the first break a visitor makes) falls fully asleep
+  // after 15.7 s of simulated time and 5 of 6 breaks sleep within 60 s
+  // (node web/tests-node/rest.mjs 60), against issue 9's 5 s (point 3). It
+  // runs and reports as a todo until that lands.
   test('the pieces of the first break (20 m/s, seed 1) all come to rest', { todo: 'issue 9: not every piece falls asleep yet' }, async () => {
     await breakWithSeed(1);
     const counts = await rest(60_000);
