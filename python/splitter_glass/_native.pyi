@@ -184,6 +184,9 @@ class Pane:
     @property
     def outline(self) -> Optional[npt.NDArray[np.float64]]:
         """The outline's vertices (N, 2), counter-clockwise; None for a rectangle."""
+    def contains(self, x: float, y: float) -> bool:
+        """True when (x, y), metres, lies on the glass, its rim included
+        (the engine's exact test that a strike must pass)."""
     @property
     def thickness(self) -> float: ...
     @property

@@ -108,6 +108,13 @@ impl Pane {
         Some(arrays::matrix(py, flat, 2).into_bound(py))
     }
 
+    /// True when the point `(x, y)` (metres, pane frame) lies on the
+    /// glass, its rim included: the engine's own exact test, the one a
+    /// strike must pass (false for NaN or a point off the box).
+    fn contains(&self, x: f64, y: f64) -> bool {
+        self.fracture.pane().contains(Point::new(x, y))
+    }
+
     /// Thickness, metres.
     #[getter]
     fn thickness(&self) -> f64 {

@@ -13,6 +13,6 @@ a re-run makes only the parts that are missing (``run.py``).
 from .cases import case, case_seed
 from .manifest import DatasetError
 from .run import Summary, generate
-from .spec import Spec, SpecError, load, parse
+from .spec import SHAPES, Spec, SpecError, load, parse
 
-__all__ = ["DatasetError", "Spec", "SpecError", "Summary", "case", "case_seed", "generate", "load", "parse"]
+__all__ = ["DatasetError", "SHAPES", "Spec", "SpecError", "Summary", "case", "case_seed", "generate", "load", "parse"]

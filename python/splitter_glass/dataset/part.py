@@ -77,7 +77,7 @@ def make(spec_json: Dict[str, Any], index: int) -> Part:
             raise ValueError(f"case {i} ({c}): {error}") from None
         rows.append(table.Row.of(i, c, pane, glb=s.glb))
         del pane
-    data = table.table(rows)
+    data = table.table(rows, shape=s.shape is not None)
     metadata = {
         "splitter_glass.part": index,
         "splitter_glass.first_case": s.part_range(index).start,

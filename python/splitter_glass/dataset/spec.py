@@ -12,6 +12,7 @@ width = { uniform = [0.5, 2.0] }          # metres
 aspect = { choice = [1.0, 0.75, 1.5] }    # width / height (or give `height`)
 thickness = { choice = [0.004, 0.006, 0.008] }
 glass = { choice = ["annealed", "tempered", "laminated"], weights = [6, 1, 3] }
+shape = { choice = ["rectangle", "circle", "arch"], weights = [2, 1, 1] }  # optional
 
 [strikes]
 count = { integers = [1, 3] }             # strikes per pane, in order
@@ -37,6 +38,9 @@ from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Set, Tuple, Union
 
 GLASS_KINDS = ("annealed", "tempered", "laminated")
+#: The preset shapes a spec may draw, in the width x height box
+#: (``Pane(outline=...)``'s names; every one convex, holding the box's centre).
+SHAPES = ("rectangle", "circle", "ellipse", "arch", "rounded", "car")
 
 
 class SpecError(ValueError):
@@ -120,6 +124,9 @@ class Spec:
     velocity: Distribution
     x: Distribution
     y: Distribution
+    #: ``None`` when the spec gives no ``pane.shape``: rectangles, no
+    #: number drawn, no ``shape`` column (datasets of older specs unchanged).
+    shape: Optional[Distribution] = None
 
     @property
     def parts(self) -> int:
@@ -140,6 +147,8 @@ class Spec:
             pane["aspect"] = self.aspect.to_json()
         pane["thickness"] = self.thickness.to_json()
         pane["glass"] = self.glass.to_json()
+        if self.shape is not None:
+            pane["shape"] = self.shape.to_json()
         return {
             "cases": self.cases,
             "part_size": self.part_size,
@@ -192,7 +201,9 @@ def _toml() -> Any:
 def parse(data: Any) -> Spec:
     """A ``Spec`` from the parsed TOML or JSON document."""
     top = _table(data, "the spec", {"cases", "part_size", "master_seed", "glb", "pane", "strikes"})
-    pane = _table(top.get("pane", {}), "[pane]", {"width", "height", "aspect", "thickness", "glass"})
+    pane = _table(
+        top.get("pane", {}), "[pane]", {"width", "height", "aspect", "thickness", "glass", "shape"}
+    )
     strikes = _table(top.get("strikes", {}), "[strikes]", {"count", "velocity", "x", "y"})
     if "height" in pane and "aspect" in pane:
         raise SpecError("[pane] gives either height or aspect (width / height), not both")
@@ -212,6 +223,7 @@ def parse(data: Any) -> Spec:
         velocity=_number(strikes.get("velocity", 20.0), "strikes.velocity"),
         x=_number(strikes.get("x", 0.5), "strikes.x", fraction=True),
         y=_number(strikes.get("y", 0.5), "strikes.y", fraction=True),
+        shape=_names(pane["shape"], "pane.shape", SHAPES, "shape") if "shape" in pane else None,
     )
 
 
@@ -346,22 +358,29 @@ def _weights(value: Any, count: int, where: str) -> Optional[Tuple[float, ...]]:
 
 
 def _glass(value: Any) -> Distribution:
+    return _names(value, "pane.glass", GLASS_KINDS, "glass")
+
+
+def _names(value: Any, where: str, known: Tuple[str, ...], what: str) -> Distribution:
+    """A named parameter (glass, shape): a name or ``{ choice = [...] }``,
+    names in any case, each one of ``known``."""
     if isinstance(value, str):
         options: Sequence[Any] = [value]
         weights = None
         kind = "constant"
     elif isinstance(value, Mapping) and "choice" in value:
-        _table(value, "pane.glass", {"choice", "weights"})
+        _table(value, where, {"choice", "weights"})
         options = value["choice"]
         if not isinstance(options, Sequence) or isinstance(options, str) or not options:
-            raise SpecError(f"pane.glass.choice must be a non-empty list, got {options!r}")
-        weights = _weights(value.get("weights"), len(options), "pane.glass")
+            raise SpecError(f"{where}.choice must be a non-empty list, got {options!r}")
+        weights = _weights(value.get("weights"), len(options), where)
         kind = "choice"
     else:
-        raise SpecError(f"pane.glass must be a glass name or {{ choice = [...] }}, got {value!r}")
+        raise SpecError(f"{where} must be a {what} name or {{ choice = [...] }}, got {value!r}")
     names = []
     for name in options:
-        if not isinstance(name, str) or name.strip().lower() not in GLASS_KINDS:
-            raise SpecError(f"pane.glass: unknown glass {name!r}: expected annealed, tempered or laminated")
+        if not isinstance(name, str) or name.strip().lower() not in known:
+            expected = ", ".join(known[:-1]) + " or " + known[-1]
+            raise SpecError(f"{where}: unknown {what} {name!r}: expected {expected}")
         names.append(name.strip().lower())
     return Distribution(kind, tuple(names), weights=weights)

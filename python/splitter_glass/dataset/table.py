@@ -1,7 +1,9 @@
 """One part of a dataset as an Arrow table, and its Parquet bytes.
 
 One row per case: its parameters (``case``, ``seed``, ``width``,
-``height``, ``thickness``, ``glass``), its ``strikes`` with what each did,
+``height``, ``thickness``, ``glass``, and ``shape`` when the spec gives
+shapes: a spec without them keeps the columns, and so the bytes, its
+parts had before shapes existed), its ``strikes`` with what each did,
 the fracture (``cracks``, ``fragments`` in place and ``fallen`` ones, each
 a list of structs whose rings are lists of ``[x, y]``), counts and, when
 asked, the case's ``glb`` bytes.
@@ -63,6 +65,9 @@ SCHEMA = pa.schema(
         ("glb", pa.binary()),
     ]
 )
+#: The rows of a spec that gives ``pane.shape``: the preset's name after
+#: ``glass``.
+SHAPED_SCHEMA = SCHEMA.insert(SCHEMA.get_field_index("glass") + 1, pa.field("shape", pa.string()))
 
 
 def _offsets(parts: Sequence[np.ndarray]) -> np.ndarray:
@@ -171,8 +176,9 @@ class Row:
         return any(s["broke"] for s in self.strikes)
 
 
-def table(rows: Sequence[Row]) -> pa.Table:
-    """The Arrow table of ``rows``, in that order."""
+def table(rows: Sequence[Row], shape: bool = False) -> pa.Table:
+    """The Arrow table of ``rows``, in that order; ``shape``: with the
+    ``shape`` column (``SHAPED_SCHEMA``)."""
     cracks = [r.cracks for r in rows]
     in_place = [r.fragments for r in rows]
     columns = [
@@ -190,7 +196,10 @@ def table(rows: Sequence[Row]) -> pa.Table:
         pa.array([int(f.loose.sum()) for f in in_place], pa.uint32()),
         pa.array([r.glb for r in rows], pa.binary()),
     ]
-    return pa.Table.from_arrays(columns, schema=SCHEMA)
+    if not shape:
+        return pa.Table.from_arrays(columns, schema=SCHEMA)
+    columns.insert(SHAPED_SCHEMA.get_field_index("shape"), pa.array([r.case.shape for r in rows], pa.string()))
+    return pa.Table.from_arrays(columns, schema=SHAPED_SCHEMA)
 
 
 #: Columns with min/max statistics (for filters such as ``glass ==
@@ -199,6 +208,9 @@ def table(rows: Sequence[Row]) -> pa.Table:
 STATISTICS = ["case", "seed", "width", "height", "thickness", "glass", "fragment_count", "loose_count"]
 #: Dictionary-encoded columns (a few distinct strings); plain elsewhere.
 DICTIONARY = ["glass", "strikes.list.element.hit"]
+#: The same, for a table with the ``shape`` column.
+SHAPED_STATISTICS = STATISTICS + ["shape"]
+SHAPED_DICTIONARY = DICTIONARY + ["shape"]
 
 
 def parquet_bytes(data: pa.Table, metadata: Dict[str, Any]) -> bytes:
@@ -210,6 +222,7 @@ def parquet_bytes(data: pa.Table, metadata: Dict[str, Any]) -> bytes:
     defaults (dictionary attempts and statistics on every column) and 25 %
     smaller; byte-stream-split floats came out twice as large.
     """
+    shaped = "shape" in data.column_names
     data = data.replace_schema_metadata({k: str(v) for k, v in metadata.items()})
     sink = io.BytesIO()
     pq.write_table(
@@ -217,7 +230,7 @@ def parquet_bytes(data: pa.Table, metadata: Dict[str, Any]) -> bytes:
         sink,
         compression="zstd",
         row_group_size=max(1, data.num_rows),
-        use_dictionary=DICTIONARY,
-        write_statistics=STATISTICS,
+        use_dictionary=SHAPED_DICTIONARY if shaped else DICTIONARY,
+        write_statistics=SHAPED_STATISTICS if shaped else STATISTICS,
     )
     return sink.getvalue()
