@@ -90,7 +90,10 @@ def test_the_shape_is_drawn_after_the_glass_with_one_number() -> None:
 @pytest.mark.parametrize(
     "shape,message",
     [
-        ("triangle", "pane.shape: unknown shape 'triangle': expected rectangle, circle, ellipse, arch, rounded or car"),
+        (
+            "triangle",
+            "pane.shape: unknown shape 'triangle': expected rectangle, circle, ellipse, arch, rounded or car",
+        ),
         ({"choice": ["circle", "hexagon"]}, "unknown shape 'hexagon'"),
         ({"choice": ["circle", 3]}, "unknown shape 3"),
         ({"choice": []}, "pane.shape.choice must be a non-empty list"),
@@ -109,6 +112,24 @@ def test_shape_names_take_any_case_and_round_trip() -> None:
     spec = dataset.parse({"cases": 4, "pane": {"shape": {"choice": [" Circle", "ARCH"], "weights": [1, 2]}}})
     assert spec.to_json()["pane"]["shape"] == {"choice": ["circle", "arch"], "weights": [1.0, 2.0]}
     assert dataset.parse(spec.to_json()) == spec
+
+
+@pytest.mark.parametrize("shape", PRESETS + ("rectangle",))
+def test_contains_is_the_test_a_strike_must_pass(shape: str) -> None:
+    pane = sg.Pane(1.2, 0.9, 0.006, outline=shape)
+    verdicts = set()
+    for fx in [k / 6 for k in range(-1, 8)]:
+        for fy in [k / 6 for k in range(-1, 8)]:
+            x, y = fx * 1.2, fy * 0.9
+            inside = pane.contains(x, y)
+            verdicts.add(inside)
+            if inside:
+                pane.copy().strike(x, y, 20.0, seed=1)
+            else:
+                with pytest.raises(ValueError):
+                    pane.copy().strike(x, y, 20.0, seed=1)
+    assert verdicts == {True, False}
+    assert not pane.contains(math.nan, 0.5) and pane.contains(0.6, 0.45)
 
 
 @pytest.mark.parametrize("shape", PRESETS)
