@@ -176,8 +176,10 @@ def test_a_case_on_a_circle_equals_the_batch_of_the_same_parameters() -> None:
         assert c.shape == row["shape"] == "circle"
         rng_points = [(s["x"], s["y"]) for s in row["strikes"]]
         assert rng_points == [(x, y) for x, y, _ in c.strikes]
-        radius = row["width"] / 2  # the circle's polygon, a hair inside the drawn box
-        moved += sum(math.hypot(x - radius, y - row["height"] / 2) > 0.999 * radius for x, y in rng_points)
+        assert (row["width"], row["height"]) == (c.width, c.height), "the case's box, as --width/--height take it"
+        glass = sg.Pane(c.width, c.height, outline="circle")  # its polygon: a hair inside the box
+        radius = glass.width / 2
+        moved += sum(math.hypot(x - radius, y - glass.height / 2) > 0.999 * radius for x, y in rng_points)
         (pane,) = sg.batch(
             [
                 sg.Case(
@@ -218,3 +220,24 @@ def test_a_shaped_dataset_is_the_same_with_one_and_two_workers(tmp_path: Path) -
     spec = dataset.load(SHAPES)
     assert rows.column("shape").to_pylist() == [dataset.case(spec, i).shape for i in range(40)]
     assert len(set(rows.column("shape").to_pylist())) >= 5
+
+
+def test_fractions_are_of_the_glass_box_so_the_middle_is_the_glass_centre() -> None:
+    # A circle in a 1.2 x 0.9 m box is 0.9 m across: 0.5 is its centre, and
+    # uniform fractions leave only its box's corners (1 - pi/4) off the glass.
+    doc = {"cases": 400, "pane": {"width": 1.2, "height": 0.9, "shape": "circle"}}
+    middle = dataset.case(dataset.parse(doc), 0)
+    glass = sg.Pane(1.2, 0.9, outline="circle")
+    assert glass.width < 0.91 and middle.strikes == ((glass.width / 2, glass.height / 2, 20.0),)
+    spread = dataset.parse({**doc, "strikes": {"x": {"uniform": [0, 1]}, "y": {"uniform": [0, 1]}}})
+    plain = dataset.parse({**doc, "pane": {"width": 1.2, "height": 0.9}, "strikes": spread.to_json()["strikes"]})
+    moved = 0
+    for i in range(400):
+        (x, y, _), (px, py, _) = dataset.case(spread, i).strikes[0], dataset.case(plain, i).strikes[0]
+        # The same fractions: of the glass's box on the circle, of the pane on the rectangle.
+        fx, fy = px / 1.2 * glass.width, py / 0.9 * glass.height
+        if math.hypot(fx - glass.width / 2, fy - glass.height / 2) < 0.99 * glass.width / 2:
+            assert math.isclose(x, fx, abs_tol=1e-12) and math.isclose(y, fy, abs_tol=1e-12)
+        else:
+            moved += not (math.isclose(x, fx, abs_tol=1e-12) and math.isclose(y, fy, abs_tol=1e-12))
+    assert 0.15 < moved / 400 < 0.28

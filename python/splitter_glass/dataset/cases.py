@@ -14,11 +14,12 @@ The shape is drawn right after the glass, and only when the spec gives
 draws exactly the numbers it drew before shapes existed, so its cases,
 seeds and parts are unchanged bit for bit.
 
-On a shaped pane a strike point off the glass (x, y are fractions of the
-drawn width and height) is pulled straight towards the centre of the
-glass's bounding box (``Pane.width / 2``, ``Pane.height / 2``: a circle's
-polygon may be a hair inside the drawn box), which every preset holds,
-onto the glass: ``on_glass`` halves the interval between
+On a shaped pane x and y are fractions of the glass's own bounding box
+(``Pane.width`` x ``Pane.height`` of the preset in the drawn box, which
+starts at the origin: for a circle in a 1.2 x 0.9 m box, the 0.9 m
+square around it), so 0.5 is the glass's centre whatever the box. A point
+off the glass is pulled straight towards that box's centre, which every
+preset holds, onto the glass: ``on_glass`` halves the interval between
 the centre (on the glass) and the point (off it) ``PULL_STEPS`` times,
 asking the engine's own exact ``Pane.contains`` each time, and takes the
 last point found on the glass (within ``2**-PULL_STEPS`` of the segment's
@@ -91,15 +92,17 @@ def case(spec: Spec, index: int) -> Case:
     shape = "rectangle" if spec.shape is None else spec.shape.sample(rng)
     # Only a shaped pane moves points: rectangles keep the arithmetic above.
     outline = None
+    box_width, box_height = width, height
     if shape != "rectangle":
         try:
             outline = Pane(width, height, thickness, outline=shape)
+            box_width, box_height = outline.width, outline.height
         except ValueError:
             pass  # a pane the engine refuses: running the case names it
     strikes = []
     for _ in range(spec.count.sample(rng)):
-        x = spec.x.sample(rng) * width
-        y = spec.y.sample(rng) * height
+        x = spec.x.sample(rng) * box_width
+        y = spec.y.sample(rng) * box_height
         if outline is not None:
             x, y = on_glass(outline, x, y)
         strikes.append((x, y, spec.velocity.sample(rng)))

@@ -160,8 +160,10 @@ class Row:
         return Row(
             index=index,
             case=case,
-            width=pane.width,
-            height=pane.height,
+            # The case's box (what Pane and the CLI's --width/--height take):
+            # a preset's glass may be smaller (pane.width), a rectangle's is it.
+            width=case.width,
+            height=case.height,
             thickness=pane.thickness,
             glass=pane.glass,
             strikes=strikes,
