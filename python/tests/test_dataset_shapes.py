@@ -241,3 +241,18 @@ def test_fractions_are_of_the_glass_box_so_the_middle_is_the_glass_centre() -> N
         else:
             moved += not (math.isclose(x, fx, abs_tol=1e-12) and math.isclose(y, fy, abs_tol=1e-12))
     assert 0.15 < moved / 400 < 0.28
+
+
+def test_the_cli_remakes_shaped_cases_from_their_parameters(cli: Path) -> None:
+    spec = dataset.load(SHAPES)
+    shapes = set()
+    for i in range(14):
+        c = dataset.case(spec, i)
+        shapes.add(c.shape)
+        args = ["--seed", str(c.seed), "--width", repr(c.width), "--height", repr(c.height)]
+        args += ["--thickness", repr(c.thickness), "--glass", c.glass, "--shape", c.shape]
+        for x, y, v in c.strikes:
+            args += ["--strike", f"{x!r},{y!r},{v!r}"]
+        out = subprocess.run([str(cli), "break", *args], check=True, capture_output=True).stdout
+        assert out == sg.run_case(c).to_json() + b"\n", f"case {i} ({c.shape})"
+    assert len(shapes) == len(dataset.SHAPES), "every preset"
