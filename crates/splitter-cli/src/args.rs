@@ -101,17 +101,6 @@ impl PaneArgs {
         };
         Ok(pane.with_glass(self.glass))
     }
-
-    /// True when --outline or --shape (other than rectangle) was given.
-    pub fn has_outline(&self) -> bool {
-        self.outline.is_some() || self.shape.is_some_and(|s| s != Shape::Rectangle)
-    }
-
-    /// The --width × --height rectangle (`simulate`, whose room has a
-    /// rectangular frame: `main` refuses an outline for it).
-    pub fn pane(&self) -> Pane {
-        Pane::new(self.width, self.height, self.thickness).with_glass(self.glass)
-    }
 }
 
 /// The vertices given with --outline, metres (not yet checked).

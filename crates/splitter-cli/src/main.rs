@@ -27,9 +27,6 @@ fn main() -> ExitCode {
         args::Command::Break(a) => break_pane::run(&a),
         args::Command::Gallery(a) => gallery::run(&a),
         args::Command::Bench(a) => bench::run(&a),
-        args::Command::Simulate(a) if a.strike.pane.has_outline() => Err(CliError::Input(
-            "simulate takes rectangular panes only for now (its room's frame is rectangular): drop --outline/--shape".into(),
-        )),
         args::Command::Simulate(a) => simulate::run(&a),
     };
     match result {

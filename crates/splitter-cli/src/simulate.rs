@@ -62,7 +62,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         convex_parts: args.convex_parts,
         ..Settings::default()
     };
-    let pane = b.pane.pane();
+    let pane = b.pane.shaped()?;
     pane.validate()?;
     let mut world = World::with_settings(&pane, settings)?;
     let hits = if b.strikes.is_empty() {

@@ -167,7 +167,60 @@ fn bad_outlines_exit_2_with_one_line_and_write_nothing() {
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!path.exists(), "{args:?} wrote a file");
     }
-    let out = splitter(&["simulate", "--shape", "circle"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `simulate` on a shaped pane: the room's opening is closed around the
+/// outline (splitter-sim's fill), the summary is as for a rectangle and no
+/// shard ends in the wall, the frame (the fill among it) or the held glass.
+#[test]
+fn simulate_takes_a_shape_and_writes_a_fall_summary() {
+    let dir = scratch("simulate-shape");
+    let path = dir.join("fall.json");
+    let out = splitter(&[
+        "simulate",
+        "--shape",
+        "circle",
+        "--velocity",
+        "30",
+        "--seed",
+        "1",
+        "--seconds",
+        "5",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    assert_eq!(doc["schema"], "splitter.fall/1");
+    let bodies = doc["bodies"].as_u64().unwrap();
+    assert!(bodies > 5, "{doc}");
+    assert!(doc["asleep"].as_u64().unwrap() <= bodies);
+    let floor = doc["max_floor_penetration_m"].as_f64().unwrap();
+    assert!((0.0..=0.0025).contains(&floor), "{doc}");
+    for key in [
+        "max_wall_overlap_m",
+        "max_frame_overlap_m",
+        "max_held_overlap_m",
+    ] {
+        let v = doc[key].as_f64().unwrap();
+        assert!((0.0..=0.001).contains(&v), "{key}: {doc}");
+    }
+    // The animated glTF as well.
+    let glb = dir.join("fall.glb");
+    let out = splitter(&[
+        "simulate",
+        "--shape",
+        "arch",
+        "--seconds",
+        "1",
+        "-o",
+        glb.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(&std::fs::read(&glb).unwrap()[..4], b"glTF");
+    // A strike outside the outline is refused as for `break`.
+    let out = splitter(&["simulate", "--shape", "circle", "--at", "0.02,0.02"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     let _ = std::fs::remove_dir_all(&dir);
 }

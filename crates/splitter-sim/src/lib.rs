@@ -22,6 +22,7 @@
 //! (rapier's `enhanced-determinism`; no clock, threads or randomness).
 #![warn(missing_docs)]
 
+mod fill;
 mod floor;
 mod mass;
 mod material;
@@ -38,8 +39,8 @@ pub use material::{
 };
 pub use overlap::Overlaps;
 pub use room::{
-    BoxKind, Room, RoomBox, FLOOR_THICKNESS, FRAME_WIDTH, SILL_HEIGHT, WALL_THICKNESS,
-    WINDOW_WALL_THICKNESS,
+    BoxKind, Room, RoomBox, FLOOR_THICKNESS, FRAME_HALF_DEPTH, FRAME_WIDTH, SILL_HEIGHT,
+    WALL_THICKNESS, WINDOW_WALL_THICKNESS,
 };
 pub use settings::{Release, Settings};
 pub use world::{Body, Motion, World};

@@ -56,7 +56,7 @@ impl World {
             .iter()
             .map(|b| &colliders[b.collider])
             .collect();
-        let boxes: Vec<&Collider> = self
+        let mut boxes: Vec<&Collider> = self
             .room_colliders()
             .iter()
             .map(|&h| &colliders[h])
@@ -92,7 +92,10 @@ impl World {
                 }
             }
         }
-        let kinds: Vec<BoxKind> = self.room().boxes.iter().map(|b| b.kind).collect();
+        let mut kinds: Vec<BoxKind> = self.room().boxes.iter().map(|b| b.kind).collect();
+        // A shaped pane's fill is its frame.
+        kinds.extend(self.fill_colliders().iter().map(|_| BoxKind::Frame));
+        boxes.extend(self.fill_colliders().iter().map(|&h| &colliders[h]));
         for (i, shard) in shards.iter().enumerate() {
             for (b, kind) in boxes.iter().zip(&kinds) {
                 if !aabbs[i].intersects(&b.compute_aabb()) {

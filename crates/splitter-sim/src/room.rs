@@ -1,7 +1,10 @@
 //! The room around the window: floor, ceiling, four walls, and an inner wall
 //! across the room holding the framed pane. Every piece is an axis-aligned
-//! box, so what the renderer draws is exactly what the shards hit.
+//! box, so what the renderer draws is exactly what the shards hit; a shaped
+//! pane's opening is closed around its outline by the fill, convex prisms
+//! (see [`Room::fill`]).
 
+use crate::fill::fill_parts;
 use splitter::Pane;
 
 /// Height of the pane's lower edge above the floor, metres.
@@ -20,6 +23,9 @@ pub const FLOOR_THICKNESS: f64 = 0.3;
 pub const WINDOW_WALL_THICKNESS: f64 = 0.08;
 /// How far the frame bars stand out of the window wall on each side, metres.
 const FRAME_PROUD: f64 = 0.01;
+/// Half the depth of the frame bars and the fill along z, metres: they
+/// span z = −`FRAME_HALF_DEPTH`..`FRAME_HALF_DEPTH`.
+pub const FRAME_HALF_DEPTH: f64 = 0.5 * WINDOW_WALL_THICKNESS + FRAME_PROUD;
 
 /// What a box of the room is, for the renderer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,6 +97,13 @@ pub struct Room {
     pub inner_min: [f64; 3],
     /// The highest corner of the room's inside, metres.
     pub inner_max: [f64; 3],
+    /// A shaped pane's frame: the part of its bounding box that is not
+    /// glass, as convex counter-clockwise rings of world x, y (metres),
+    /// each a static prism through the frame's depth (z from
+    /// −[`FRAME_HALF_DEPTH`] to +[`FRAME_HALF_DEPTH`]). Together with the
+    /// glass they close the opening; the frame bars stand around the box
+    /// as for a rectangle. Empty for a rectangular pane.
+    pub fill: Vec<Vec<[f64; 2]>>,
 }
 
 impl Room {
@@ -115,11 +128,23 @@ impl Room {
 
         let mut boxes = shell(inner_min, inner_max);
         window(&mut boxes, pane, pane_origin, inner_min, inner_max);
+        let fill = match pane.outline() {
+            Some(outline) => fill_parts(outline, pane.width, pane.height)
+                .iter()
+                .map(|ring| {
+                    ring.iter()
+                        .map(|p| [pane_origin[0] + p.x, pane_origin[1] + p.y])
+                        .collect()
+                })
+                .collect(),
+            None => Vec::new(),
+        };
         Room {
             pane_origin,
             boxes,
             inner_min,
             inner_max,
+            fill,
         }
     }
 }
@@ -149,7 +174,7 @@ fn shell(lo: [f64; 3], hi: [f64; 3]) -> Vec<RoomBox> {
 fn window(boxes: &mut Vec<RoomBox>, pane: &Pane, origin: [f64; 3], lo: [f64; 3], hi: [f64; 3]) {
     let b = RoomBox::from_corners;
     let wz = 0.5 * WINDOW_WALL_THICKNESS;
-    let fz = wz + FRAME_PROUD;
+    let fz = FRAME_HALF_DEPTH;
     // The pane's rectangle and the opening around it, world frame.
     let (px0, py0) = (origin[0], origin[1]);
     let (px1, py1) = (px0 + pane.width, py0 + pane.height);

@@ -134,7 +134,7 @@ fn lift(p: Point, z: f64, frame: Point) -> Vector {
 /// A convex counter-clockwise ring extruded through the thickness: the
 /// convex hull of its corners at both faces (collinear corners dropped by
 /// the hull), relative to `frame`. `None` when it is degenerate.
-fn convex_prism(ring: &[Point], thickness: f64, frame: Point) -> Option<SharedShape> {
+pub(crate) fn convex_prism(ring: &[Point], thickness: f64, frame: Point) -> Option<SharedShape> {
     let h = 0.5 * thickness;
     let points: Vec<Vector> = ring
         .iter()

@@ -14,9 +14,9 @@ use crate::material::{
     TIME_STEP,
 };
 use crate::push::pushes;
-use crate::room::Room;
+use crate::room::{Room, FRAME_HALF_DEPTH};
 use crate::settings::{Release, Settings};
-use crate::shape;
+use crate::shape::{self, convex_prism, PANE_ORIGIN};
 
 /// Overlap the solver leaves alone, metres: well under the glass's
 /// thickness.
@@ -148,6 +148,9 @@ pub struct World {
     settings: Settings,
     /// The room's box colliders, in [`Room::boxes`] order.
     room_colliders: Vec<ColliderHandle>,
+    /// The fill's colliders, in [`Room::fill`] order (degenerate rings
+    /// skipped).
+    fill_colliders: Vec<ColliderHandle>,
     held: Option<SharedShape>,
     held_body: Option<RigidBodyHandle>,
     bodies: Vec<Body>,
@@ -184,6 +187,7 @@ impl World {
             pane: pane.clone(),
             settings,
             room_colliders: Vec::new(),
+            fill_colliders: Vec::new(),
             held: None,
             held_body: None,
             bodies: Vec::new(),
@@ -527,6 +531,11 @@ impl World {
         &self.room_colliders
     }
 
+    /// The fill's colliders (a shaped pane's frame; see [`Room::fill`]).
+    pub(crate) fn fill_colliders(&self) -> &[ColliderHandle] {
+        &self.fill_colliders
+    }
+
     /// The true corners of body `index`, local frame.
     pub(crate) fn outline(&self, index: usize) -> &[Vector] {
         &self.outlines[index]
@@ -538,6 +547,7 @@ impl World {
         self.outlines.clear();
         self.leaving.clear();
         self.room_colliders.clear();
+        self.fill_colliders.clear();
         let mut physics = PhysicsWorld::new();
         let s = &self.settings;
         let p = &mut physics.integration_parameters;
@@ -563,6 +573,23 @@ impl World {
                     InteractionTestMode::And,
                 ));
             self.room_colliders
+                .push(physics.insert_collider(collider, Some(fixed)));
+        }
+        for ring in &self.room.fill {
+            let ring: Vec<Point> = ring.iter().map(|&[x, y]| Point::new(x, y)).collect();
+            let Some(prism) = convex_prism(&ring, 2.0 * FRAME_HALF_DEPTH, PANE_ORIGIN) else {
+                continue;
+            };
+            let collider = ColliderBuilder::new(prism)
+                .friction(ROOM_FRICTION as f32)
+                .restitution(ROOM_RESTITUTION as f32)
+                .contact_skin(s.contact_skin)
+                .collision_groups(InteractionGroups::new(
+                    ROOM,
+                    Group::ALL,
+                    InteractionTestMode::And,
+                ));
+            self.fill_colliders
                 .push(physics.insert_collider(collider, Some(fixed)));
         }
         self.physics = physics;

@@ -348,8 +348,31 @@ impl RoomLayout {
             .collect()
     }
 
+    /// A shaped pane's fill (the part of its bounding box that is not
+    /// glass: its frame), 6 numbers per triangle: `x0, y0, x1, y1, x2, y2`,
+    /// world x and y, metres, counter-clockwise seen from +z; each triangle
+    /// is a prism from z = −`fillHalfDepth` to +`fillHalfDepth`. Empty for
+    /// a rectangular pane.
+    #[wasm_bindgen(getter)]
+    pub fn fill(&self) -> Vec<f64> {
+        self.0
+            .fill
+            .iter()
+            .flat_map(|ring| {
+                (1..ring.len().saturating_sub(1))
+                    .flat_map(move |i| [ring[0], ring[i], ring[i + 1]])
+                    .flatten()
+            })
+            .collect()
+    }
+
+    /// Half the depth of the fill and the frame bars along z, metres.
+    #[wasm_bindgen(getter, js_name = fillHalfDepth)]
+    pub fn fill_half_depth(&self) -> f64 {
+        splitter_sim::FRAME_HALF_DEPTH
+    }
+
     /// The lowest corner of the room's inside (the air), x y z, metres.
-    #[wasm_bindgen(getter, js_name = innerMin)]
     pub fn inner_min(&self) -> Vec<f64> {
         self.0.inner_min.to_vec()
     }
@@ -408,6 +431,33 @@ mod tests {
         assert_eq!(room.pane_origin(), vec![-0.7, 0.85, 0.0]);
         world.reset();
         assert_eq!(world.body_count(), 0);
+    }
+
+    #[test]
+    fn the_room_of_a_shaped_pane_has_a_fill_and_a_rectangle_none() {
+        let rectangle = Pane::create(1.4, 1.4, 0.006, None).unwrap();
+        assert!(World::create(&rectangle).unwrap().room().fill().is_empty());
+        let pane = splitter::Pane::shaped(splitter::Shape::Circle, 1.2, 1.0, 0.006).unwrap();
+        let circle = Pane::of(&pane).unwrap();
+        let room = World::create(&circle).unwrap().room();
+        let fill = room.fill();
+        assert!(!fill.is_empty() && fill.len() % 6 == 0);
+        // The triangles cover the box minus the circle, inside the box.
+        let o = room.pane_origin();
+        let mut area = 0.0;
+        for t in fill.chunks_exact(6) {
+            area += 0.5 * ((t[2] - t[0]) * (t[5] - t[1]) - (t[4] - t[0]) * (t[3] - t[1]));
+            for v in t.chunks_exact(2) {
+                assert!(v[0] >= o[0] && v[0] <= o[0] + pane.width, "{v:?}");
+                assert!(v[1] >= o[1] && v[1] <= o[1] + pane.height, "{v:?}");
+            }
+        }
+        let expected = pane.width * pane.height - pane.area();
+        assert!(
+            (area - expected).abs() < 1e-9 * expected,
+            "{area} vs {expected}"
+        );
+        assert!(room.fill_half_depth() > 0.0);
     }
 
     #[test]
