@@ -373,6 +373,7 @@ impl RoomLayout {
     }
 
     /// The lowest corner of the room's inside (the air), x y z, metres.
+    #[wasm_bindgen(getter, js_name = innerMin)]
     pub fn inner_min(&self) -> Vec<f64> {
         self.0.inner_min.to_vec()
     }
