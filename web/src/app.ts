@@ -14,7 +14,7 @@
 // merged again without them.
 
 import * as THREE from 'three';
-import { Engine, type GlassKind, type HitKind, type Release, type Room, type Vec3 } from './engine';
+import { Engine, type GlassKind, type HitKind, type Release, type Room, type ShapeName, type Vec3 } from './engine';
 import { BreakFx, crackLook } from './fx';
 import { Hud, type HudState } from './hud';
 import type { Aabb } from './input/collide';
@@ -74,6 +74,7 @@ export class App {
     width: 1.4,
     height: 1.4,
     glass: 'annealed',
+    shape: 'rectangle',
     shadows: true,
     quality: 'high',
     slowMotion: false,
@@ -136,6 +137,7 @@ export class App {
       velocityChanged: (v) => this.setVelocity(v),
       applySize: (w, h) => this.rebuild(w, h, this.params.glass),
       glassChanged: (g) => this.rebuild(this.params.width, this.params.height, g),
+      shapeChanged: (s) => this.rebuild(this.params.width, this.params.height, this.params.glass, s),
       shadowsChanged: (on) => (this.stage.shadows = on),
       qualityChanged: (tier) => this.fx.setTier(tier),
       slowMotionChanged: (on, slowdown) => {
@@ -152,7 +154,7 @@ export class App {
       reset: () => this.reset(),
       exportGlb: () => this.downloadGlb(),
     });
-    this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass, this.params.release);
+    this.engine = new Engine(this.params.width, this.params.height, THICKNESS, this.params.glass, this.params.release, this.params.shape);
     this.roomView = buildRoom(this.engine.room);
     this.paneView = this.newPaneView();
     this.shardsView = new ShardsView(this.fx.mats, THICKNESS, this.fx.uniforms);
@@ -561,10 +563,10 @@ export class App {
   }
 
   /** A new pane of this size and glass (and a room for it). Keeps the old one on error. */
-  rebuild(width: number, height: number, glass: GlassKind): boolean {
+  rebuild(width: number, height: number, glass: GlassKind, shape: ShapeName = this.params.shape): boolean {
     let engine: Engine;
     try {
-      engine = new Engine(width, height, THICKNESS, glass, this.params.release);
+      engine = new Engine(width, height, THICKNESS, glass, this.params.release, shape);
     } catch (err) {
       this.hud.say(err instanceof Error ? err.message : String(err));
       return false;
@@ -588,10 +590,11 @@ export class App {
     this.params.width = engine.width;
     this.params.height = engine.height;
     this.params.glass = engine.glass;
+    this.params.shape = engine.shape;
     this.panel.setVelocityMax(this.maxVelocity);
     this.setVelocity(this.params.velocity);
     this.panel.refresh();
-    this.hud.say(`a new ${engine.glass} pane`);
+    this.hud.say(engine.shape === 'rectangle' ? `a new ${engine.glass} pane` : `a new ${engine.glass} ${engine.shape} pane`);
     return true;
   }
 

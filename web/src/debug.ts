@@ -31,6 +31,10 @@ export interface SplitterDebug {
   readonly velocity: number;
   readonly maxVelocity: number;
   readonly glass: string;
+  /** The pane's shape (rectangle, circle, …). */
+  readonly shape: string;
+  /** Triangles of the room's fill around a shaped pane (0 for a rectangle). */
+  readonly fillTriangles: number;
   /** Fragments in the pane's merged mesh (catches up with `fragments` a frame or more after a strike). */
   readonly meshFragments: number;
   /** True while the merged pane mesh is being rebuilt after a strike. */
@@ -180,6 +184,12 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     },
     get glass() {
       return getApp()?.glass ?? '';
+    },
+    get shape() {
+      return getApp()?.params.shape ?? '';
+    },
+    get fillTriangles() {
+      return num((a) => a.room.fill.length / 6);
     },
     get meshFragments() {
       return num((a) => a.meshFragments);

@@ -33,9 +33,24 @@ export interface Room {
   /** World position of the pane frame's origin (lower-left, mid-thickness). */
   paneOrigin: Vec3;
   boxes: RoomBox[];
+  /**
+   * A shaped pane's frame: 6 numbers per triangle (world x, y, m; CCW
+   * from +z), each a prism from z = -fillHalfDepth to +fillHalfDepth.
+   * Empty for a rectangle.
+   */
+  fill: Float64Array;
+  fillHalfDepth: number;
   /** Corners of the room's inside (the air), world frame. */
   innerMin: Vec3;
   innerMax: Vec3;
+}
+
+/** The pane shapes the engine knows (`Pane.shaped(shape, w, h, t, glass)`). */
+export const SHAPES = ['rectangle', 'circle', 'ellipse', 'arch', 'rounded', 'car'] as const;
+export type ShapeName = (typeof SHAPES)[number];
+
+export function isShape(s: string): s is ShapeName {
+  return (SHAPES as readonly string[]).includes(s);
 }
 
 /** The kinds of glass the engine knows (`new Pane(w, h, t, glass)`). */
@@ -147,6 +162,7 @@ export class Engine {
   readonly height: number;
   readonly thickness: number;
   readonly glass: GlassKind;
+  readonly shape: ShapeName;
   readonly room: Room;
   private pane: Pane;
   private world: World;
@@ -154,8 +170,16 @@ export class Engine {
   private unsynced = false;
 
   /** Throws the engine's message on bad sizes. */
-  constructor(width: number, height: number, thickness: number, glass: GlassKind = 'annealed', release: Release = 'onStrike') {
-    this.pane = new Pane(width, height, thickness, glass);
+  constructor(
+    width: number,
+    height: number,
+    thickness: number,
+    glass: GlassKind = 'annealed',
+    release: Release = 'onStrike',
+    shape: ShapeName = 'rectangle',
+  ) {
+    this.pane = shape === 'rectangle' ? new Pane(width, height, thickness, glass) : Pane.shaped(shape, width, height, thickness, glass);
+    this.shape = shape;
     try {
       this.world = new World(this.pane, { release });
     } catch (err) {
@@ -409,6 +433,8 @@ function readRoom(world: World): Room {
   const layout = world.room();
   const origin = layout.paneOrigin;
   const raw = layout.boxes;
+  const fill = layout.fill;
+  const fillHalfDepth = layout.fillHalfDepth;
   const innerMin = vec3(layout.innerMin);
   const innerMax = vec3(layout.innerMax);
   freeIfClass(layout);
@@ -420,7 +446,7 @@ function readRoom(world: World): Room {
       kind: toKind(raw[i + 6]),
     });
   }
-  return { paneOrigin: vec3(origin), boxes, innerMin, innerMax };
+  return { paneOrigin: vec3(origin), boxes, fill, fillHalfDepth, innerMin, innerMax };
 }
 
 function toKind(k: number): BoxKind {

@@ -4,7 +4,7 @@
 // control gives the keyboard back to the simulator (input/focus.ts).
 
 import GUI, { type Controller } from 'lil-gui';
-import { GLASS_KINDS, isGlassKind, isRelease, type GlassKind, type Release } from './engine';
+import { GLASS_KINDS, SHAPES, isGlassKind, isRelease, isShape, type GlassKind, type Release, type ShapeName } from './engine';
 import { releaseFocus } from './input/focus';
 import { SLOWDOWNS } from './replay';
 import type { Tier } from './scene/glassMaterials';
@@ -16,6 +16,8 @@ export interface PanelParams {
   width: number;
   height: number;
   glass: GlassKind;
+  /** The pane's outline, sized by width x height. */
+  shape: ShapeName;
   shadows: boolean;
   quality: Tier;
   slowMotion: boolean;
@@ -31,6 +33,8 @@ export interface PanelActions {
   applySize(width: number, height: number): void;
   /** A new pane and room of this glass (annealed, tempered, laminated). */
   glassChanged(glass: GlassKind): void;
+  /** A new pane and room of this shape (rectangle, circle, ellipse, arch, rounded, car). */
+  shapeChanged(shape: ShapeName): void;
   shadowsChanged(on: boolean): void;
   qualityChanged(tier: Tier): void;
   slowMotionChanged(on: boolean, slowdown: number): void;
@@ -72,6 +76,12 @@ export class Panel {
       .name('glass')
       .onChange((g: string) => {
         if (isGlassKind(g)) actions.glassChanged(g);
+      });
+    pane
+      .add(params, 'shape', [...SHAPES])
+      .name('shape')
+      .onChange((s: string) => {
+        if (isShape(s)) actions.shapeChanged(s);
       });
     pane.add(params, 'width', 0.2, 3, 0.05).name('width (m)');
     pane.add(params, 'height', 0.2, 2.2, 0.05).name('height (m)');

@@ -1,6 +1,7 @@
 // The room: exactly the static boxes of `World.room()` (floor, ceiling,
 // walls, the wall around the window, frame bars), so what is drawn is what
-// the shards collide with; plus, drawn only (flush with the ceiling and the
+// the shards collide with; a shaped pane's fill (the frame around its
+// outline, `RoomLayout.fill`) as the prisms the shards hit; plus, drawn only (flush with the ceiling and the
 // wall), a ceiling light on each side of the window and a window to a
 // bright sky behind the player: what the glass mirrors.
 
@@ -63,6 +64,46 @@ function placedBox(center: Vec3Like, half: Vec3Like): THREE.BufferGeometry {
 }
 
 /**
+ * A shaped pane's fill: each triangle (world x, y) a prism from z = -half
+ * to +half, with its two faces and three sides; UVs are world x, y (faces)
+ * or x + y and z (sides), 1 repeat per metre as for the boxes. Null when there is none.
+ */
+export function fillGeometry(fill: Float64Array, half: number): THREE.BufferGeometry | null {
+  const n = Math.floor(fill.length / 6);
+  if (n === 0) return null;
+  const pos: number[] = [];
+  const uv: number[] = [];
+  for (let t = 0; t < n; t++) {
+    const p = [0, 1, 2].map((k) => [fill[6 * t + 2 * k], fill[6 * t + 2 * k + 1]]);
+    // Front (+z, counter-clockwise seen from +z) and back (reversed).
+    for (const [x, y] of p) pos.push(x, y, half), uv.push(x, y);
+    for (const [x, y] of [p[0], p[2], p[1]]) pos.push(x, y, -half), uv.push(x, y);
+    for (let k = 0; k < 3; k++) {
+      const [ax, ay] = p[k];
+      const [bx, by] = p[(k + 1) % 3];
+      // The side's outward quad (a counter-clockwise ring's right-hand side).
+      const quad = [
+        [ax, ay, -half],
+        [bx, by, -half],
+        [bx, by, half],
+        [ax, ay, -half],
+        [bx, by, half],
+        [ax, ay, half],
+      ];
+      for (const [x, y, z] of quad) pos.push(x, y, z), uv.push(x + y, z);
+    }
+  }
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
+  geo.setAttribute('uv', new THREE.Float32BufferAttribute(uv, 2));
+  // Indexed like the boxes, for mergeGeometries; no vertex is shared, so
+  // the normals stay flat.
+  geo.setIndex([...Array(pos.length / 3).keys()]);
+  geo.computeVertexNormals();
+  return geo;
+}
+
+/**
  * The room as few meshes as it has looks (one draw call each; the glass's
  * transmission pass draws the room a second time): the boxes merged by
  * material, the lamps, the sky behind the player's window.
@@ -81,6 +122,9 @@ export function buildRoom(room: Room): RoomView {
     const far = box.kind === BoxKind.Wall && box.center[2] + box.half[2] < room.paneOrigin[2] - 0.01;
     add(far ? 'farWall' : box.kind, placedBox(box.center, box.half));
   }
+  const fill = fillGeometry(room.fill, room.fillHalfDepth);
+  // In the wall's material: it closes the wall's opening around the glass.
+  if (fill) add(BoxKind.Wall, fill);
   // A window behind the player: a frame around the sky seen through it.
   const back = room.innerMax[2] - 0.004;
   const midX = 0.5 * (room.innerMin[0] + room.innerMax[0]);
