@@ -52,17 +52,31 @@ pub(crate) fn prism_mass(
     let iyy = rho_t * sxx + through;
     let izz = rho_t * (sxx + syy);
     let ixy = -rho_t * sxy;
-    let inertia = rapier3d::math::Matrix::from_cols(
-        Vector::new(ixx as f32, ixy as f32, 0.0),
-        Vector::new(ixy as f32, iyy as f32, 0.0),
-        Vector::new(0.0, 0.0, izz as f32),
+    // The principal axes, here in f64 with libm: rapier would find them
+    // with f32 `acos`/`cos` from the platform's maths library, whose last
+    // bits differ between native and wasm builds. In-plane axes at angle
+    // `theta` about z; z is a principal axis of a flat prism.
+    let theta = 0.5 * libm::atan2(2.0 * ixy, ixx - iyy);
+    let (sin, cos) = (libm::sin(theta), libm::cos(theta));
+    let i1 = ixx * cos * cos + 2.0 * ixy * sin * cos + iyy * sin * sin;
+    let i2 = ixx * sin * sin - 2.0 * ixy * sin * cos + iyy * cos * cos;
+    let axes = rapier3d::math::Rotation::from_xyzw(
+        0.0,
+        0.0,
+        libm::sin(0.5 * theta) as f32,
+        libm::cos(0.5 * theta) as f32,
     );
     let com = Vector::new(
         (origin.x - frame.x + cx) as f32,
         (origin.y - frame.y + cy) as f32,
         0.0,
     );
-    MassProperties::with_inertia_matrix(com, mass as f32, inertia)
+    MassProperties::with_principal_inertia_frame(
+        com,
+        mass as f32,
+        Vector::new(i1.max(0.0) as f32, i2.max(0.0) as f32, izz as f32),
+        axes,
+    )
 }
 
 /// Area and first and second moments of area, ∫1, ∫x, ∫y, ∫x², ∫y², ∫xy
@@ -104,10 +118,20 @@ mod tests {
     use super::*;
     use rapier3d::prelude::SharedShape;
 
+    /// A slanted triangle's prism, `scale` times the size of a small shard.
+    fn slanted_triangle(scale: f64) -> [Point; 3] {
+        [(0.3, 0.2), (0.33, 0.21), (0.31, 0.225)].map(|(x, y)| Point::new(scale * x, scale * y))
+    }
+
+    fn largest(m: &rapier3d::math::Matrix) -> f32 {
+        m.to_cols_array().iter().fold(0.0f32, |a, v| a.max(v.abs()))
+    }
+
     #[test]
     fn a_slanted_triangle_matches_rapier() {
-        let p = Point::new;
-        let ring = [p(0.3, 0.2), p(0.33, 0.21), p(0.31, 0.225)];
+        // 30 times a small shard: rapier's own eigen solver keeps the axes
+        // of a tensor this large (see the test below for a small one).
+        let ring = slanted_triangle(30.0);
         let t = 0.006;
         let ours = prism_mass(&ring, &[], t, 2500.0, Point::new(0.0, 0.0));
         let points: Vec<Vector> = ring
@@ -120,15 +144,53 @@ mod tests {
             .unwrap()
             .mass_properties(2500.0);
         assert!((ours.mass() - theirs.mass()).abs() < 1e-4 * theirs.mass());
-        assert!((ours.local_com - theirs.local_com).length() < 1e-6);
+        assert!((ours.local_com - theirs.local_com).length() < 1e-5);
         let (a, b) = (
             ours.reconstruct_inertia_matrix(),
             theirs.reconstruct_inertia_matrix(),
         );
-        let scale = b.to_cols_array().iter().fold(0.0f32, |m, v| m.max(v.abs()));
+        let scale = largest(&b);
+        assert!(b.x_axis.y.abs() > 0.05 * scale, "slanted: {b:?}");
         for (u, v) in a.to_cols_array().iter().zip(b.to_cols_array()) {
             assert!((u - v).abs() < 1e-3 * scale, "{a:?} vs {b:?}");
         }
+    }
+
+    #[test]
+    fn a_small_shard_keeps_its_principal_axes() {
+        // Rapier's `with_inertia_matrix` returns identity axes for a tensor
+        // this small (about 1e-7 kg m²), dropping the products of inertia;
+        // ours are found in f64 and kept.
+        let small = prism_mass(
+            &slanted_triangle(1.0),
+            &[],
+            0.006,
+            2500.0,
+            Point::new(0.0, 0.0),
+        );
+        // The same prism 30 times as large in every direction (thickness
+        // too), whose tensor is 30^5 times this one: rapier keeps its axes.
+        let large = prism_mass(
+            &slanted_triangle(30.0),
+            &[],
+            0.18,
+            2500.0,
+            Point::new(0.0, 0.0),
+        );
+        let (a, b) = (
+            small.reconstruct_inertia_matrix(),
+            large.reconstruct_inertia_matrix(),
+        );
+        // Scaling does not change the ratio of a product of inertia to the
+        // diagonal.
+        let (ra, rb) = (a.x_axis.y / a.x_axis.x, b.x_axis.y / b.x_axis.x);
+        assert!(ra.abs() > 0.1, "{a:?}");
+        assert!((ra - rb).abs() < 0.02 * rb.abs(), "{ra} vs {rb}");
+        let rapier = MassProperties::with_inertia_matrix(Vector::ZERO, small.mass(), a);
+        assert!(
+            rapier.reconstruct_inertia_matrix().x_axis.y.abs() < 1e-3 * largest(&a),
+            "rapier keeps the axes now: use its solver again"
+        );
     }
 
     #[test]
