@@ -562,16 +562,10 @@ impl World {
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
         for b in &self.room.boxes {
             let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
-            let collider = ColliderBuilder::cuboid(hx, hy, hz)
-                .translation(vec3(b.center))
-                .friction(ROOM_FRICTION as f32)
-                .restitution(ROOM_RESTITUTION as f32)
-                .contact_skin(s.contact_skin)
-                .collision_groups(InteractionGroups::new(
-                    ROOM,
-                    Group::ALL,
-                    InteractionTestMode::And,
-                ));
+            let collider = room_collider(
+                ColliderBuilder::cuboid(hx, hy, hz).translation(vec3(b.center)),
+                s,
+            );
             self.room_colliders
                 .push(physics.insert_collider(collider, Some(fixed)));
         }
@@ -580,15 +574,7 @@ impl World {
             let Some(prism) = convex_prism(&ring, 2.0 * FRAME_HALF_DEPTH, PANE_ORIGIN) else {
                 continue;
             };
-            let collider = ColliderBuilder::new(prism)
-                .friction(ROOM_FRICTION as f32)
-                .restitution(ROOM_RESTITUTION as f32)
-                .contact_skin(s.contact_skin)
-                .collision_groups(InteractionGroups::new(
-                    ROOM,
-                    Group::ALL,
-                    InteractionTestMode::And,
-                ));
+            let collider = room_collider(ColliderBuilder::new(prism), s);
             self.fill_colliders
                 .push(physics.insert_collider(collider, Some(fixed)));
         }
@@ -686,6 +672,21 @@ fn spin(id: u32) -> [f64; 3] {
         (2.0 * unit - 1.0) * MAX_SPIN
     });
     [x, y, 0.0]
+}
+
+/// A static collider of the room (a box or a fill prism): the room's
+/// friction and restitution, the settings' contact skin, in the room's
+/// collision group.
+fn room_collider(shape: ColliderBuilder, s: &Settings) -> ColliderBuilder {
+    shape
+        .friction(ROOM_FRICTION as f32)
+        .restitution(ROOM_RESTITUTION as f32)
+        .contact_skin(s.contact_skin)
+        .collision_groups(InteractionGroups::new(
+            ROOM,
+            Group::ALL,
+            InteractionTestMode::And,
+        ))
 }
 
 #[cfg(test)]
