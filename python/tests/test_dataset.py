@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import subprocess
-import sys
 from pathlib import Path
 from typing import Dict
 
@@ -18,22 +16,12 @@ pytest.importorskip("ray")
 
 import splitter_glass as sg  # noqa: E402
 from splitter_glass import dataset  # noqa: E402
+from dataset_runs import hashes, run  # noqa: E402
 from splitter_glass.dataset import part  # noqa: E402
 
 SMALL = Path(__file__).resolve().parents[2] / "examples" / "dataset" / "small.toml"
 
 
-def run(spec: Path, out: Path, *extra: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "splitter_glass.dataset", "--spec", str(spec), "--out", str(out), *extra],
-        capture_output=True,
-        text=True,
-    )
-
-
-def hashes(folder: Path) -> Dict[str, str]:
-    manifest = json.loads((folder / "_manifest.json").read_text())
-    return {p["file"]: p["sha256"] for p in manifest["part_files"]}
 
 
 def test_the_example_spec_has_about_500_cases() -> None:

@@ -8,7 +8,6 @@ import hashlib
 import json
 import math
 import subprocess
-import sys
 from pathlib import Path
 from typing import Dict
 
@@ -20,6 +19,7 @@ pytest.importorskip("ray")
 
 import splitter_glass as sg  # noqa: E402
 from splitter_glass import dataset  # noqa: E402
+from dataset_runs import hashes, run  # noqa: E402
 from splitter_glass.dataset import cases, part, table  # noqa: E402
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "dataset"
@@ -28,17 +28,6 @@ SHAPES = EXAMPLES / "shapes.toml"
 PRESETS = ("circle", "ellipse", "arch", "rounded", "car")
 
 
-def run(spec: Path, out: Path, *extra: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "splitter_glass.dataset", "--spec", str(spec), "--out", str(out), *extra],
-        capture_output=True,
-        text=True,
-    )
-
-
-def hashes(folder: Path) -> Dict[str, str]:
-    manifest = json.loads((folder / "_manifest.json").read_text())
-    return {p["file"]: p["sha256"] for p in manifest["part_files"]}
 
 
 def with_pane(spec: dataset.Spec, **pane: object) -> dataset.Spec:
@@ -256,3 +245,30 @@ def test_the_cli_remakes_shaped_cases_from_their_parameters(cli: Path) -> None:
         out = subprocess.run([str(cli), "break", *args], check=True, capture_output=True).stdout
         assert out == sg.run_case(c).to_json() + b"\n", f"case {i} ({c.shape})"
     assert len(shapes) == len(dataset.SHAPES), "every preset"
+
+
+@pytest.mark.parametrize(
+    "pane, reaches",
+    [
+        ({"aspect": {"choice": [1.0, 2.0]}}, "pane.aspect reaches 2"),
+        ({"width": {"uniform": [0.5, 1.5]}, "height": {"uniform": [0.7, 1.0]}}, "pane.width / pane.height reaches 2.14"),
+    ],
+)
+def test_an_arch_in_a_box_too_flat_for_it_is_a_spec_error(pane: Dict[str, object], reaches: str) -> None:
+    with pytest.raises(dataset.SpecError) as error:
+        dataset.parse({"cases": 4, "pane": {**pane, "shape": {"choice": ["circle", "arch"]}}})
+    assert "pane.shape may draw an arch, which needs width / height below 2" in str(error.value)
+    assert reaches in str(error.value)
+    # The same box is fine without the arch, or with the arch's weight 0.
+    dataset.parse({"cases": 4, "pane": {**pane, "shape": "circle"}})
+    dataset.parse({"cases": 4, "pane": {**pane, "shape": {"choice": ["circle", "arch"], "weights": [1, 0]}}})
+
+
+def test_every_box_an_accepted_arch_spec_draws_holds_the_arch() -> None:
+    spec = dataset.parse(
+        {"cases": 200, "pane": {"width": {"uniform": [0.5, 1.5]}, "height": {"uniform": [0.76, 1.0]}, "shape": "arch"}}
+    )
+    for i in range(spec.cases):
+        drawn = dataset.case(spec, i)
+        assert drawn.width / drawn.height < 2.0
+        sg.Pane(width=drawn.width, height=drawn.height, outline="arch")

@@ -1,25 +1,13 @@
 //! The `splitter` binary end to end: formats, exit codes, no partial files.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn splitter(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_splitter"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::Command;
 
-/// A fresh, empty directory for one test's files.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("splitter-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{fall_summary, simulate, splitter, stderr};
 
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
+fn scratch(name: &str) -> std::path::PathBuf {
+    common::scratch("cli", name)
 }
 
 #[test]
@@ -297,35 +285,11 @@ fn a_closed_stdout_is_not_a_panic() {
 fn simulate_writes_a_fall_summary_measured_from_the_final_poses() {
     let dir = scratch("simulate");
     let path = dir.join("fall.json");
-    let out = splitter(&[
-        "simulate",
-        "--velocity",
-        "20",
-        "--seed",
-        "2",
-        "--seconds",
-        "5",
-        "-o",
-        path.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
-    assert_eq!(doc["schema"], "splitter.fall/1");
-    let bodies = doc["bodies"].as_u64().unwrap();
-    assert!(bodies > 5, "{doc}");
-    assert!(doc["asleep"].as_u64().unwrap() <= bodies);
-    // The floor guard keeps every true corner within 2 mm (plus the
-    // collider's 0.5 mm inset at most) of the floor.
-    let floor = doc["max_floor_penetration_m"].as_f64().unwrap();
-    assert!((0.0..=0.0025).contains(&floor), "{doc}");
-    for key in [
-        "max_wall_overlap_m",
-        "max_frame_overlap_m",
-        "max_held_overlap_m",
-    ] {
-        let v = doc[key].as_f64().unwrap();
-        assert!((0.0..=0.001).contains(&v), "{key}: {doc}");
-    }
+    simulate(
+        &["--velocity", "20", "--seed", "2", "--seconds", "5"],
+        &path,
+    );
+    let doc = fall_summary(&path, 6);
     assert!(doc["max_shard_overlap_m"].as_f64().unwrap() >= 0.0);
     let (median, p90) = (
         doc["step_ms"]["median"].as_f64().unwrap(),
@@ -397,18 +361,10 @@ fn glb_floats(json: &serde_json::Value, bin: &[u8], index: usize) -> Vec<f32> {
 fn simulate_writes_an_animated_glb_with_a_30_hz_track_per_falling_shard() {
     let dir = scratch("simulate-glb");
     let path = dir.join("fall.glb");
-    let out = splitter(&[
-        "simulate",
-        "--velocity",
-        "25",
-        "--seed",
-        "2",
-        "--seconds",
-        "3",
-        "-o",
-        path.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    simulate(
+        &["--velocity", "25", "--seed", "2", "--seconds", "3"],
+        &path,
+    );
     let bytes = std::fs::read(&path).unwrap();
     let (json, bin) = glb_chunks(&bytes);
     let animation = &json["animations"][0];
@@ -475,18 +431,10 @@ fn simulate_writes_an_animated_glb_with_a_30_hz_track_per_falling_shard() {
 fn simulate_glb_leaves_out_only_exact_repeats_of_shards_at_rest() {
     let dir = scratch("simulate-glb-rest");
     let path = dir.join("fall.glb");
-    let out = splitter(&[
-        "simulate",
-        "--velocity",
-        "25",
-        "--seed",
-        "2",
-        "--seconds",
-        "8",
-        "-o",
-        path.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    simulate(
+        &["--velocity", "25", "--seed", "2", "--seconds", "8"],
+        &path,
+    );
     let bytes = std::fs::read(&path).unwrap();
     let (json, bin) = glb_chunks(&bytes);
     let animation = &json["animations"][0];

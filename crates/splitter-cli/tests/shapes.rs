@@ -2,25 +2,12 @@
 //! the rectangle's corners equal to the default pane, bad outlines exit 2
 //! with one line naming the problem and write nothing.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn splitter(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_splitter"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::{fall_summary, simulate, splitter, stderr};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("splitter-shapes-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
+fn scratch(name: &str) -> std::path::PathBuf {
+    common::scratch("shapes", name)
 }
 
 #[test]
@@ -177,47 +164,12 @@ fn bad_outlines_exit_2_with_one_line_and_write_nothing() {
 fn simulate_takes_a_shape_and_writes_a_fall_summary() {
     let dir = scratch("simulate-shape");
     let path = dir.join("fall.json");
-    let out = splitter(&[
-        "simulate",
-        "--shape",
-        "circle",
-        "--velocity",
-        "30",
-        "--seed",
-        "1",
-        "--seconds",
-        "5",
-        "-o",
-        path.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
-    assert_eq!(doc["schema"], "splitter.fall/1");
-    let bodies = doc["bodies"].as_u64().unwrap();
-    assert!(bodies > 5, "{doc}");
-    assert!(doc["asleep"].as_u64().unwrap() <= bodies);
-    let floor = doc["max_floor_penetration_m"].as_f64().unwrap();
-    assert!((0.0..=0.0025).contains(&floor), "{doc}");
-    for key in [
-        "max_wall_overlap_m",
-        "max_frame_overlap_m",
-        "max_held_overlap_m",
-    ] {
-        let v = doc[key].as_f64().unwrap();
-        assert!((0.0..=0.001).contains(&v), "{key}: {doc}");
-    }
+    let args = ["--shape", "circle", "--velocity", "30", "--seed", "1"];
+    simulate(&[&args[..], &["--seconds", "5"]].concat(), &path);
+    fall_summary(&path, 6);
     // The animated glTF as well.
     let glb = dir.join("fall.glb");
-    let out = splitter(&[
-        "simulate",
-        "--shape",
-        "arch",
-        "--seconds",
-        "1",
-        "-o",
-        glb.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    simulate(&["--shape", "arch", "--seconds", "1"], &glb);
     assert_eq!(&std::fs::read(&glb).unwrap()[..4], b"glTF");
     // A strike outside the outline is refused as for `break`.
     let out = splitter(&["simulate", "--shape", "circle", "--at", "0.02,0.02"]);

@@ -96,6 +96,19 @@ class Distribution:
             return self.args[-1]
         raise AssertionError(kind)
 
+    def bounds(self) -> Tuple[float, float]:
+        """The smallest and largest value a numeric parameter can draw
+        (``-inf, inf`` for a normal without ``clip``)."""
+        if self.kind == "normal":
+            return self.clip if self.clip is not None else (-math.inf, math.inf)
+        return float(min(self.args)), float(max(self.args))
+
+    def can_draw(self, value: Any) -> bool:
+        """Whether ``value`` has a chance: the constant, or a choice of
+        weight more than 0."""
+        weights = self.weights or (1,) * len(self.args)
+        return any(v == value and w > 0 for v, w in zip(self.args, weights))
+
     def to_json(self) -> Any:
         if self.kind == "constant":
             return self.args[0]
@@ -209,7 +222,7 @@ def parse(data: Any) -> Spec:
         raise SpecError("[pane] gives either height or aspect (width / height), not both")
     if "height" not in pane and "aspect" not in pane:
         pane = {**pane, "aspect": 1.0}
-    return Spec(
+    spec = Spec(
         cases=_integer(top.get("cases"), "cases", 1),
         part_size=_integer(top.get("part_size", 100), "part_size", 1),
         master_seed=_integer(top.get("master_seed", 0), "master_seed", 0, 2**64 - 1),
@@ -225,6 +238,30 @@ def parse(data: Any) -> Spec:
         y=_number(strikes.get("y", 0.5), "strikes.y", fraction=True),
         shape=_names(pane["shape"], "pane.shape", SHAPES, "shape") if "shape" in pane else None,
     )
+    _check_arch_fits(spec)
+    return spec
+
+
+def _check_arch_fits(spec: Spec) -> None:
+    """An arch is a rectangle under a semicircle, so it needs a box less
+    than twice as wide as it is high; refuse a spec that could draw one in
+    a flatter box (the engine would refuse that case half-way through the
+    run)."""
+    if spec.shape is None or not spec.shape.can_draw("arch"):
+        return
+    if spec.aspect is not None:
+        widest, where = spec.aspect.bounds()[1], "pane.aspect reaches"
+    else:
+        assert spec.height is not None
+        lowest = spec.height.bounds()[0]
+        widest = spec.width.bounds()[1] / lowest if lowest > 0 else math.inf
+        where = "pane.width / pane.height reaches"
+    if widest >= 2.0:
+        raise SpecError(
+            f"pane.shape may draw an arch, which needs width / height below 2 (its height must "
+            f"exceed half its width), but {where} {widest:g}: narrow the pane's proportions or "
+            f"leave the arch out of pane.shape"
+        )
 
 
 def _table(value: Any, where: str, keys: Set[str]) -> Mapping[str, Any]:
