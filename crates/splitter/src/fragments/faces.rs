@@ -1,6 +1,6 @@
 //! Boundary cycles grouped into faces.
 
-use super::halfedges::{twin, Half, HalfEdges};
+use super::halfedges::{Half, HalfEdges};
 use crate::arrangement::Arrangement;
 use crate::geometry::{point_in_ring, Point};
 
@@ -35,16 +35,16 @@ impl Faces {
         // Label cycles.
         let mut cycle_of = vec![u32::MAX; n];
         let mut firsts: Vec<Half> = Vec::new();
-        for h in 0..n as Half {
-            if cycle_of[h as usize] != u32::MAX {
+        for h in halves.all() {
+            if cycle_of[h.index()] != u32::MAX {
                 continue;
             }
             let c = firsts.len() as u32;
             firsts.push(h);
             let mut g = h;
             loop {
-                cycle_of[g as usize] = c;
-                g = halves.next[g as usize];
+                cycle_of[g.index()] = c;
+                g = halves.after(g);
                 if g == h {
                     break;
                 }
@@ -52,14 +52,14 @@ impl Faces {
         }
         // Classify: the outside (frame edge 0's outer side), faces (positive
         // area), and the rest (holes, floating crack trees).
-        let outside_cycle = cycle_of[1];
+        let outside_cycle = cycle_of[Half::at(0).twin().index()];
         let mut face_of_cycle = vec![OUTSIDE; firsts.len()];
         let mut cycles: Vec<Half> = Vec::new();
         let mut attached: Vec<(u32, Half)> = Vec::new();
         let mut areas: Vec<f64> = Vec::new();
         let mut boxes: Vec<[f64; 4]> = Vec::new();
         let mut inner: Vec<u32> = Vec::new();
-        let position = |g: Half| points[halves.origin[g as usize] as usize];
+        let position = |g: Half| points[halves.from(g)];
         for (c, &first) in firsts.iter().enumerate() {
             if c as u32 == outside_cycle {
                 continue;
@@ -70,7 +70,7 @@ impl Faces {
             let mut bounds = [o.x, o.y, o.x, o.y];
             let mut g = first;
             loop {
-                let next = halves.next[g as usize];
+                let next = halves.after(g);
                 let (p, q) = (position(g), position(next));
                 area2 += (p - o).cross(q - o);
                 bounds = [
@@ -79,7 +79,7 @@ impl Faces {
                     bounds[2].max(p.x),
                     bounds[3].max(p.y),
                 ];
-                tree &= cycle_of[twin(g) as usize] == c as u32;
+                tree &= cycle_of[g.twin().index()] == c as u32;
                 g = next;
                 if g == first {
                     break;
@@ -101,13 +101,13 @@ impl Faces {
         for c in inner {
             let first = firsts[c as usize];
             let mut probe = position(first);
-            let mut g = halves.next[first as usize];
+            let mut g = halves.after(first);
             while g != first {
                 let p = position(g);
                 if (p.x, p.y) < (probe.x, probe.y) {
                     probe = p;
                 }
-                g = halves.next[g as usize];
+                g = halves.after(g);
             }
             let mut best: Option<usize> = None;
             for f in 0..cycles.len() {
@@ -121,7 +121,7 @@ impl Faces {
                 let mut g = start;
                 loop {
                     ring.push(position(g));
-                    g = halves.next[g as usize];
+                    g = halves.after(g);
                     if g == start {
                         break;
                     }

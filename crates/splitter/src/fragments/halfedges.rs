@@ -1,16 +1,51 @@
 //! Topology only: half-edges around each vertex, sorted by angle, and the
 //! `next` links that walk the boundary of each face (face on the left).
 //!
-//! Half-edge `2e` runs along edge `e` from its first endpoint to its second,
-//! `2e + 1` the other way. Outgoing half-edges of a vertex are sorted
-//! counter-clockwise by exact comparisons (half-plane, then `orient`).
+//! Each edge of the arrangement is two [`Half`]s, one each way. Outgoing
+//! half-edges of a vertex are sorted counter-clockwise by exact comparisons
+//! (half-plane, then `orient`).
 
 use crate::arrangement::Arrangement;
 use crate::geometry::{orient, Point};
 use core::cmp::Ordering;
 
-/// Index of a half-edge.
-pub(crate) type Half = u32;
+/// A half-edge: edge `e` run forwards (from its first endpoint to its
+/// second) or backwards. Numbered `2e` and `2e + 1`, so that the arrays of
+/// [`HalfEdges`] hold both of an edge's halves side by side.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) struct Half(u32);
+
+impl Half {
+    /// The half-edge numbered `index` (below `2 × edges`).
+    #[inline]
+    pub fn at(index: usize) -> Half {
+        Half(index as u32)
+    }
+
+    /// Its number: the index into every per-half-edge array.
+    #[inline]
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+
+    /// The same edge, run the other way.
+    #[inline]
+    pub fn twin(self) -> Half {
+        Half(self.0 ^ 1)
+    }
+
+    /// The index of its edge in the arrangement.
+    #[inline]
+    pub fn edge(self) -> usize {
+        (self.0 >> 1) as usize
+    }
+
+    /// Whether it runs from the edge's first endpoint to its second.
+    #[inline]
+    pub fn is_forward(self) -> bool {
+        self.0 & 1 == 0
+    }
+}
 
 /// The half-edge structure of an arrangement.
 pub(crate) struct HalfEdges {
@@ -26,11 +61,6 @@ pub(crate) struct HalfEdges {
     pub slot: Vec<u32>,
 }
 
-#[inline]
-pub(crate) fn twin(h: Half) -> Half {
-    h ^ 1
-}
-
 impl HalfEdges {
     /// Builds the half-edges of `arrangement`.
     pub fn new(arrangement: &Arrangement) -> Self {
@@ -42,7 +72,7 @@ impl HalfEdges {
             origin.push(e.a.0);
             origin.push(e.b.0);
         }
-        let dest = |h: Half| origin[twin(h) as usize];
+        let dest = |h: Half| origin[h.twin().index()];
 
         let mut start = vec![0u32; vertices.len() + 1];
         for &o in &origin {
@@ -52,9 +82,9 @@ impl HalfEdges {
             start[v + 1] += start[v];
         }
         let mut fill = start.clone();
-        let mut around = vec![0 as Half; halves];
+        let mut around = vec![Half(0); halves];
         for (h, &o) in origin.iter().enumerate() {
-            around[fill[o as usize] as usize] = h as Half;
+            around[fill[o as usize] as usize] = Half::at(h);
             fill[o as usize] += 1;
         }
         for v in 0..vertices.len() {
@@ -66,18 +96,18 @@ impl HalfEdges {
         }
         let mut slot = vec![0u32; halves];
         for (i, &h) in around.iter().enumerate() {
-            slot[h as usize] = i as u32;
+            slot[h.index()] = i as u32;
         }
         // next(h) for h = u → v: the outgoing half-edge at v just clockwise
         // of v → u, so that the face on h's left continues on its left.
-        let mut next = vec![0 as Half; halves];
-        for h in 0..halves as Half {
-            let t = twin(h);
-            let v = origin[t as usize] as usize;
+        let mut next = vec![Half(0); halves];
+        for (h, next) in next.iter_mut().enumerate() {
+            let t = Half::at(h).twin();
+            let v = origin[t.index()] as usize;
             let (lo, hi) = (start[v], start[v + 1]);
-            let i = slot[t as usize];
+            let i = slot[t.index()];
             let prev = if i == lo { hi - 1 } else { i - 1 };
-            next[h as usize] = around[prev as usize];
+            *next = around[prev as usize];
         }
         HalfEdges {
             origin,
@@ -90,15 +120,38 @@ impl HalfEdges {
 
     /// The outgoing half-edge at `h`'s origin just clockwise of `h`.
     pub fn clockwise(&self, h: Half) -> Half {
-        let v = self.origin[h as usize] as usize;
+        let v = self.origin[h.index()] as usize;
         let (lo, hi) = (self.start[v], self.start[v + 1]);
-        let i = self.slot[h as usize];
+        let i = self.slot[h.index()];
         self.around[(if i == lo { hi - 1 } else { i - 1 }) as usize]
     }
 
     /// Number of half-edges.
     pub fn len(&self) -> usize {
         self.origin.len()
+    }
+
+    /// Every half-edge, in number order.
+    pub fn all(&self) -> impl Iterator<Item = Half> {
+        (0..self.len()).map(Half::at)
+    }
+
+    /// The vertex `h` starts at.
+    #[inline]
+    pub fn from(&self, h: Half) -> usize {
+        self.origin[h.index()] as usize
+    }
+
+    /// The vertex `h` ends at.
+    #[inline]
+    pub fn to(&self, h: Half) -> usize {
+        self.origin[h.twin().index()] as usize
+    }
+
+    /// The half-edge after `h` around its face.
+    #[inline]
+    pub fn after(&self, h: Half) -> Half {
+        self.next[h.index()]
     }
 }
 

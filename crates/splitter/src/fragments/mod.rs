@@ -68,7 +68,7 @@ pub(crate) fn build(arrangement: &Arrangement) -> Faces {
     let (keys, fragments) = (0..faces.count() as u32)
         .map(|face| {
             let fragment = rings::fragment(arrangement, &halves, &faces, face, &mut scratch);
-            (faces.outer[face as usize], fragment)
+            (faces.outer[face as usize].index() as FaceKey, fragment)
         })
         .unzip();
     Faces { keys, fragments }

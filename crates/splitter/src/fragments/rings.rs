@@ -2,7 +2,7 @@
 //! simple rings.
 
 use super::faces::Faces;
-use super::halfedges::{twin, Half, HalfEdges};
+use super::halfedges::{Half, HalfEdges};
 use super::Fragment;
 use crate::arrangement::{Arrangement, EdgeKind};
 use crate::geometry::{ring_area, Point};
@@ -44,7 +44,7 @@ pub(crate) fn fragment(
         let mut g = first;
         loop {
             s.halves.push(g);
-            g = halves.next[g as usize];
+            g = halves.after(g);
             if g == first {
                 break;
             }
@@ -54,18 +54,14 @@ pub(crate) fn fragment(
     let mut frame_contact = 0.0;
     s.boundary.clear();
     for &h in &s.halves {
-        if faces.face_of[twin(h) as usize] == face {
-            if h & 1 == 0 {
-                let a = points[halves.origin[h as usize] as usize];
-                let b = points[halves.origin[twin(h) as usize] as usize];
-                cracks.push([a, b]);
+        if faces.face_of[h.twin().index()] == face {
+            if h.is_forward() {
+                cracks.push([points[halves.from(h)], points[halves.to(h)]]);
             }
         } else {
             s.boundary.push(h);
-            if edges[(h >> 1) as usize].kind == EdgeKind::Frame {
-                let a = points[halves.origin[h as usize] as usize];
-                let b = points[halves.origin[twin(h) as usize] as usize];
-                frame_contact += a.distance(b);
+            if edges[h.edge()].kind == EdgeKind::Frame {
+                frame_contact += points[halves.from(h)].distance(points[halves.to(h)]);
             }
         }
     }
@@ -73,19 +69,15 @@ pub(crate) fn fragment(
     // The common case, a face bounded by one simple cycle with nothing
     // inside: that cycle is the outer ring.
     if cracks.is_empty() && faces.inner.iter().all(|&(f, _)| f != face) {
-        let simple = s.halves.iter().all(|&h| {
-            let v = halves.origin[h as usize] as usize;
-            std::mem::replace(&mut s.stack_slot[v], 0) == UNSEEN
-        });
+        let simple = s
+            .halves
+            .iter()
+            .all(|&h| std::mem::replace(&mut s.stack_slot[halves.from(h)], 0) == UNSEEN);
         for &h in &s.halves {
-            s.stack_slot[halves.origin[h as usize] as usize] = UNSEEN;
+            s.stack_slot[halves.from(h)] = UNSEEN;
         }
         if simple {
-            let outer: Vec<Point> = s
-                .halves
-                .iter()
-                .map(|&h| points[halves.origin[h as usize] as usize])
-                .collect();
+            let outer: Vec<Point> = s.halves.iter().map(|&h| points[halves.from(h)]).collect();
             let area = ring_area(&outer);
             return Fragment {
                 id: face,
@@ -103,7 +95,7 @@ pub(crate) fn fragment(
     // Walk the boundary with the internal cracks removed: at each vertex
     // turn clockwise past them to the next boundary half-edge of the face.
     let on_boundary =
-        |g: Half| faces.face_of[g as usize] == face && faces.face_of[twin(g) as usize] != face;
+        |g: Half| faces.face_of[g.index()] == face && faces.face_of[g.twin().index()] != face;
     let mut outer: Vec<Point> = Vec::new();
     let mut holes: Vec<Vec<Point>> = Vec::new();
     let mut emit = |ring: Vec<Point>| {
@@ -119,15 +111,15 @@ pub(crate) fn fragment(
     };
     for i in 0..s.boundary.len() {
         let start = s.boundary[i];
-        if s.seen[start as usize] {
+        if s.seen[start.index()] {
             continue;
         }
         s.walk.clear();
         let mut g = start;
         loop {
-            s.seen[g as usize] = true;
-            s.walk.push(halves.origin[g as usize]);
-            let mut c = halves.clockwise(twin(g));
+            s.seen[g.index()] = true;
+            s.walk.push(halves.from(g) as u32);
+            let mut c = halves.clockwise(g.twin());
             while !on_boundary(c) {
                 c = halves.clockwise(c);
             }
@@ -162,7 +154,7 @@ pub(crate) fn fragment(
         emit(ring);
     }
     for &h in &s.boundary {
-        s.seen[h as usize] = false;
+        s.seen[h.index()] = false;
     }
 
     let area = ring_area(&outer) + holes.iter().map(|h| ring_area(h)).sum::<f64>();
