@@ -7,6 +7,7 @@ export type {
   Cracks,
   Glass,
   PaneOptions,
+  Shape,
   Shard,
   StrikeOptions,
   StrikeReport,

@@ -6,7 +6,7 @@ import { optionsObject, orDefault } from './options.js';
 import { Shards } from './shards.js';
 import type { Cracks, Glass, PaneOptions, Shard, StrikeOptions, StrikeReport } from './types.js';
 
-const PANE_OPTIONS = ['width', 'height', 'thickness', 'glass'] as const;
+const PANE_OPTIONS = ['width', 'height', 'thickness', 'glass', 'outline'] as const;
 const STRIKE_OPTIONS = ['x', 'y', 'velocity', 'seed'] as const;
 
 /**
@@ -33,13 +33,7 @@ export class Pane {
   /** An intact pane; see `PaneOptions` for the options, their units and
    * defaults (1.4 m × 1.4 m × 6 mm of annealed glass). */
   constructor(options?: PaneOptions) {
-    const o = optionsObject('Pane options', options, PANE_OPTIONS, true);
-    this.#raw = new RawPane(
-      orDefault(o.width, 1.4) as number,
-      orDefault(o.height, 1.4) as number,
-      orDefault(o.thickness, 0.006) as number,
-      o.glass as string | undefined,
-    );
+    this.#raw = rawPane(optionsObject('Pane options', options, PANE_OPTIONS, true));
   }
 
   /** The live engine pane; throws once freed. */
@@ -61,6 +55,16 @@ export class Pane {
   /** Thickness, metres. */
   get thickness(): number {
     return this.#pane.thickness;
+  }
+
+  /** The outline's vertices, `[x, y]` metres, counter-clockwise, with its
+   * bounding box at the origin; `undefined` for a rectangular pane. */
+  get outline(): Array<[number, number]> | undefined {
+    const flat = this.#pane.outline;
+    if (flat === undefined) return undefined;
+    const points: Array<[number, number]> = [];
+    for (let i = 0; i + 1 < flat.length; i += 2) points.push([flat[i]!, flat[i + 1]!]);
+    return points;
   }
 
   /** The kind of glass. */
@@ -208,6 +212,38 @@ export interface Pane {
 // "undefined" would appear), as wasm-bindgen does for its classes.
 if (typeof Symbol.dispose === 'symbol') {
   Pane.prototype[Symbol.dispose] = Pane.prototype.free;
+}
+
+/** The engine's pane for checked `Pane` options: a rectangle, a preset
+ * shape in the width × height box, or a polygon. */
+function rawPane(o: Record<string, unknown>): RawPane {
+  const width = orDefault(o.width, 1.4) as number;
+  const height = orDefault(o.height, 1.4) as number;
+  const thickness = orDefault(o.thickness, 0.006) as number;
+  const glass = o.glass as string | undefined;
+  const outline = o.outline;
+  if (outline === undefined) return new RawPane(width, height, thickness, glass);
+  if (typeof outline === 'string') return RawPane.shaped(outline, width, height, thickness, glass);
+  if (!Array.isArray(outline)) {
+    throw new TypeError(
+      `Pane options: outline must be a shape name or an array of [x, y] points in metres, got ${typeof outline}`,
+    );
+  }
+  if (o.width !== undefined || o.height !== undefined) {
+    throw new TypeError(
+      "Pane options: width and height come from the outline's bounding box: leave them out with a polygon outline",
+    );
+  }
+  const flat = new Float64Array(2 * outline.length);
+  outline.forEach((point: unknown, i) => {
+    const pair = Array.isArray(point) && point.length === 2 ? point : undefined;
+    if (pair === undefined || typeof pair[0] !== 'number' || typeof pair[1] !== 'number') {
+      throw new TypeError(`Pane options: outline[${i}] must be an [x, y] pair of numbers (metres)`);
+    }
+    flat[2 * i] = pair[0];
+    flat[2 * i + 1] = pair[1];
+  });
+  return RawPane.withOutline(flat, thickness, glass);
 }
 
 /** A `Shards` set copied out of the engine's buffers, which are freed. */

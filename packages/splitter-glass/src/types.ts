@@ -8,12 +8,31 @@
  * pieces, unless a hard hit (30 m/s or more) punches a hole. */
 export type Glass = 'annealed' | 'tempered' | 'laminated';
 
+/** The preset outlines, each in the pane's `width × height` box: the
+ * rectangle (the default), a circle or ellipse, an arch (a rectangle under
+ * a semicircle: its height must exceed half its width), a rounded
+ * rectangle, a car's side window. Curves are polygons within 0.5 mm of the
+ * curve. */
+export type Shape = 'rectangle' | 'circle' | 'ellipse' | 'arch' | 'rounded' | 'car';
+
 /** The options of `new Pane(options)`; every one has a default. */
 export interface PaneOptions {
-  /** Width, metres: 0.01–100, at most 100 times the height. Default 1.4. */
+  /** Width, metres: 0.01–100, at most 100 times the height. Default 1.4.
+   * With a polygon `outline`, leave it out (the polygon's box is the
+   * pane's). */
   width?: number | undefined;
-  /** Height, metres: 0.01–100, at most 100 times the width. Default 1.4. */
+  /** Height, metres: 0.01–100, at most 100 times the width. Default 1.4.
+   * With a polygon `outline`, leave it out. */
   height?: number | undefined;
+  /** The pane's outline: a preset `Shape` (any case) sized by `width` ×
+   * `height`, or any simple polygon as `[x, y]` points in metres (3 to
+   * 4096 vertices, convex or concave, either orientation; consecutive
+   * duplicates are merged; it is shifted so that its bounding box starts
+   * at the origin, and that box gives `width` and `height`). Default: the
+   * `width × height` rectangle. A polygon that crosses or touches itself,
+   * has no area or vertices closer than the tolerance is a RangeError
+   * naming the problem (say, the two edges that cross). */
+  outline?: Shape | ReadonlyArray<readonly [number, number]> | undefined;
   /** Thickness, metres: 0.0005–0.1. Default 0.006 (6 mm). */
   thickness?: number | undefined;
   /** The kind of glass (any case). Default `'annealed'`. */

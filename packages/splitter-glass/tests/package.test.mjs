@@ -175,6 +175,18 @@ test("toJSON() is the CLI's JSON, byte for byte", () => {
       strikes: [[0.15, 0.1, 100]],
       seed: 30,
     },
+    {
+      args: ['--shape', 'ellipse', '--width', '1', '--height', '0.8', '--strike', '0.5,0.4,30', '--strike', '0.8,0.5,15', '--seed', '3'],
+      options: { outline: 'ellipse', width: 1, height: 0.8 },
+      strikes: [[0.5, 0.4, 30], [0.8, 0.5, 15]],
+      seed: 3,
+    },
+    {
+      args: ['--outline', '0,0 1,0 1,1 0.5,0.6 0,1', '--glass', 'tempered', '--at', '0.5,0.3', '--velocity', '100', '--seed', '9'],
+      options: { outline: [[0, 0], [1, 0], [1, 1], [0.5, 0.6], [0, 1]], glass: 'tempered' },
+      strikes: [[0.5, 0.3, 100]],
+      seed: 9,
+    },
   ];
   for (const [n, c] of cases.entries()) {
     const file = join(project, `cli-${n}.json`);
@@ -189,6 +201,50 @@ test("toJSON() is the CLI's JSON, byte for byte", () => {
     assert.ok(ours.equals(readFileSync(file)), `case ${n} (${c.args.join(' ')}): the bytes differ`);
     pane.free();
   }
+});
+
+test('a pane of any shape: a preset in its box, or a polygon whose box is the pane\'s', () => {
+  const { Pane } = api;
+  const ellipse = new Pane({ outline: 'ellipse', width: 1, height: 0.8 });
+  assert.equal(ellipse.width, 1);
+  assert.equal(ellipse.height, 0.8);
+  const ring = ellipse.outline;
+  assert.ok(ring.length > 32, `${ring.length} vertices`);
+  for (const [x, y] of ring) assert.ok(Math.abs(((x - 0.5) / 0.5) ** 2 + ((y - 0.4) / 0.4) ** 2 - 1) < 1e-9);
+  // The corner of the box is off the glass, even though it is in the box.
+  throwsKind(() => ellipse.strike({ x: 0.02, y: 0.02, velocity: 30 }), RangeError, /inside the bounding box but outside the outline/, 'corner');
+  assert.equal(ellipse.strikeCount, 0);
+  assert.ok(ellipse.strike({ x: 0.5, y: 0.4, velocity: 30, seed: 1 }).broke);
+  const area = ellipse.shards().area.reduce((a, b) => a + b, 0);
+  assert.ok(Math.abs(area - Math.PI * 0.5 * 0.4) < 2e-3, `area ${area}`);
+  ellipse.free();
+  // A clockwise polygon anywhere: normalised to counter-clockwise at the origin.
+  const notched = new Pane({ outline: [[2, 1], [2, 2], [2.5, 1.6], [3, 2], [3, 1]] });
+  assert.equal(notched.width, 1);
+  assert.equal(notched.height, 1);
+  const points = notched.outline;
+  const expected = [[0, 0], [1, 0], [1, 1], [0.5, 0.6], [0, 1]];
+  assert.equal(points.length, expected.length);
+  for (const [x, y] of expected) {
+    assert.ok(points.some(([px, py]) => Math.abs(px - x) < 1e-12 && Math.abs(py - y) < 1e-12), `${x}, ${y}`);
+  }
+  let twiceArea = 0;
+  points.forEach(([x, y], i) => {
+    const [nx, ny] = points[(i + 1) % points.length];
+    twiceArea += x * ny - nx * y;
+  });
+  assert.ok(Math.abs(twiceArea / 2 - 0.8) < 1e-12, `counter-clockwise, area 0.8: ${twiceArea / 2}`);
+  throwsKind(() => notched.strike({ x: 0.5, y: 0.9, velocity: 30 }), RangeError, /outside the outline/, 'notch');
+  notched.free();
+  // The rectangle's corners as an outline: the default pane's fracture.
+  const rect = new Pane({ outline: [[0, 0], [1.4, 0], [1.4, 1.4], [0, 1.4]] });
+  const plain = new Pane();
+  assert.equal(rect.outline, undefined);
+  rect.strike({ x: 0.7, y: 0.7, velocity: 30, seed: 4 });
+  plain.strike({ x: 0.7, y: 0.7, velocity: 30, seed: 4 });
+  assert.equal(rect.fingerprint(), plain.fingerprint());
+  rect.free();
+  plain.free();
 });
 
 test('bad options throw TypeError or RangeError with a clear message, and the module keeps working', () => {
@@ -208,6 +264,14 @@ test('bad options throw TypeError or RangeError with a clear message, and the mo
     [() => new Pane({ width: NaN }), RangeError, /finite/],
     [() => new Pane({ width: 10, height: 0.05 }), RangeError, /aspect ratio/],
     [() => new Pane({ glass: 'plexiglass' }), RangeError, /unknown glass 'plexiglass'/],
+    [() => new Pane({ outline: 'hexagon' }), RangeError, /unknown shape "hexagon"/],
+    [() => new Pane({ outline: 'arch', width: 1, height: 0.4 }), RangeError, /arch's height must exceed half its width/],
+    [() => new Pane({ outline: [[0, 0], [1, 1], [1, 0], [0, 1]] }), RangeError, /intersects itself: edge \d+ .* and edge \d+/],
+    [() => new Pane({ outline: [[0, 0], [1, 0]] }), RangeError, /it needs at least 3/],
+    [() => new Pane({ outline: [[0, 0], [1, 0], [NaN, 1]] }), RangeError, /vertex 2 has a coordinate that is not a finite number/],
+    [() => new Pane({ outline: 5 }), TypeError, /outline must be a shape name or an array of \[x, y\] points/],
+    [() => new Pane({ outline: [[0, 0], [1], [0, 1]] }), TypeError, /outline\[1\] must be an \[x, y\] pair/],
+    [() => new Pane({ outline: [[0, 0], [1, 0], [0, 1]], width: 1 }), TypeError, /leave them out/],
     [() => pane.strike(), TypeError, /strike options must be an object/],
     [() => pane.strike({ x: 0.7, y: 0.7 }), TypeError, /velocity must be a number, got undefined/],
     [() => pane.strike({ x: 0.7, y: 0.7, velocity: 20, speed: 3 }), TypeError, /unknown option 'speed'/],

@@ -117,6 +117,27 @@ test('a posed GlassPane breaks where its world point is, and its meshes hold eve
   glass.dispose();
 });
 
+test('a shaped GlassPane (an ellipse): the held glass is its outline, centred on the object, and breaks inside it', () => {
+  const { glass } = posed({ outline: 'ellipse', width: 1, height: 0.8 });
+  glass.glass.geometry.computeBoundingBox();
+  const box = glass.glass.geometry.boundingBox;
+  // The geometry is in the pane frame; the frame puts the box's centre at the object's origin.
+  assert.ok(Math.abs(box.min.x) < 1e-6 && Math.abs(box.max.x - 1) < 1e-6 && Math.abs(box.max.y - 0.8) < 1e-6);
+  assert.deepEqual(glass.frame.position.toArray(), [-0.5, -0.4, 0]);
+  // Every vertex of the intact slab lies on or inside the ellipse.
+  const p = glass.glass.geometry.getAttribute('position');
+  for (let i = 0; i < p.count; i++) {
+    const r = ((p.getX(i) - 0.5) / 0.5) ** 2 + ((p.getY(i) - 0.4) / 0.4) ** 2;
+    assert.ok(r < 1 + 1e-5, `vertex ${i} at ${r}`);
+  }
+  const target = onFront(glass, 0.5, 0.4);
+  assert.equal(glass.hit(target, 40, { seed: 3 }).broke, true);
+  assert.ok(firstCrackEnd(glass).distanceTo(target) < 1e-5);
+  // The box's corner is not glass.
+  assert.throws(() => glass.hit(onFront(glass, 0.02, 0.02), 40), (e) => e.constructor === RangeError && /outside the outline/.test(e.message));
+  glass.dispose();
+});
+
 test('a hit from a Raycaster intersection, with the ray as direction', () => {
   const { scene, glass } = posed({ glass: 'laminated' });
   const target = onFront(glass, 0.9, 0.3);

@@ -38,7 +38,7 @@ export interface GlassPaneEventMap extends THREE.Object3DEventMap {
   shardsloose: { count: number };
 }
 
-const OPTIONS = ['width', 'height', 'thickness', 'glass', 'materials'] as const;
+const OPTIONS = ['width', 'height', 'thickness', 'glass', 'outline', 'materials'] as const;
 const HIT_OPTIONS = ['direction', 'seed'] as const;
 
 /**

@@ -9,6 +9,7 @@ import type {
   Cracks,
   Glass,
   PaneOptions,
+  Shape,
   Shard,
   ShardArrays,
   ShardMeshView,
@@ -49,6 +50,14 @@ export function run(): Summary {
   const byDefault = new Pane(defaults);
   check(byDefault.width === 1.4 && byDefault.glass === 'annealed', 'undefined is the default');
   byDefault.free();
+  const shape: Shape = 'arch';
+  const arch = new Pane({ outline: shape, width: 1, height: 1.2, glass: 'laminated' });
+  const polygon: PaneOptions = { outline: [[0, 0], [1, 0], [0.5, 0.8]] };
+  const triangle = new Pane(polygon);
+  const corners: Array<[number, number]> | undefined = triangle.outline;
+  check(arch.outline !== undefined && corners?.length === 3 && pane.outline === undefined, 'outlines');
+  arch.free();
+  triangle.free();
   const report: StrikeReport = pane.strike(hit);
   check(report.broke && report.hit === 'glass' && report.fragment === 0, 'the strike breaks it');
   check(Math.abs(report.limit + report.energy - 30) < 1e-9, 'limit + energy = velocity');
