@@ -12,7 +12,8 @@ use wasm_bindgen::prelude::*;
 /// arrays, shard after shard: `splitter::solid::ShardBuffers`, documented
 /// in `docs/bulk-shards.md`, with each shard's convex parts
 /// (`splitter::solid::ConvexParts`). Pane frame, metres, kg. Each getter returns a fresh
-/// copy, owned by JS.
+/// copy, owned by JS; `layout()` says where the arrays are in the module's
+/// memory instead, for views without a copy.
 #[wasm_bindgen]
 pub struct ShardBuffers(Buffers, ConvexParts);
 
@@ -24,8 +25,43 @@ impl ShardBuffers {
     }
 }
 
+/// Where `v`'s elements are in the module's memory: byte address, count.
+fn span<T>(v: &[T]) -> [u32; 2] {
+    [v.as_ptr() as usize as u32, v.len() as u32]
+}
+
 #[wasm_bindgen]
 impl ShardBuffers {
+    /// Where each array lies in the module's linear memory, as byte
+    /// address and element count pairs (30 numbers), in this order:
+    /// positions, normals, uvs, indices, vertexOffsets, indexOffsets, ids,
+    /// loose, area, mass, center, inertia, convexPoints,
+    /// convexPointOffsets, convexPartOffsets. Typed-array views made from
+    /// them see this object's own arrays (no copy); they hold while this
+    /// object lives and the memory does not grow (growing detaches every
+    /// view of the old buffer).
+    pub fn layout(&self) -> Vec<u32> {
+        let (b, p) = (&self.0, &self.1);
+        [
+            span(&b.positions),
+            span(&b.normals),
+            span(&b.uvs),
+            span(&b.indices),
+            span(&b.vertex_offsets),
+            span(&b.index_offsets),
+            span(&b.ids),
+            span(&b.loose),
+            span(&b.area),
+            span(&b.mass),
+            span(&b.center),
+            span(&b.inertia),
+            span(&p.points),
+            span(&p.point_offsets),
+            span(&p.part_offsets),
+        ]
+        .concat()
+    }
+
     /// Number of shards.
     #[wasm_bindgen(getter)]
     pub fn count(&self) -> u32 {
@@ -170,10 +206,27 @@ mod tests {
         pane.knock_out_loose();
         let fallen_buffers = pane.fallen_buffers();
         assert_eq!(fallen_buffers.1.part_offsets.len(), loose + 1);
-        let fallen = fallen_buffers.0;
+        let fallen = &fallen_buffers.0;
         assert_eq!(fallen.len(), loose);
         assert_eq!(fallen.ids, pane.fallen_ids());
         assert!(fallen.loose.iter().all(|&l| l == 1));
         assert!(pane.export_json().starts_with('{'));
+        let layout = fallen_buffers.layout();
+        assert_eq!(layout.len(), 30);
+        let counts: Vec<u32> = layout.iter().skip(1).step_by(2).copied().collect();
+        let b = &fallen_buffers.0;
+        assert_eq!(
+            counts[..4],
+            [
+                b.positions.len(),
+                b.normals.len(),
+                b.uvs.len(),
+                b.indices.len()
+            ]
+            .map(|n| n as u32)
+        );
+        assert_eq!(counts[7], loose as u32);
+        assert_eq!(counts[14], loose as u32 + 1);
+        assert_eq!(layout[0], b.positions.as_ptr() as usize as u32);
     }
 }

@@ -6,6 +6,10 @@
 // Prints one JSON line of medians, in ms:
 //   strike       pane.strike({ x: 0.7, y: 0.7, velocity: 100, seed })
 //   shards       pane.shards(): every solid built in wasm and copied out
+//   view         pane.shards({ view: true }): built in wasm, handed out as
+//                views of the module's memory (no copy); null for a build
+//                without the option
+//   strike_view  strike + view: what a user waits from the hit to arrays
 //   build        the engine's part alone: the flat arrays built in wasm
 //   copy         the rest: the arrays copied into JS typed arrays
 //   plain_copy   a plain JS copy of as many bytes (new Float32Array(a)),
@@ -13,12 +17,16 @@
 //                in the same loop
 //   per_shard    one pane.shard(i) call per piece, the old way (first
 //                PER_SHARD pieces, scaled to all; default 4000)
-import { Pane } from '../../../target/npm/package/dist/index.js';
-import { RawPane } from '../../../target/npm/package/dist/engine.js';
+// PKG: another staged package to measure (default target/npm/package),
+// e.g. a copy of main's build, to compare in one interleaved run.
+const PKG = new URL(`${process.env.PKG ?? '../../../target/npm/package'}/`, process.env.PKG ? `file://${process.cwd()}/` : import.meta.url);
+const { Pane } = await import(new URL('dist/index.js', PKG).href);
+const { RawPane } = await import(new URL('dist/engine.js', PKG).href);
 
 const RUNS = Number(process.env.RUNS ?? 9);
 const PER_SHARD = Number(process.env.PER_SHARD ?? 4000);
 const median = (xs) => {
+  if (xs.length === 0) return null;
   const s = [...xs].sort((a, b) => a - b);
   const m = s.length >> 1;
   return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
@@ -32,7 +40,7 @@ const time = (f) => {
 const strike = { x: 0.7, y: 0.7, velocity: 100 };
 const options = { width: 1.4, height: 1.4, thickness: 0.006, glass: 'tempered' };
 
-const t = { strike: [], shards: [], build: [], copy: [], plain_copy: [], per_shard: [] };
+const t = { strike: [], shards: [], view: [], strike_view: [], build: [], copy: [], plain_copy: [], per_shard: [] };
 let pieces = 0;
 let vertices = 0;
 let bytes = 0;
@@ -44,6 +52,15 @@ for (let run = -2; run < RUNS; run++) {
   const arrays = Object.values(shards).filter(ArrayBuffer.isView);
   bytes = arrays.reduce((sum, a) => sum + a.byteLength, 0);
   const [plainMs] = time(() => arrays.map((a) => new a.constructor(a)));
+  let viewMs = null;
+  try {
+    const [ms, views] = time(() => pane.shards({ view: true }));
+    if (views.positions.length !== shards.positions.length) throw new Error('views differ in length');
+    views.free();
+    viewMs = ms;
+  } catch (e) {
+    if (!(e instanceof TypeError)) throw e; // a build without views
+  }
   let perShardMs = 0;
   const n = Math.min(PER_SHARD, shards.count);
   if (run === 0) {
@@ -65,6 +82,10 @@ for (let run = -2; run < RUNS; run++) {
   if (run < 0) continue;
   t.strike.push(strikeMs);
   t.shards.push(shardsMs);
+  if (viewMs !== null) {
+    t.view.push(viewMs);
+    t.strike_view.push(strikeMs + viewMs);
+  }
   t.build.push(buildMs);
   t.copy.push(shardsMs - buildMs);
   t.plain_copy.push(plainMs);
@@ -72,8 +93,9 @@ for (let run = -2; run < RUNS; run++) {
 }
 
 console.log(JSON.stringify({
-  ...Object.fromEntries(Object.entries(t).map(([k, v]) => [`${k}_ms`, round(median(v))])),
+  ...Object.fromEntries(Object.entries(t).map(([k, v]) => [`${k}_ms`, median(v) === null ? null : round(median(v))])),
   shards_ms_all: t.shards.map(round),
+  view_ms_all: t.view.map(round),
   runs: RUNS,
   pieces,
   vertices,

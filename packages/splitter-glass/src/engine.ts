@@ -60,4 +60,25 @@ async function gunzip(gzipped: Uint8Array): Promise<ArrayBuffer> {
   return new Response(inflated).arrayBuffer();
 }
 
-await init({ module_or_path: await gunzip(decodeBase64(gzipBase64)) });
+/** The module's linear memory (the part of WebAssembly.Memory used here;
+ * the ES2022 library does not declare it). */
+interface LinearMemory {
+  readonly buffer: ArrayBuffer;
+  grow(pages: number): number;
+}
+
+const exports = (await init({ module_or_path: await gunzip(decodeBase64(gzipBase64)) })) as unknown as {
+  readonly memory: LinearMemory;
+};
+
+/** The module's memory as it is now. Views of it hold until it grows. */
+export function engineMemory(): ArrayBuffer {
+  return exports.memory.buffer;
+}
+
+/** Detaches every view of the module's memory (a zero-page grow gives
+ * the memory a new buffer and detaches the old one, so a view left
+ * behind reads as empty instead of as whatever is written there next). */
+export function detachViews(): void {
+  exports.memory.grow(0);
+}

@@ -7,6 +7,7 @@ export type {
   Cracks,
   Glass,
   PaneOptions,
+  ReadoutOptions,
   Shard,
   StrikeOptions,
   StrikeReport,

@@ -3,8 +3,8 @@
 import { RawPane } from './engine.js';
 import type { RawShardBuffers, RawShardMesh } from './engine.js';
 import { optionsObject, orDefault } from './options.js';
-import { Shards } from './shards.js';
-import type { Cracks, Glass, PaneOptions, Shard, StrikeOptions, StrikeReport } from './types.js';
+import { Shards, viewOf } from './shards.js';
+import type { Cracks, Glass, PaneOptions, ReadoutOptions, Shard, StrikeOptions, StrikeReport } from './types.js';
 
 const PANE_OPTIONS = ['width', 'height', 'thickness', 'glass'] as const;
 const STRIKE_OPTIONS = ['x', 'y', 'velocity', 'seed'] as const;
@@ -121,15 +121,19 @@ export class Pane {
     }
   }
 
-  /** Every piece still in place, held or loose, as a solid, in one call. */
-  shards(): Shards {
-    return bulk(this.#pane.shardBuffers());
+  /** Every piece still in place, held or loose, as a solid, in one call:
+   * copies, or with `{ view: true }` views of the engine's memory (no
+   * copy; see `ReadoutOptions` for how long they hold). */
+  shards(options?: ReadoutOptions): Shards {
+    const view = viewOption('shards', options);
+    return bulk(this.#pane.shardBuffers(), view);
   }
 
   /** Every piece knocked out of the pane, as a solid, in the order they
-   * fell, in one call. */
-  fallen(): Shards {
-    return bulk(this.#pane.fallenBuffers());
+   * fell, in one call; `options` as for `shards`. */
+  fallen(options?: ReadoutOptions): Shards {
+    const view = viewOption('fallen', options);
+    return bulk(this.#pane.fallenBuffers(), view);
   }
 
   /** Piece `index` still in place (0 to `fragmentCount` − 1, the order of
@@ -210,8 +214,19 @@ if (typeof Symbol.dispose === 'symbol') {
   Pane.prototype[Symbol.dispose] = Pane.prototype.free;
 }
 
-/** A `Shards` set copied out of the engine's buffers, which are freed. */
-function bulk(raw: RawShardBuffers): Shards {
+/** `options.view` of a readout `method`, checked; false when not given. */
+function viewOption(method: string, options: ReadoutOptions | undefined): boolean {
+  const o = optionsObject(`${method} options`, options, ['view'], true);
+  if (!(o.view === undefined || typeof o.view === 'boolean')) {
+    throw new TypeError(`${method} options: view must be a boolean, got ${typeof o.view}`);
+  }
+  return o.view === true;
+}
+
+/** A `Shards` set of the engine's buffers: views that keep them (`view`),
+ * or copies, after which they are freed. */
+function bulk(raw: RawShardBuffers, view: boolean): Shards {
+  if (view) return viewOf(raw);
   try {
     return new Shards(raw);
   } finally {

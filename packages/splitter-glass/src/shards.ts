@@ -1,6 +1,64 @@
 // Many solids in one set of flat arrays: the bulk layout of the engine's
-// `ShardBuffers` (docs/bulk-shards.md), as typed arrays.
-/** One shard's part of a `Shards` set: views (no copies) into its arrays. */
+// `ShardBuffers` (docs/bulk-shards.md), as typed arrays: copies, or views
+// of the engine's memory.
+/// <reference lib="esnext.disposable" preserve="true" />
+import { detachViews, engineMemory } from './engine.js';
+
+/** The engine's side of a readout whose arrays are viewed, not copied. */
+interface EngineBuffers {
+  readonly count: number;
+  /** Byte address and element count of each array, in `VIEWED` order. */
+  layout(): Uint32Array;
+  free(): void;
+}
+
+/** The arrays of `EngineBuffers.layout()`, in its order, with their kinds. */
+const VIEWED = [
+  ['positions', Float32Array],
+  ['normals', Float32Array],
+  ['uvs', Float32Array],
+  ['indices', Uint32Array],
+  ['vertexOffsets', Uint32Array],
+  ['indexOffsets', Uint32Array],
+  ['ids', Uint32Array],
+  ['loose', Uint8Array],
+  ['area', Float64Array],
+  ['mass', Float64Array],
+  ['center', Float64Array],
+  ['inertia', Float64Array],
+  ['convexPoints', Float32Array],
+  ['convexPointOffsets', Uint32Array],
+  ['convexPartOffsets', Uint32Array],
+] as const;
+
+/** The engine buffers a view set looks into, by set. */
+const ENGINE = new WeakMap<Shards, EngineBuffers>();
+/** The key under which each view holds its engine buffers, so that the
+ * garbage collector frees them only once no view is left. */
+const HOLDS = Symbol('splitter-glass engine buffers');
+
+/** `view`, holding `engine` alive for as long as it is reachable. */
+function holding<T extends object>(view: T, engine: EngineBuffers | undefined): T {
+  if (engine !== undefined) Object.defineProperty(view, HOLDS, { value: engine });
+  return view;
+}
+
+/** A `Shards` set whose arrays are views of `engine`'s arrays in the
+ * module's memory (no copy); it keeps `engine` until `free()` or until
+ * neither it nor any of its arrays is reachable. */
+export function viewOf(engine: EngineBuffers): Shards {
+  const layout = engine.layout();
+  const memory = engineMemory();
+  const arrays: Record<string, unknown> = { count: engine.count };
+  VIEWED.forEach(([name, Kind], k) => {
+    arrays[name] = holding(new Kind(memory, layout[2 * k]!, layout[2 * k + 1]!), engine);
+  });
+  const shards = new Shards(arrays as unknown as ShardArrays);
+  ENGINE.set(shards, engine);
+  return shards;
+}
+/** One shard's part of a `Shards` set: views (no copies) into its arrays
+ * (which, for a view set, hold as long as the set's: see `Shards`). */
 export interface ShardMeshView {
   /** x y z per vertex, metres. */
   readonly positions: Float32Array;
@@ -49,7 +107,13 @@ export interface ConvexPartView {
  * `indexOffsets[i] .. indexOffsets[i + 1]` of `indices`, which count from
  * its own first vertex, so each range is a mesh of its own (`mesh(i)`).
  * To draw everything as one mesh, add `vertexOffsets[i]` to shard `i`'s
- * indices. The arrays are copies owned by JS: nothing here needs freeing.
+ * indices.
+ *
+ * From `pane.shards()` the arrays are copies owned by JS: nothing needs
+ * freeing. From `pane.shards({ view: true })` they are views of the
+ * engine's memory (`isView`): they hold until the next call into the
+ * engine (which may grow its memory and detach them: they then read as
+ * empty) and until `free()`; `copy()` gives arrays to keep.
  */
 export class Shards implements ShardArrays {
   /** Number of shards, n. */
@@ -116,6 +180,30 @@ export class Shards implements ShardArrays {
     this.convexPartOffsets = raw.convexPartOffsets;
   }
 
+  /** True when the arrays are views of the engine's memory (see above). */
+  get isView(): boolean {
+    return ENGINE.has(this);
+  }
+
+  /** The same set with every array copied (`slice()`), owned by JS; for a
+   * view set, while its views hold (before the next call into the engine). */
+  copy(): Shards {
+    const arrays: Record<string, unknown> = { count: this.count };
+    for (const [name] of VIEWED) arrays[name] = this[name].slice();
+    return new Shards(arrays as unknown as ShardArrays);
+  }
+
+  /** For a view set: frees the engine's arrays now, and detaches every
+   * view of the engine's memory (this set's and any other view set's read
+   * as empty afterwards, never as other data). Copies: does nothing. */
+  free(): void {
+    const engine = ENGINE.get(this);
+    if (engine === undefined) return;
+    ENGINE.delete(this);
+    engine.free();
+    detachViews();
+  }
+
   /** Shard `index`'s convex parts, as views into `convexPoints`. Throws a
    * RangeError when `index` is not an integer from 0 to count − 1. */
   convexParts(index: number): ConvexPartView[] {
@@ -123,7 +211,7 @@ export class Shards implements ShardArrays {
     const parts: ConvexPartView[] = [];
     for (let j = this.convexPartOffsets[index]!; j < this.convexPartOffsets[index + 1]!; j++) {
       const [c0, c1] = [this.convexPointOffsets[j]!, this.convexPointOffsets[j + 1]!];
-      parts.push({ corners: this.convexPoints.subarray(2 * c0, 2 * c1) });
+      parts.push({ corners: holding(this.convexPoints.subarray(2 * c0, 2 * c1), ENGINE.get(this)) });
     }
     return parts;
   }
@@ -140,11 +228,22 @@ export class Shards implements ShardArrays {
     this.#check(index);
     const [v0, v1] = [this.vertexOffsets[index]!, this.vertexOffsets[index + 1]!];
     const [i0, i1] = [this.indexOffsets[index]!, this.indexOffsets[index + 1]!];
+    const engine = ENGINE.get(this);
     return {
-      positions: this.positions.subarray(3 * v0, 3 * v1),
-      normals: this.normals.subarray(3 * v0, 3 * v1),
-      uvs: this.uvs.subarray(2 * v0, 2 * v1),
-      indices: this.indices.subarray(i0, i1),
+      positions: holding(this.positions.subarray(3 * v0, 3 * v1), engine),
+      normals: holding(this.normals.subarray(3 * v0, 3 * v1), engine),
+      uvs: holding(this.uvs.subarray(2 * v0, 2 * v1), engine),
+      indices: holding(this.indices.subarray(i0, i1), engine),
     };
   }
+}
+
+export interface Shards {
+  /** `free()`, for `using shards = pane.shards({ view: true })` (where the
+   * runtime has `Symbol.dispose`). */
+  [Symbol.dispose](): void;
+}
+
+if (typeof Symbol.dispose === 'symbol') {
+  Shards.prototype[Symbol.dispose] = Shards.prototype.free;
 }

@@ -20,6 +20,17 @@ export interface PaneOptions {
   glass?: Glass | undefined;
 }
 
+/** The options of `pane.shards(options)` and `pane.fallen(options)`. */
+export interface ReadoutOptions {
+  /** `true`: the arrays are views of the engine's own memory, not copies,
+   * so the readout costs only the engine building them. They hold until
+   * the next call into the engine (any `Pane` method or `new Pane`, which
+   * may grow its memory and detach them: they then read as empty, length
+   * 0) and until `shards.free()`; `shards.copy()` gives arrays to keep.
+   * Default `false`: copies owned by JS, which hold for ever. */
+  view?: boolean | undefined;
+}
+
 /** The options of `pane.strike(options)`. */
 export interface StrikeOptions {
   /** Where it hits, metres from the pane's left edge: 0 to the width. */

@@ -139,6 +139,43 @@ test('bulk readout equals the per-shard data, in place and fallen', () => {
   }
 });
 
+test('view readouts hold the same bytes as copies, and read empty (never other data) once freed', () => {
+  const names = ['positions', 'normals', 'uvs', 'indices', 'vertexOffsets', 'indexOffsets', 'ids', 'loose',
+    'area', 'mass', 'center', 'inertia', 'convexPoints', 'convexPointOffsets', 'convexPartOffsets'];
+  const pane = new api.Pane({ glass: 'laminated' });
+  pane.strike({ x: 0.7, y: 0.7, velocity: 45, seed: 40 });
+  const copies = pane.shards();
+  const views = pane.shards({ view: true });
+  assert.equal(copies.isView, false);
+  assert.equal(views.isView, true);
+  assert.equal(views.count, copies.count);
+  for (const name of names) {
+    assert.equal(views[name].constructor, copies[name].constructor, name);
+    assert.ok(copies[name].length > 0, name);
+    assert.deepEqual(views[name], copies[name], name);
+  }
+  const mesh = views.mesh(3);
+  assert.deepEqual(mesh.positions, copies.mesh(3).positions);
+  assert.deepEqual(views.convexParts(3), copies.convexParts(3));
+  const kept = views.copy();
+  assert.equal(kept.isView, false);
+  views.free();
+  views.free(); // twice is harmless
+  for (const name of names) assert.equal(views[name].length, 0, `${name} after free`);
+  assert.equal(mesh.positions.length, 0, 'a mesh view after free');
+  for (const name of names) assert.deepEqual(kept[name], copies[name], `${name} of the copy`);
+  // Fallen pieces too; a view set left to the garbage collector is fine.
+  const ids = pane.knockOutLoose();
+  const fallenCopies = pane.fallen();
+  const fallen = pane.fallen({ view: true }); // holds until the next call into the engine
+  assert.deepEqual(fallen.ids, ids);
+  assert.deepEqual(fallen.inertia, fallenCopies.inertia);
+  // The copies outlive the pane; the engine's memory grew or was
+  // detached meanwhile, which copies never notice.
+  pane.free();
+  assert.deepEqual(kept.positions, copies.positions);
+});
+
 test('fingerprints equal the native goldens (crates/splitter/tests/goldens.rs)', () => {
   for (const g of nativeGoldens()) {
     const [width, height, thickness, glass] = g.pane;
@@ -220,6 +257,9 @@ test('bad options throw TypeError or RangeError with a clear message, and the mo
     [() => pane.shard(1), RangeError, /out of range/],
     [() => pane.shard('0'), TypeError, /index must be a number/],
     [() => pane.fallenShard(0), RangeError, /there are none/],
+    [() => pane.shards(true), TypeError, /shards options must be an object/],
+    [() => pane.shards({ views: true }), TypeError, /unknown option 'views'/],
+    [() => pane.fallen({ view: 1 }), TypeError, /fallen options: view must be a boolean, got number/],
   ];
   for (const [fn, kind, pattern] of bad) throwsKind(fn, kind, pattern, fn.toString());
   // Nothing changed, and the module works on.

@@ -1,7 +1,6 @@
 //! The render mesh of a shard: front, back and side walls.
 
 use crate::fragments::Fragment;
-use crate::geometry::Point;
 use crate::pane::Pane;
 
 /// A triangle mesh with flat-shaded faces, in the pane frame (metres).
@@ -65,65 +64,179 @@ impl ShardMesh {
     /// after the vertices already here, its indices counted from its own
     /// first vertex: [`super::ShardBuffers`] builds many shards this way
     /// into one set of arrays.
+    ///
+    /// The arrays grow by the shard's exact size at once, then every
+    /// vertex and index is written in place: front and back from one pass
+    /// over the face's vertices, four vertices and two triangles per edge
+    /// for the walls. The bulk readout of 40 000 dice is mostly this loop.
     pub(crate) fn append(&mut self, fragment: &Fragment, pane: &Pane) {
-        let first = self.vertex_count() as u32;
+        let (vertices, indices) = ShardMesh::counts(fragment);
+        let (v0, i0) = (self.vertex_count(), self.indices.len());
+        self.positions.resize(3 * (v0 + vertices), 0.0);
+        self.normals.resize(3 * (v0 + vertices), 0.0);
+        self.uvs.resize(2 * (v0 + vertices), 0.0);
+        self.indices.resize(i0 + indices, 0);
+        let mut out = Writer {
+            positions: &mut self.positions[3 * v0..],
+            normals: &mut self.normals[3 * v0..],
+            uvs: &mut self.uvs[2 * v0..],
+        };
+        let index = &mut self.indices[i0..];
+        let half = (0.5 * pane.thickness) as f32;
+        let face = &fragment.triangles;
+        let k = face.vertices.len();
+        // Front vertices 0..k at +t/2, back vertices k..2k at −t/2: the
+        // same corners and uvs.
+        for (i, p) in face.vertices.iter().enumerate() {
+            let (x, y) = (p.x as f32, p.y as f32);
+            let uv = [(p.x / pane.width) as f32, (p.y / pane.height) as f32];
+            out.put(i, [x, y, half], [0.0, 0.0, 1.0], uv);
+            out.put(k + i, [x, y, -half], [0.0, 0.0, -1.0], uv);
+        }
+        // The triangles are counter-clockwise seen from +z; the back face
+        // is seen from −z, so its winding flips.
+        let n = face.indices.len();
+        let back = k as u32;
+        for j in (0..n).step_by(3) {
+            let (a, b, c) = (face.indices[j], face.indices[j + 1], face.indices[j + 2]);
+            index[j..j + 3].copy_from_slice(&[a, b, c]);
+            index[n + j..n + j + 3].copy_from_slice(&[back + a, back + c, back + b]);
+        }
+        let along_scale = 1.0 / pane.width.max(pane.height);
+        let (mut v, mut at) = (2 * k, 2 * n);
+        for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
+            // Rings keep the material on their left (outer
+            // counter-clockwise, holes clockwise), so the outward normal
+            // of the edge a → b points to its right.
+            let mut along = 0.0;
+            for i in 0..ring.len() {
+                let (a, b) = (ring[i], ring[if i + 1 < ring.len() { i + 1 } else { 0 }]);
+                let d = b - a;
+                let length = d.length();
+                let normal = [(d.y / length) as f32, (-d.x / length) as f32, 0.0];
+                let u0 = (along * along_scale) as f32;
+                let u1 = ((along + length) * along_scale) as f32;
+                along += length;
+                let (ax, ay, bx, by) = (a.x as f32, a.y as f32, b.x as f32, b.y as f32);
+                out.put(v, [ax, ay, -half], normal, [u0, 0.0]);
+                out.put(v + 1, [bx, by, -half], normal, [u1, 0.0]);
+                out.put(v + 2, [bx, by, half], normal, [u1, 1.0]);
+                out.put(v + 3, [ax, ay, half], normal, [u0, 1.0]);
+                let w = v as u32;
+                index[at..at + 6].copy_from_slice(&[w, w + 1, w + 2, w, w + 2, w + 3]);
+                (v, at) = (v + 4, at + 6);
+            }
+        }
+    }
+}
+
+/// One shard's part of a mesh's arrays, written vertex by vertex.
+struct Writer<'a> {
+    positions: &'a mut [f32],
+    normals: &'a mut [f32],
+    uvs: &'a mut [f32],
+}
+
+impl Writer<'_> {
+    /// Vertex `i` (counted from the shard's first): position, normal, uv.
+    fn put(&mut self, i: usize, position: [f32; 3], normal: [f32; 3], uv: [f32; 2]) {
+        self.positions[3 * i..3 * i + 3].copy_from_slice(&position);
+        self.normals[3 * i..3 * i + 3].copy_from_slice(&normal);
+        self.uvs[2 * i..2 * i + 2].copy_from_slice(&uv);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Point;
+    use crate::{Fracture, Glass, Model, Strike};
+
+    /// The mesh as it was built before the in-place writer, vertex by
+    /// vertex from the f64 geometry: what `append` must reproduce bit for
+    /// bit.
+    fn reference(fragment: &Fragment, pane: &Pane) -> ShardMesh {
+        let mut m = ShardMesh::default();
+        let push = |m: &mut ShardMesh, p: Point, z: f64, n: [f64; 3], uv: [f64; 2]| {
+            let index = m.vertex_count() as u32;
+            m.positions.extend([p.x as f32, p.y as f32, z as f32]);
+            m.normals.extend(n.map(|c| c as f32));
+            m.uvs.extend(uv.map(|c| c as f32));
+            index
+        };
         let half = 0.5 * pane.thickness;
-        self.add_face(fragment, pane, first, half, 1.0);
-        self.add_face(fragment, pane, first, -half, -1.0);
+        for side in [1.0, -1.0] {
+            let base = m.vertex_count() as u32;
+            for &p in &fragment.triangles.vertices {
+                let uv = [p.x / pane.width, p.y / pane.height];
+                push(&mut m, p, side * half, [0.0, 0.0, side], uv);
+            }
+            for t in fragment.triangles.indices.chunks_exact(3) {
+                let (b, c) = if side > 0.0 {
+                    (t[1], t[2])
+                } else {
+                    (t[2], t[1])
+                };
+                m.indices.extend([base + t[0], base + b, base + c]);
+            }
+        }
         let along_scale = 1.0 / pane.width.max(pane.height);
         for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
-            self.add_walls(ring, first, half, along_scale);
+            let mut along = 0.0;
+            for (i, &a) in ring.iter().enumerate() {
+                let b = ring[(i + 1) % ring.len()];
+                let d = b - a;
+                let length = d.length();
+                let n = [d.y / length, -d.x / length, 0.0];
+                let (u0, u1) = (along * along_scale, (along + length) * along_scale);
+                along += length;
+                let a0 = push(&mut m, a, -half, n, [u0, 0.0]);
+                let b0 = push(&mut m, b, -half, n, [u1, 0.0]);
+                let b1 = push(&mut m, b, half, n, [u1, 1.0]);
+                let a1 = push(&mut m, a, half, n, [u0, 1.0]);
+                m.indices.extend([a0, b0, b1, a0, b1, a1]);
+            }
         }
+        m
     }
 
-    /// Appends a vertex; returns its index counted from vertex `first`.
-    fn push_vertex(&mut self, first: u32, p: Point, z: f64, normal: [f64; 3], uv: [f64; 2]) -> u32 {
-        let index = self.vertex_count() as u32 - first;
-        self.positions
-            .extend_from_slice(&[p.x as f32, p.y as f32, z as f32]);
-        self.normals.extend(normal.iter().map(|&n| n as f32));
-        self.uvs.extend(uv.iter().map(|&t| t as f32));
-        index
-    }
-
-    /// One flat face at height `z`, facing `side` (+1 front, −1 back).
-    fn add_face(&mut self, fragment: &Fragment, pane: &Pane, first: u32, z: f64, side: f64) {
-        let triangles = &fragment.triangles;
-        let base = self.vertex_count() as u32 - first;
-        for &p in &triangles.vertices {
-            let uv = [p.x / pane.width, p.y / pane.height];
-            self.push_vertex(first, p, z, [0.0, 0.0, side], uv);
+    #[test]
+    fn written_in_place_equals_built_vertex_by_vertex() {
+        let cases = [
+            (Pane::default(), Point::new(0.7, 0.7), 30.0, 3),
+            (
+                Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated),
+                Point::new(0.5, 0.6),
+                45.0,
+                40,
+            ),
+            (
+                Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered),
+                Point::new(0.15, 0.1),
+                100.0,
+                30,
+            ),
+        ];
+        let mut holes = false;
+        for (pane, at, velocity, seed) in cases {
+            let strike = Strike::new(at, velocity, seed);
+            let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004()).unwrap();
+            let mut all = ShardMesh::default();
+            let mut expected = ShardMesh::default();
+            for fragment in fracture.fragments() {
+                holes |= !fragment.holes.is_empty();
+                let own = reference(fragment, &pane);
+                assert_eq!(ShardMesh::extrude(fragment, &pane), own);
+                // Appended after others: the same vertices, indices local.
+                all.append(fragment, &pane);
+                expected.positions.extend(&own.positions);
+                expected.normals.extend(&own.normals);
+                expected.uvs.extend(&own.uvs);
+                expected.indices.extend(&own.indices);
+            }
+            assert!(all.vertex_count() > 100);
+            assert_eq!(all, expected);
         }
-        for t in triangles.indices.chunks_exact(3) {
-            // The triangles are counter-clockwise seen from +z; the back
-            // face is seen from −z, so its winding flips.
-            let (b, c) = if side > 0.0 {
-                (t[1], t[2])
-            } else {
-                (t[2], t[1])
-            };
-            self.indices
-                .extend_from_slice(&[base + t[0], base + b, base + c]);
-        }
-    }
-
-    /// One wall per edge of `ring`. Rings keep the material on their left
-    /// (outer counter-clockwise, holes clockwise), so the outward normal of
-    /// the edge a → b points to its right.
-    fn add_walls(&mut self, ring: &[Point], first: u32, half: f64, along_scale: f64) {
-        let mut along = 0.0;
-        for (i, &a) in ring.iter().enumerate() {
-            let b = ring[(i + 1) % ring.len()];
-            let d = b - a;
-            let length = d.length();
-            let normal = [d.y / length, -d.x / length, 0.0];
-            let (u0, u1) = (along * along_scale, (along + length) * along_scale);
-            along += length;
-            let a0 = self.push_vertex(first, a, -half, normal, [u0, 0.0]);
-            let b0 = self.push_vertex(first, b, -half, normal, [u1, 0.0]);
-            let b1 = self.push_vertex(first, b, half, normal, [u1, 1.0]);
-            let a1 = self.push_vertex(first, a, half, normal, [u0, 1.0]);
-            self.indices.extend_from_slice(&[a0, b0, b1, a0, b1, a1]);
-        }
+        assert!(holes, "no case has a piece with a hole");
     }
 }

@@ -9,6 +9,7 @@ import type {
   Cracks,
   Glass,
   PaneOptions,
+  ReadoutOptions,
   Shard,
   ShardArrays,
   ShardMeshView,
@@ -67,6 +68,12 @@ export function run(): Summary {
   const parts: ConvexPartView[] = shards.convexParts(0);
   check(parts.length > 0 && parts[0]!.corners.length >= 6, 'convex parts of shard 0');
   check(shards.convexPartOffsets.length === shards.count + 1, 'convex part offsets');
+  const readout: ReadoutOptions = { view: true };
+  {
+    using views: Shards = pane.shards(readout);
+    const kept: Shards = views.copy();
+    check(views.isView && !kept.isView && views.mass[0] === shards.mass[0], 'a view readout and its copy');
+  }
 
   const loose = pane.looseCount;
   const knocked: Uint32Array = pane.knockOutLoose();
