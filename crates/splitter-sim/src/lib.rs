@@ -22,6 +22,8 @@
 //! (rapier's `enhanced-determinism`; no clock, threads or randomness).
 #![warn(missing_docs)]
 
+mod clusters;
+mod dice;
 mod fill;
 mod floor;
 mod mass;

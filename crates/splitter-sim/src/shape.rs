@@ -85,7 +85,7 @@ pub(crate) fn is_convex(ring: &[Point]) -> bool {
 /// more than `reach` (a sliver's ends: it is then scaled less, and its long
 /// edges move in by less), and by at most half the distance to the centre
 /// on small pieces.
-fn shrink(ring: &[Point], inset: f64, reach: f64) -> Vec<Point> {
+pub(crate) fn shrink(ring: &[Point], inset: f64, reach: f64) -> Vec<Point> {
     let n = ring.len() as f64;
     let cx = ring.iter().map(|p| p.x).sum::<f64>() / n;
     let cy = ring.iter().map(|p| p.y).sum::<f64>() / n;

@@ -5,7 +5,9 @@ use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
     Pose, RigidBodyBuilder, RigidBodyHandle, SharedShape, Vector,
 };
-use splitter::{Error, Fracture, Fragment, Pane, Point, Strike};
+use splitter::{Error, Fracture, Fragment, Glass, Pane, Point, Strike};
+
+use crate::clusters::Dice;
 
 use crate::floor;
 use crate::mass::{centroid, prism_mass};
@@ -23,11 +25,11 @@ use crate::shape::{self, convex_prism, PANE_ORIGIN};
 const ALLOWED_OVERLAP: f32 = 5e-4;
 
 /// The room's boxes.
-const ROOM: Group = Group::GROUP_1;
+pub(crate) const ROOM: Group = Group::GROUP_1;
 /// Falling shards.
 const SHARD: Group = Group::GROUP_2;
 /// The glass held in the frame.
-const HELD: Group = Group::GROUP_3;
+pub(crate) const HELD: Group = Group::GROUP_3;
 /// The groups of a shard still leaving the pane: it started touching the held glass (and
 /// continuous collision detection would see that as an impact), so it
 /// ignores the held glass until it is clear of the pane's slab.
@@ -166,6 +168,8 @@ pub struct World {
     before: Vec<Pose>,
     /// Scratch for [`World::step`]: one collider's corners.
     corners: Vec<Vector>,
+    /// A tempered pane's dice, falling as clusters (see [`crate::clusters`]).
+    pub(crate) dice: Dice,
 }
 
 impl World {
@@ -196,6 +200,7 @@ impl World {
             dropped: 0,
             before: Vec::new(),
             corners: Vec::new(),
+            dice: Dice::default(),
         };
         world.rebuild();
         Ok(world)
@@ -290,6 +295,12 @@ impl World {
                 0.0
             }
         });
+        if fracture.pane().glass == Glass::Tempered {
+            let seed = fracture.strikes().last().map_or(0, |s| s.strike.seed);
+            let (physics, s, o) = (&mut self.physics, &self.settings, self.room.pane_origin);
+            let thickness = fracture.pane().thickness;
+            return self.dice.add(physics, new, thickness, (push, strike), seed, s, o);
+        }
         let thickness = fracture.pane().thickness;
         let pieces: Vec<(&Fragment, Point, SharedShape)> = new
             .iter()
@@ -344,7 +355,10 @@ impl World {
             self.before
                 .extend(self.bodies.iter().map(|b| *bodies[b.handle].position()));
         }
+        self.dice.before_step(&self.physics);
         self.physics.step();
+        let floor = self.settings.floor_guard.then_some(self.room.inner_min[1] as f32);
+        self.dice.after_step(&mut self.physics, &self.settings, floor);
         self.clear_leaving();
         if self.settings.floor_guard {
             self.keep_above_floor();
@@ -543,6 +557,7 @@ impl World {
 
     /// A fresh rapier world with the room and the held glass.
     fn rebuild(&mut self) {
+        self.dice.clear();
         self.bodies.clear();
         self.outlines.clear();
         self.leaving.clear();
