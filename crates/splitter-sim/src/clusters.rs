@@ -34,8 +34,8 @@
 use std::collections::{HashMap, VecDeque};
 
 use rapier3d::prelude::{
-    ColliderBuilder, Group, InteractionGroups, InteractionTestMode, PhysicsWorld, Pose,
-    RigidBodyBuilder, RigidBodyHandle, RigidBodyType, Vector,
+    ColliderBuilder, Group, InteractionGroups, InteractionTestMode, MassProperties, PhysicsWorld,
+    Pose, RigidBodyBuilder, RigidBodyHandle, RigidBodyType, SharedShape, Vector,
 };
 use splitter::{Fragment, Point, Strike};
 
@@ -160,7 +160,7 @@ impl Dice {
 
     /// Die `i`'s fragment id and cluster body (handle, origin).
     pub(crate) fn die(&self, i: usize) -> Option<(u32, RigidBodyHandle, Point)> {
-        let c = &self.clusters[*self.owner.get(i)? as usize];
+        let c = self.clusters.get(*self.owner.get(i)? as usize)?;
         Some((self.ids[i], c.handle, c.origin))
     }
 
@@ -212,6 +212,7 @@ impl Dice {
         self.link(first);
         let set: Vec<u32> = (first as u32..self.ids.len() as u32).collect();
         let groups = self.grow(&set, SplitMix::log_uniform(FIRST_SIZES), FIRST_SIZES[0]);
+        let groups = self.solid(groups);
         let kicks = strike.map(|strike| {
             let masses: Vec<f64> = fresh
                 .iter()
@@ -226,8 +227,7 @@ impl Dice {
                 linear: Vector::new(push[0] as f32, push[1] as f32, push[2] as f32),
                 angular: self.rng.spin(),
             };
-            let Some(index) = self.insert(physics, dice, &placed, velocity, false, settings)
-            else {
+            let Some(index) = self.insert(physics, dice, &placed, velocity, false, settings) else {
                 continue;
             };
             if let Some(kicks) = &kicks {
@@ -240,7 +240,11 @@ impl Dice {
                         (kick.at.y + o[1]) as f32,
                         o[2] as f32,
                     );
-                    rb.apply_impulse_at_point(Vector::new(0.0, 0.0, -kick.impulse as f32), at, true);
+                    rb.apply_impulse_at_point(
+                        Vector::new(0.0, 0.0, -kick.impulse as f32),
+                        at,
+                        true,
+                    );
                 }
             }
         }
@@ -280,7 +284,11 @@ impl Dice {
             }
             let change = (rb.linvel() - *before - gravity).length();
             let still = cluster.landed
-                && rb.linvel().length().max(rb.angvel().length() * cluster.reach) < FREEZE_SPEED;
+                && rb
+                    .linvel()
+                    .length()
+                    .max(rb.angvel().length() * cluster.reach)
+                    < FREEZE_SPEED;
             cluster.still = if still { cluster.still + 1 } else { 0 };
             if cluster.still >= FREEZE_STEPS {
                 rb.set_linvel(Vector::ZERO, false);
@@ -330,7 +338,11 @@ impl Dice {
             let resting = corners
                 .iter()
                 .any(|&c| pose.transform_point(c).y < floor + floor::RESTING);
-            let damping = if resting { floor::ROLLING_DAMPING } else { in_air };
+            let damping = if resting {
+                floor::ROLLING_DAMPING
+            } else {
+                in_air
+            };
             if rb.angular_damping() != damping {
                 rb.set_angular_damping(damping);
             }
@@ -341,6 +353,7 @@ impl Dice {
     fn split(&mut self, physics: &mut PhysicsWorld, index: usize, change: f32, s: &Settings) {
         let dice = self.clusters[index].dice.clone();
         let groups = self.grow(&dice, |rng| rng.piece_size(dice.len()), 1);
+        let groups = self.solid(groups);
         let moving = self.clusters.len() - self.frozen;
         if groups.len() < 2 || moving + groups.len() - 1 > MAX_BODIES {
             return;
@@ -358,7 +371,7 @@ impl Dice {
         let motion = (rb.linvel(), rb.angvel());
         physics.remove_body(old.handle);
         for dice in groups {
-            let Some(origin) = origin_of(&self.rings, &dice) else {
+            let Some((origin, _, _)) = self.shape_of(&dice) else {
                 continue;
             };
             let at = pose.transform_point(Vector::new(origin.x as f32, origin.y as f32, 0.0));
@@ -373,6 +386,51 @@ impl Dice {
         }
     }
 
+    /// `groups` with each group that makes no solid (a sliver die at the
+    /// frame, whose prism is degenerate) joined to the one before it, or
+    /// the one after it for the first: every die then has a body.
+    fn solid(&self, groups: Vec<Vec<u32>>) -> Vec<Vec<u32>> {
+        let mut kept: Vec<Vec<u32>> = Vec::with_capacity(groups.len());
+        let mut pending: Vec<u32> = Vec::new();
+        for mut group in groups {
+            if self.shape_of(&group).is_none() {
+                match kept.last_mut() {
+                    Some(last) => last.extend(group),
+                    None => pending.extend(group),
+                }
+                continue;
+            }
+            group.append(&mut pending);
+            kept.push(group);
+        }
+        if let (Some(first), false) = (kept.first_mut(), pending.is_empty()) {
+            first.extend(pending);
+        }
+        kept
+    }
+
+    /// The centre of mass (pane frame), mass properties and collider shape
+    /// of a body of `dice`; `None` when they make no solid.
+    fn shape_of(&self, dice: &[u32]) -> Option<(Point, MassProperties, SharedShape)> {
+        let rings: Vec<Vec<Point>> = dice
+            .iter()
+            .map(|&d| self.rings[d as usize].clone())
+            .collect();
+        // Every die's ring is counter-clockwise, so as the "holes" of the
+        // first their moments add: the mass of their union.
+        let origin = centroid(rings.first()?, &rings[1..])?;
+        let mass = prism_mass(
+            &rings[0],
+            &rings[1..],
+            self.thickness,
+            GLASS_DENSITY,
+            origin,
+        );
+        let hull = hull(rings.iter().flatten().copied());
+        let shape = convex_prism(&shrink(&hull, INSET, REACH), self.thickness, origin)?;
+        Some((origin, mass, shape))
+    }
+
     /// Makes a body of `dice` (pane frame mapped to the world by
     /// `pane_pose`) moving at `velocity`; returns its cluster index.
     fn insert(
@@ -384,13 +442,7 @@ impl Dice {
         landed: bool,
         s: &Settings,
     ) -> Option<usize> {
-        let rings: Vec<Vec<Point>> = dice.iter().map(|&d| self.rings[d as usize].clone()).collect();
-        // Every die's ring is counter-clockwise, so as the "holes" of the
-        // first their moments add: the mass of their union.
-        let origin = centroid(&rings[0], &rings[1..])?;
-        let mass = prism_mass(&rings[0], &rings[1..], self.thickness, GLASS_DENSITY, origin);
-        let hull = hull(rings.iter().flatten().copied());
-        let shape = convex_prism(&shrink(&hull, INSET, REACH), self.thickness, origin)?;
+        let (origin, mass, shape) = self.shape_of(&dice)?;
         let at = pane_pose.transform_point(Vector::new(origin.x as f32, origin.y as f32, 0.0));
         let mut body = RigidBodyBuilder::dynamic()
             .pose(Pose::from_parts(at, pane_pose.rotation))
@@ -409,7 +461,10 @@ impl Dice {
             .restitution(GLASS_RESTITUTION as f32)
             .collision_groups(groups(landed));
         let (handle, co) = physics.insert(body, collider);
-        let reach = floor::reach(physics.colliders[co].shape(), physics.bodies[handle].local_center_of_mass());
+        let reach = floor::reach(
+            physics.colliders[co].shape(),
+            physics.bodies[handle].local_center_of_mass(),
+        );
         let index = self.clusters.len();
         for &d in &dice {
             self.owner[d as usize] = index as u32;
@@ -526,12 +581,6 @@ struct Velocity {
     angular: Vector,
 }
 
-/// The centre of mass of `dice`, pane frame.
-fn origin_of(rings: &[Vec<Point>], dice: &[u32]) -> Option<Point> {
-    let rings: Vec<Vec<Point>> = dice.iter().map(|&d| rings[d as usize].clone()).collect();
-    centroid(&rings[0], &rings[1..])
-}
-
 /// The pose that maps the pane frame to the world, of a body whose origin
 /// is the pane's point `origin`.
 pub(crate) fn pane_pose(pose: &Pose, origin: Point) -> Pose {
@@ -548,7 +597,8 @@ fn hull(points: impl Iterator<Item = Point>) -> Vec<Point> {
     if p.len() < 3 {
         return p;
     }
-    let cross = |o: Point, a: Point, b: Point| (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+    let cross =
+        |o: Point, a: Point, b: Point| (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
     let mut h: Vec<Point> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = h.len();
@@ -626,7 +676,15 @@ mod tests {
     #[test]
     fn hull_is_counter_clockwise_without_inner_or_collinear_points() {
         let h = hull(
-            [p(0., 0.), p(1., 0.), p(0.5, 0.), p(1., 1.), p(0., 1.), p(0.5, 0.5)].into_iter(),
+            [
+                p(0., 0.),
+                p(1., 0.),
+                p(0.5, 0.),
+                p(1., 1.),
+                p(0., 1.),
+                p(0.5, 0.5),
+            ]
+            .into_iter(),
         );
         assert_eq!(h, vec![p(0., 0.), p(1., 0.), p(1., 1.), p(0., 1.)]);
     }

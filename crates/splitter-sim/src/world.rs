@@ -299,7 +299,9 @@ impl World {
             let seed = fracture.strikes().last().map_or(0, |s| s.strike.seed);
             let (physics, s, o) = (&mut self.physics, &self.settings, self.room.pane_origin);
             let thickness = fracture.pane().thickness;
-            return self.dice.add(physics, new, thickness, (push, strike), seed, s, o);
+            return self
+                .dice
+                .add(physics, new, thickness, (push, strike), seed, s, o);
         }
         let thickness = fracture.pane().thickness;
         let pieces: Vec<(&Fragment, Point, SharedShape)> = new
@@ -357,8 +359,12 @@ impl World {
         }
         self.dice.before_step(&self.physics);
         self.physics.step();
-        let floor = self.settings.floor_guard.then_some(self.room.inner_min[1] as f32);
-        self.dice.after_step(&mut self.physics, &self.settings, floor);
+        let floor = self
+            .settings
+            .floor_guard
+            .then_some(self.room.inner_min[1] as f32);
+        self.dice
+            .after_step(&mut self.physics, &self.settings, floor);
         self.clear_leaving();
         if self.settings.floor_guard {
             self.keep_above_floor();
