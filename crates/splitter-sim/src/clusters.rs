@@ -18,16 +18,22 @@
 //! falling cluster whose velocity changed in one step by more than
 //! [`BREAK_SPEED`] besides gravity (an impact: `Δv` is the impulse it took
 //! over its mass, so the criterion is the same deceleration for a big and
-//! a small cluster) breaks: its dice are grown again into pieces of
-//! [`piece_sizes`] dice (single dice among them), each a new body moving as
+//! a small cluster) breaks: its dice are grown again into pieces of one
+//! die to a third of the cluster (log-uniform), each a new body moving as
 //! the cluster did at its place after the impact, plus a sideways scatter
 //! of [`SCATTER`] times the speed the impact took, away from the cluster's
 //! centre.
 //!
-//! The number of bodies is bounded by [`MAX_BODIES`]: a cluster whose
-//! break would exceed it stays whole (the trade-off: late, hard impacts in
-//! a big pane's heap leave some clusters unbroken, instead of a step cost
-//! that grows with every die). Everything is deterministic: the growth
+//! The step cost is bounded two ways. A landed cluster that stayed still
+//! (under [`FREEZE_SPEED`]) for [`FREEZE_STEPS`] joins the heap: it becomes
+//! a fixed body, which the solver does not move (rapier sleeps whole
+//! islands, and a heap of a thousand touching clusters is one island that
+//! one jittering die keeps awake). And at most [`MAX_BODIES`] clusters move
+//! at once: a cluster whose break would exceed it stays whole. The
+//! trade-offs: a cluster of the heap is never pushed again (what lands on
+//! it later lands as on the floor), and hard impacts in a big pane's
+//! busiest moment leave some clusters unbroken (measured: 52 of 481 broke
+//! on the default 1.4 m pane at 100 m/s). Everything is deterministic: the growth
 //! order and sizes come from SplitMix64 seeded by the strike's seed, and
 //! no hash map is iterated.
 

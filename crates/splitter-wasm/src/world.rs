@@ -191,6 +191,47 @@ impl World {
         self.world.sleeping_count() as u32
     }
 
+    /// How many dice of a tempered pane are falling (or lying): a tempered
+    /// pane's fallen pieces are dice in clusters, not bodies.
+    #[wasm_bindgen(js_name = diceCount)]
+    pub fn dice_count(&self) -> u32 {
+        self.world.dice_count() as u32
+    }
+
+    /// The fragment id of each die, in die order (the order they fell).
+    #[wasm_bindgen(js_name = diceFragmentIds)]
+    pub fn dice_fragment_ids(&self) -> Vec<u32> {
+        (0..self.world.dice_count())
+            .filter_map(|i| self.world.die_fragment_id(i))
+            .collect()
+    }
+
+    /// 7 floats per die, in die order, as `bodyTransforms` (each die moves
+    /// with its cluster).
+    #[wasm_bindgen(js_name = diceTransforms)]
+    pub fn dice_transforms(&mut self) -> Vec<f32> {
+        self.world.dice_transforms_into(&mut self.transforms);
+        self.transforms.clone()
+    }
+
+    /// How many cluster bodies the dice are in now.
+    #[wasm_bindgen(js_name = clusterCount)]
+    pub fn cluster_count(&self) -> u32 {
+        self.world.cluster_count() as u32
+    }
+
+    /// How many clusters broke on an impact so far.
+    #[wasm_bindgen(js_name = clusterBreaks)]
+    pub fn cluster_breaks(&self) -> u32 {
+        self.world.cluster_breaks() as u32
+    }
+
+    /// How many cluster bodies are at rest (asleep, or joined the heap).
+    #[wasm_bindgen(js_name = clustersResting)]
+    pub fn clusters_resting(&self) -> u32 {
+        self.world.clusters_sleeping() as u32
+    }
+
     /// Removes every falling body; the held glass stays. The next
     /// `dropFallen`/`knockOut` drops every fallen piece of the pane it is
     /// given again (none once the pane is reset too).
