@@ -455,7 +455,6 @@ impl Dice {
             .linvel(velocity.linear)
             .angvel(velocity.angular)
             .angular_damping(s.angular_damping)
-            .ccd_enabled(true)
             .build();
         let activation = body.activation_mut();
         activation.normalized_linear_threshold = s.sleep_speed / s.length_unit;
