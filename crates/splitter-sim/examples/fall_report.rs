@@ -2,7 +2,8 @@
 //! `cargo run --release -p splitter-sim --example fall_report`.
 //! Settings from the environment for tuning (`common/knobs.rs`), and
 //! MODE=strike|knock, BREAKS=n (how many of the list), ONLY=i (that break
-//! alone), MAXS=s (longest run, seconds). The last line counts the
+//! alone), MAXS=s (longest run, seconds), TRACE=n (every n steps: the deepest
+//! shard pair, how many are awake, the fastest). The last line counts the
 //! breaks that hold the bounds (no shards overlapping > 1 mm at rest, all asleep within
 //! 5 s of the last landing).
 
@@ -17,6 +18,8 @@ use knobs::env;
 fn main() {
     let mut s = knobs::settings();
     let only: Option<usize> = env("ONLY");
+    // TRACE=n: every n steps, the deepest shard pair and the fastest awake body.
+    let trace: usize = env("TRACE").unwrap_or(0);
     let knock = std::env::var("MODE").map(|m| m == "knock").unwrap_or(false);
     if knock {
         s.release = Release::OnKnockOut;
@@ -84,6 +87,23 @@ fn main() {
             }
             let o = world.overlaps();
             lowest = lowest.min(-o.floor);
+            if trace > 0 && step % trace == 0 {
+                // The fastest awake body: its index, speed and spin.
+                let fastest = (0..world.body_count())
+                    .filter_map(|i| world.motion(i).map(|m| (i, m)))
+                    .filter(|(_, m)| !m.sleeping)
+                    .map(|(i, m)| {
+                        let len = |v: [f32; 3]| v.iter().map(|c| c * c).sum::<f32>().sqrt();
+                        (i, len(m.linvel), len(m.angvel))
+                    })
+                    .max_by(|a, b| a.1.total_cmp(&b.1));
+                println!(
+                    "  step {step}: shard {:.4} m pair {:?}, awake {}, fastest {fastest:?}",
+                    o.shard,
+                    o.deepest_pair,
+                    world.body_count() - world.sleeping_count()
+                );
+            }
             if step > 30 * strikes + 1 && world.sleeping_count() == world.body_count() {
                 all_asleep_at = Some(step);
                 break;

@@ -63,11 +63,14 @@ pub struct Settings {
     /// Rapier's velocity (PGS) iterations within each solver iteration
     /// (`num_internal_pgs_iterations`). Default 1.
     pub pgs_iterations: usize,
-    /// Full ("bullet") continuous collision detection for every shard.
-    /// Rapier always sweeps fast bodies against fixed colliders; a bullet
-    /// also sweeps moving bodies, but never other bullets, so with every
-    /// shard a bullet no shard is swept against another and this changes
-    /// nothing measurable (see ARCHITECTURE.md). Default false.
+    /// Full ("bullet") continuous collision detection for the fast shards:
+    /// each step, a shard whose farthest point moves faster than
+    /// [`crate::World::BULLET_SPEED`] is a rapier bullet, swept against the
+    /// slower shards and the held glass as well as the room, and the others
+    /// are not. Rapier always sweeps fast bodies against fixed colliders; a
+    /// bullet also sweeps moving bodies, but never other bullets, so with
+    /// every shard a bullet (as this was before) no shard was ever swept
+    /// against another (see ARCHITECTURE.md). Default false.
     pub ccd: bool,
     /// Rapier's largest number of CCD substeps a step (`max_ccd_substeps`;
     /// 0 turns every CCD off). Default 1.
@@ -84,6 +87,15 @@ pub struct Settings {
     /// of two compounds, are merged into one of at most 4 points before
     /// the solver. Default true (rapier's).
     pub contact_clustering: bool,
+    /// Stiffness of the contacts between two moving bodies (shard on
+    /// shard), Hz: the natural frequency of rapier's soft contact
+    /// constraints (`contact_softness`, damping ratio 10). A shard resting
+    /// on another sinks into it by about the allowed 0.5 mm plus g/ω² per
+    /// shard it carries: 0.28 mm at rapier's 30 Hz. Default 30.
+    pub contact_frequency: f32,
+    /// Stiffness of the contacts with fixed bodies (the room, the held
+    /// glass), Hz (rapier's `static_contact_softness`). Default 60.
+    pub static_contact_frequency: f32,
     /// Rapier's length unit, metres: its prediction distance (2 %), CCD
     /// standoff (0.5 %), sleep threshold (5 % per second) and largest
     /// corrective velocity (3 per second) scale with it. Default 0.5.
@@ -116,6 +128,8 @@ impl Default for Settings {
             soft_ccd: 0.0,
             contact_skin: 0.0,
             contact_clustering: true,
+            contact_frequency: 30.0,
+            static_contact_frequency: 60.0,
             length_unit: 0.5,
             sleep_speed: 0.025,
             time_until_sleep: 0.5,
@@ -128,7 +142,7 @@ impl Settings {
     /// Checks every value: finite and in its range. The error names the
     /// field.
     pub fn validate(&self) -> Result<(), Error> {
-        let ranges: [(&'static str, f64, f64, f64, &'static str); 13] = [
+        let ranges: [(&'static str, f64, f64, f64, &'static str); 15] = [
             (
                 "ccd_substeps",
                 self.ccd_substeps as f64,
@@ -173,6 +187,20 @@ impl Settings {
                 0.0,
                 0.01,
                 "0 to 0.01 m",
+            ),
+            (
+                "contact_frequency",
+                f64::from(self.contact_frequency),
+                1.0,
+                1e4,
+                "1 to 10000 Hz",
+            ),
+            (
+                "static_contact_frequency",
+                f64::from(self.static_contact_frequency),
+                1.0,
+                1e4,
+                "1 to 10000 Hz",
             ),
             (
                 "length_unit",

@@ -334,6 +334,12 @@ impl World {
     pub const FAST: f32 = 8.0;
     /// Extra solver substeps of a shard faster than [`World::FAST`].
     pub const FAST_SUBSTEPS: usize = 4;
+    /// With [`Settings::ccd`], the speed of a shard's farthest point
+    /// (linear speed + spin × reach) above which it is a bullet for the
+    /// step, m/s: a 6 mm plate moving half its thickness in a 1/60 s step
+    /// (rapier's own test for a fast body) goes 0.18 m/s. Slower shards
+    /// (a pile at rest) stay targets that the bullets are swept against.
+    pub const BULLET_SPEED: f32 = 0.2;
 
     /// Advances the simulation by one fixed step of 1/60 s.
     pub fn step(&mut self) {
@@ -346,14 +352,14 @@ impl World {
         }
         self.physics.step();
         self.clear_leaving();
-        if self.settings.floor_guard {
-            self.keep_above_floor();
-        }
+        self.keep_above_floor();
     }
 
     /// Gives the awake shards faster than [`World::FAST`] their extra
     /// solver substeps for this step (rapier runs an island's bodies with
-    /// the largest of its bodies' extras), and the others none.
+    /// the largest of its bodies' extras), and the others none; with
+    /// [`Settings::ccd`], makes the shards faster than
+    /// [`World::BULLET_SPEED`] bullets and the others not.
     fn substep_fast_shards(&mut self) {
         let bodies = &mut self.physics.bodies;
         for body in &self.bodies {
@@ -369,24 +375,39 @@ impl World {
             if rb.additional_solver_iterations() != extra {
                 rb.set_additional_solver_iterations(extra);
             }
+            if self.settings.ccd {
+                // `user_data`: the shard's reach (see `add_shard`).
+                let reach = f32::from_bits(rb.user_data as u32);
+                let speed = rb.linvel().length() + rb.angvel().length() * reach;
+                let bullet = speed > Self::BULLET_SPEED;
+                if rb.is_ccd_enabled() != bullet {
+                    rb.enable_ccd(bullet);
+                }
+            }
         }
     }
 
-    /// Moves the awake shards that went through the floor during the step
-    /// back along their path (see [`crate::floor`]), and gives the ones
-    /// lying on the floor [`floor::ROLLING_DAMPING`].
+    /// With [`Settings::floor_guard`], moves the awake shards that went
+    /// through the floor during the step back along their path (see
+    /// [`crate::floor`]); with or without it, gives the ones lying on the
+    /// floor [`floor::ROLLING_DAMPING`] (the shard's and the floor's contact
+    /// skins above it count as lying).
     fn keep_above_floor(&mut self) {
+        let guard = self.settings.floor_guard;
+        // The height over the floor at which a corner counts as lying on
+        // it: the two contact skins keep it that far up.
         let floor = self.room.inner_min[1] as f32;
+        let resting = floor::RESTING + 2.0 * self.settings.contact_skin;
         let damping_in_air = self.settings.angular_damping;
         let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
-        for (body, before) in self.bodies.iter().zip(&self.before) {
+        for (i, body) in self.bodies.iter().enumerate() {
             let rb = &mut bodies[body.handle];
             // `user_data`: the shard's reach (see `add_shard`).
             let reach = f32::from_bits(rb.user_data as u32);
             if rb.is_sleeping() {
                 continue;
             }
-            if rb.center_of_mass().y - reach > floor + floor::RESTING {
+            if rb.center_of_mass().y - reach > floor + resting {
                 if rb.angular_damping() != damping_in_air {
                     rb.set_angular_damping(damping_in_air);
                 }
@@ -401,12 +422,15 @@ impl World {
                     &self.corners
                 }
             };
-            floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
+            // `before` holds every body's pose only with the guard.
+            if let Some(before) = self.before.get(i).filter(|_| guard) {
+                floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
+            }
             let pose = *rb.position();
-            let resting = corners
+            let lying = corners
                 .iter()
-                .any(|&c| pose.transform_point(c).y < floor + floor::RESTING);
-            let damping = if resting {
+                .any(|&c| pose.transform_point(c).y < floor + resting);
+            let damping = if lying {
                 floor::ROLLING_DAMPING
             } else {
                 damping_in_air
@@ -559,6 +583,8 @@ impl World {
         p.num_internal_pgs_iterations = s.pgs_iterations;
         p.max_ccd_substeps = s.ccd_substeps;
         p.contact_clustering = s.contact_clustering;
+        p.contact_softness.natural_frequency = s.contact_frequency;
+        p.static_contact_softness.natural_frequency = s.static_contact_frequency;
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
         for b in &self.room.boxes {
             let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
@@ -608,7 +634,6 @@ impl World {
             .translation(vec3([o[0] + origin.x, o[1] + origin.y, o[2]]))
             .linvel(vec3(push))
             .angvel(vec3(spin(fragment_id)))
-            .ccd_enabled(s.ccd)
             .soft_ccd_prediction(s.soft_ccd)
             .angular_damping(s.angular_damping)
             .build();

@@ -46,7 +46,7 @@ export interface WorldOptions {
   stabilizationIterations?: number;
   /** Rapier's velocity (PGS) iterations within each solver iteration, 1–64. Default 1. */
   pgsIterations?: number;
-  /** Full CCD for every shard. Default false. */
+  /** Full CCD for the fast shards: each step, a shard faster than 0.2 m/s is swept against the slower ones. Default false. */
   ccd?: boolean;
   /** Rapier's largest number of CCD substeps, 0–16. Default 1. */
   ccdSubsteps?: number;
@@ -56,6 +56,10 @@ export interface WorldOptions {
   contactSkin?: number;
   /** Contacts between two colliders that share (nearly) one normal are merged into one of at most 4 points (rapier's contact clustering). Default true. */
   contactClustering?: boolean;
+  /** Stiffness of shard-on-shard contacts (rapier's contact_softness natural frequency), Hz, 1–10000. Default 30. */
+  contactFrequency?: number;
+  /** Stiffness of contacts with the room and the held glass (rapier's static_contact_softness), Hz, 1–10000. Default 60. */
+  staticContactFrequency?: number;
   /** Rapier's length unit, m. Default 0.5. */
   lengthUnit?: number;
   /** Speed under which a body may fall asleep, m/s, 0–10. Default 0.025. */
@@ -124,6 +128,8 @@ options! {
     "softCcd" => soft_ccd: Single,
     "contactSkin" => contact_skin: Single,
     "contactClustering" => contact_clustering: Flag,
+    "contactFrequency" => contact_frequency: Single,
+    "staticContactFrequency" => static_contact_frequency: Single,
     "lengthUnit" => length_unit: Single,
     "sleepSpeed" => sleep_speed: Single,
     "timeUntilSleep" => time_until_sleep: Single,

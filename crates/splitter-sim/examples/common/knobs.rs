@@ -1,7 +1,7 @@
 //! The examples' tuning knobs: [`Settings`] from the environment.
 //! Each is optional; unset or unparsable, the default stays:
 //! CCD=0|1, PARTS=0|1, CONTACTS=0|1, CLUSTER=0|1, GUARD=0|1, SOFT_CCD=m,
-//! SKIN=m, ITER=n, STAB=n, PGS=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
+//! SKIN=m, FREQ=Hz, SFREQ=Hz, ITER=n, STAB=n, PGS=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
 //! SUBSTEPS=n (CCD), PROJECTILE=kg, FRACTION=0–1.
 
 use splitter_sim::Settings;
@@ -29,6 +29,8 @@ pub fn settings() -> Settings {
     s.solver_iterations = env("ITER").unwrap_or(s.solver_iterations);
     s.stabilization_iterations = env("STAB").unwrap_or(s.stabilization_iterations);
     s.pgs_iterations = env("PGS").unwrap_or(s.pgs_iterations);
+    s.contact_frequency = env("FREQ").unwrap_or(s.contact_frequency);
+    s.static_contact_frequency = env("SFREQ").unwrap_or(s.static_contact_frequency);
     s.length_unit = env("UNIT").unwrap_or(s.length_unit);
     s.sleep_speed = env("SLEEP").unwrap_or(s.sleep_speed);
     s.time_until_sleep = env("SLEEP_T").unwrap_or(s.time_until_sleep);
