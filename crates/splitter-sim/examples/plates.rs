@@ -73,6 +73,7 @@ fn scene(tilt_deg: f32, yaw_deg: f32, speed: f32) -> Scene {
     if let Some(e) = env::<f32>("ERR") {
         p.normalized_allowed_linear_error = e / 0.5;
     }
+    let skin: f32 = env("SKIN").unwrap_or(0.0);
     let floor = world.insert_body(RigidBodyBuilder::fixed());
     world.insert_collider(
         ColliderBuilder::cuboid(2.0, 0.15, 2.0)
@@ -82,7 +83,6 @@ fn scene(tilt_deg: f32, yaw_deg: f32, speed: f32) -> Scene {
             .contact_skin(skin),
         Some(floor),
     );
-    let skin: f32 = env("SKIN").unwrap_or(0.0);
     let glass = || {
         ColliderBuilder::new(plate(hull))
             .contact_skin(skin)

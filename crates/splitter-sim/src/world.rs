@@ -352,7 +352,9 @@ impl World {
         }
         self.physics.step();
         self.clear_leaving();
-        self.keep_above_floor();
+        if self.settings.floor_guard {
+            self.keep_above_floor();
+        }
     }
 
     /// Gives the awake shards faster than [`World::FAST`] their extra
@@ -387,27 +389,21 @@ impl World {
         }
     }
 
-    /// With [`Settings::floor_guard`], moves the awake shards that went
-    /// through the floor during the step back along their path (see
-    /// [`crate::floor`]); with or without it, gives the ones lying on the
-    /// floor [`floor::ROLLING_DAMPING`] (the shard's and the floor's contact
-    /// skins above it count as lying).
+    /// Moves the awake shards that went through the floor during the step
+    /// back along their path (see [`crate::floor`]), and gives the ones
+    /// lying on the floor [`floor::ROLLING_DAMPING`].
     fn keep_above_floor(&mut self) {
-        let guard = self.settings.floor_guard;
-        // The height over the floor at which a corner counts as lying on
-        // it: the two contact skins keep it that far up.
         let floor = self.room.inner_min[1] as f32;
-        let resting = floor::RESTING + 2.0 * self.settings.contact_skin;
         let damping_in_air = self.settings.angular_damping;
         let (bodies, colliders) = (&mut self.physics.bodies, &self.physics.colliders);
-        for (i, body) in self.bodies.iter().enumerate() {
+        for (body, before) in self.bodies.iter().zip(&self.before) {
             let rb = &mut bodies[body.handle];
             // `user_data`: the shard's reach (see `add_shard`).
             let reach = f32::from_bits(rb.user_data as u32);
             if rb.is_sleeping() {
                 continue;
             }
-            if rb.center_of_mass().y - reach > floor + resting {
+            if rb.center_of_mass().y - reach > floor + floor::RESTING {
                 if rb.angular_damping() != damping_in_air {
                     rb.set_angular_damping(damping_in_air);
                 }
@@ -422,15 +418,12 @@ impl World {
                     &self.corners
                 }
             };
-            // `before` holds every body's pose only with the guard.
-            if let Some(before) = self.before.get(i).filter(|_| guard) {
-                floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
-            }
+            floor::keep_above(rb, corners, before, floor, TIME_STEP as f32);
             let pose = *rb.position();
-            let lying = corners
+            let resting = corners
                 .iter()
-                .any(|&c| pose.transform_point(c).y < floor + resting);
-            let damping = if lying {
+                .any(|&c| pose.transform_point(c).y < floor + floor::RESTING);
+            let damping = if resting {
                 floor::ROLLING_DAMPING
             } else {
                 damping_in_air
