@@ -97,8 +97,15 @@ fn main() {
                         (i, len(m.linvel), len(m.angvel))
                     })
                     .max_by(|a, b| a.1.total_cmp(&b.1));
+                // The deepest pair's speeds, m/s (centre of mass).
+                let pair_speeds = o.deepest_pair.map(|(a, b)| {
+                    [a, b].map(|i| {
+                        let v = world.motion(i).unwrap().linvel;
+                        v.iter().map(|c| c * c).sum::<f32>().sqrt()
+                    })
+                });
                 println!(
-                    "  step {step}: shard {:.4} m pair {:?}, awake {}, fastest {fastest:?}",
+                    "  step {step}: shard {:.4} m pair {:?} at {pair_speeds:?} m/s, awake {}, fastest {fastest:?}",
                     o.shard,
                     o.deepest_pair,
                     world.body_count() - world.sleeping_count()
