@@ -2,7 +2,7 @@
 //! Each is optional; unset or unparsable, the default stays:
 //! CCD=0|1, PARTS=0|1, CONTACTS=0|1, CLUSTER=0|1, GUARD=0|1, SOFT_CCD=m,
 //! SKIN=m, FREQ=Hz, SFREQ=Hz, ITER=n, STAB=n, PGS=n, UNIT=m, SLEEP=m/s, SLEEP_T=s,
-//! SUBSTEPS=n (CCD), PROJECTILE=kg, FRACTION=0–1.
+//! SUBSTEPS=n (CCD), PROJECTILE=kg, FRACTION=0–1, ANGDAMP=1/s.
 
 use splitter_sim::Settings;
 
@@ -37,5 +37,6 @@ pub fn settings() -> Settings {
     s.ccd_substeps = env("SUBSTEPS").unwrap_or(s.ccd_substeps);
     s.projectile_mass = env("PROJECTILE").unwrap_or(s.projectile_mass);
     s.push_fraction = env("FRACTION").unwrap_or(s.push_fraction);
+    s.angular_damping = env("ANGDAMP").unwrap_or(s.angular_damping);
     s
 }
