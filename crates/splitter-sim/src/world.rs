@@ -347,6 +347,12 @@ impl World {
     pub const FAST: f32 = 8.0;
     /// Extra solver substeps of a shard faster than [`World::FAST`].
     pub const FAST_SUBSTEPS: usize = 4;
+    /// With [`Settings::ccd`], the speed of a shard's farthest point
+    /// (linear speed + spin × reach) above which it is a bullet for the
+    /// step, m/s: a 6 mm plate moving half its thickness in a 1/60 s step
+    /// (rapier's own test for a fast body) goes 0.18 m/s. Slower shards
+    /// (a pile at rest) stay targets that the bullets are swept against.
+    pub const BULLET_SPEED: f32 = 0.2;
 
     /// Advances the simulation by one fixed step of 1/60 s.
     pub fn step(&mut self) {
@@ -373,7 +379,9 @@ impl World {
 
     /// Gives the awake shards faster than [`World::FAST`] their extra
     /// solver substeps for this step (rapier runs an island's bodies with
-    /// the largest of its bodies' extras), and the others none.
+    /// the largest of its bodies' extras), and the others none; with
+    /// [`Settings::ccd`], makes the shards faster than
+    /// [`World::BULLET_SPEED`] bullets and the others not.
     fn substep_fast_shards(&mut self) {
         let bodies = &mut self.physics.bodies;
         for body in &self.bodies {
@@ -388,6 +396,15 @@ impl World {
             };
             if rb.additional_solver_iterations() != extra {
                 rb.set_additional_solver_iterations(extra);
+            }
+            if self.settings.ccd {
+                // `user_data`: the shard's reach (see `add_shard`).
+                let reach = f32::from_bits(rb.user_data as u32);
+                let speed = rb.linvel().length() + rb.angvel().length() * reach;
+                let bullet = speed > Self::BULLET_SPEED;
+                if rb.is_ccd_enabled() != bullet {
+                    rb.enable_ccd(bullet);
+                }
             }
         }
     }
@@ -580,6 +597,8 @@ impl World {
         p.num_internal_pgs_iterations = s.pgs_iterations;
         p.max_ccd_substeps = s.ccd_substeps;
         p.contact_clustering = s.contact_clustering;
+        p.contact_softness.natural_frequency = s.contact_frequency;
+        p.static_contact_softness.natural_frequency = s.static_contact_frequency;
         let fixed = physics.insert_body(RigidBodyBuilder::fixed());
         for b in &self.room.boxes {
             let [hx, hy, hz] = b.half_extents.map(|v| v as f32);
@@ -629,7 +648,6 @@ impl World {
             .translation(vec3([o[0] + origin.x, o[1] + origin.y, o[2]]))
             .linvel(vec3(push))
             .angvel(vec3(spin(fragment_id)))
-            .ccd_enabled(s.ccd)
             .soft_ccd_prediction(s.soft_ccd)
             .angular_damping(s.angular_damping)
             .build();
