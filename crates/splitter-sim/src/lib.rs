@@ -39,7 +39,7 @@ pub use material::{
 };
 pub use overlap::Overlaps;
 pub use room::{
-    BoxKind, Room, RoomBox, FLOOR_THICKNESS, FRAME_HALF_DEPTH, FRAME_WIDTH, SILL_HEIGHT,
+    BoxKind, FillPrism, Room, RoomBox, FLOOR_THICKNESS, FRAME_HALF_DEPTH, FRAME_WIDTH, SILL_HEIGHT,
     WALL_THICKNESS, WINDOW_WALL_THICKNESS,
 };
 pub use settings::{Release, Settings};

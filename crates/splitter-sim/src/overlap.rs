@@ -93,9 +93,9 @@ impl World {
             }
         }
         let mut kinds: Vec<BoxKind> = self.room().boxes.iter().map(|b| b.kind).collect();
-        // A shaped pane's fill is its frame.
-        kinds.extend(self.fill_colliders().iter().map(|_| BoxKind::Frame));
-        boxes.extend(self.fill_colliders().iter().map(|&h| &colliders[h]));
+        // A shaped pane's frame and the wall around it.
+        kinds.extend(self.fill_colliders().iter().map(|&(_, kind)| kind));
+        boxes.extend(self.fill_colliders().iter().map(|&(h, _)| &colliders[h]));
         for (i, shard) in shards.iter().enumerate() {
             for (b, kind) in boxes.iter().zip(&kinds) {
                 if !aabbs[i].intersects(&b.compute_aabb()) {

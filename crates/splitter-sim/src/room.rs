@@ -1,8 +1,8 @@
 //! The room around the window: floor, ceiling, four walls, and an inner wall
 //! across the room holding the framed pane. Every piece is an axis-aligned
-//! box, so what the renderer draws is exactly what the shards hit; a shaped
-//! pane's opening is closed around its outline by the fill, convex prisms
-//! (see [`Room::fill`]).
+//! box, so what the renderer draws is exactly what the shards hit. A shaped
+//! pane's frame follows its outline and the wall closes in up to the frame:
+//! both are convex prisms (see [`Room::fill`]).
 
 use crate::fill::fill_parts;
 use splitter::Pane;
@@ -97,13 +97,28 @@ pub struct Room {
     pub inner_min: [f64; 3],
     /// The highest corner of the room's inside, metres.
     pub inner_max: [f64; 3],
-    /// A shaped pane's frame: the part of its bounding box that is not
-    /// glass, as convex counter-clockwise rings of world x, y (metres),
-    /// each a static prism through the frame's depth (z from
-    /// −[`FRAME_HALF_DEPTH`] to +[`FRAME_HALF_DEPTH`]). Together with the
-    /// glass they close the opening; the frame bars stand around the box
-    /// as for a rectangle. Empty for a rectangular pane.
-    pub fill: Vec<Vec<[f64; 2]>>,
+    /// A shaped pane's frame and the wall around it: the window wall's
+    /// rectangular opening (the bounding box grown by [`FRAME_WIDTH`]) minus
+    /// the glass, as convex prisms. The frame is the band within
+    /// [`FRAME_WIDTH`] of the outline (mitred at corners), as deep as the
+    /// frame bars; the rest is wall, as deep as the wall. A shaped pane has
+    /// no frame bars. Empty for a rectangular pane.
+    pub fill: Vec<FillPrism>,
+}
+
+/// One static convex prism of a shaped pane's frame or of the wall around
+/// it, standing across the window wall's plane.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FillPrism {
+    /// Its cross-section: a convex counter-clockwise ring of world x, y,
+    /// metres.
+    pub ring: Vec<[f64; 2]>,
+    /// It spans z from −`half_depth` to +`half_depth`, metres
+    /// ([`FRAME_HALF_DEPTH`] for the frame, half the window wall's
+    /// thickness for the wall).
+    pub half_depth: f64,
+    /// [`BoxKind::Frame`] or [`BoxKind::Wall`].
+    pub kind: BoxKind,
 }
 
 impl Room {
@@ -129,12 +144,18 @@ impl Room {
         let mut boxes = shell(inner_min, inner_max);
         window(&mut boxes, pane, pane_origin, inner_min, inner_max);
         let fill = match pane.outline() {
-            Some(outline) => fill_parts(outline, pane.width, pane.height)
-                .iter()
-                .map(|ring| {
-                    ring.iter()
+            Some(outline) => fill_parts(outline, pane.width, pane.height, FRAME_WIDTH)
+                .into_iter()
+                .map(|(ring, kind)| FillPrism {
+                    ring: ring
+                        .iter()
                         .map(|p| [pane_origin[0] + p.x, pane_origin[1] + p.y])
-                        .collect()
+                        .collect(),
+                    half_depth: match kind {
+                        BoxKind::Frame => FRAME_HALF_DEPTH,
+                        _ => 0.5 * WINDOW_WALL_THICKNESS,
+                    },
+                    kind,
                 })
                 .collect(),
             None => Vec::new(),
@@ -169,8 +190,9 @@ fn shell(lo: [f64; 3], hi: [f64; 3]) -> Vec<RoomBox> {
     ]
 }
 
-/// The window wall at z = 0 with its opening, and the four frame bars that
-/// fill the opening around the pane.
+/// The window wall at z = 0 with its opening and, for a rectangular pane,
+/// the four frame bars that fill the opening around it (a shaped pane's
+/// frame is in [`Room::fill`]).
 fn window(boxes: &mut Vec<RoomBox>, pane: &Pane, origin: [f64; 3], lo: [f64; 3], hi: [f64; 3]) {
     let b = RoomBox::from_corners;
     let wz = 0.5 * WINDOW_WALL_THICKNESS;
@@ -185,6 +207,11 @@ fn window(boxes: &mut Vec<RoomBox>, pane: &Pane, origin: [f64; 3], lo: [f64; 3],
         b([ox1, lo[1], -wz], [hi[0], hi[1], wz], BoxKind::Wall),
         b([ox0, lo[1], -wz], [ox1, oy0, wz], BoxKind::Wall),
         b([ox0, oy1, -wz], [ox1, hi[1], wz], BoxKind::Wall),
+    ]);
+    if pane.outline().is_some() {
+        return;
+    }
+    boxes.extend([
         b([ox0, oy0, -fz], [px0, oy1, fz], BoxKind::Frame),
         b([px1, oy0, -fz], [ox1, oy1, fz], BoxKind::Frame),
         b([px0, oy0, -fz], [px1, py0, fz], BoxKind::Frame),

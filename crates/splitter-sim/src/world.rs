@@ -14,7 +14,7 @@ use crate::material::{
     TIME_STEP,
 };
 use crate::push::pushes;
-use crate::room::{Room, FRAME_HALF_DEPTH};
+use crate::room::{BoxKind, Room};
 use crate::settings::{Release, Settings};
 use crate::shape::{self, convex_prism, PANE_ORIGIN};
 
@@ -148,9 +148,9 @@ pub struct World {
     settings: Settings,
     /// The room's box colliders, in [`Room::boxes`] order.
     room_colliders: Vec<ColliderHandle>,
-    /// The fill's colliders, in [`Room::fill`] order (degenerate rings
-    /// skipped).
-    fill_colliders: Vec<ColliderHandle>,
+    /// The fill's colliders and kinds, in [`Room::fill`] order (degenerate
+    /// rings skipped).
+    fill_colliders: Vec<(ColliderHandle, BoxKind)>,
     held: Option<SharedShape>,
     held_body: Option<RigidBodyHandle>,
     bodies: Vec<Body>,
@@ -531,8 +531,9 @@ impl World {
         &self.room_colliders
     }
 
-    /// The fill's colliders (a shaped pane's frame; see [`Room::fill`]).
-    pub(crate) fn fill_colliders(&self) -> &[ColliderHandle] {
+    /// The fill's colliders and kinds (a shaped pane's frame and the wall
+    /// around it; see [`Room::fill`]).
+    pub(crate) fn fill_colliders(&self) -> &[(ColliderHandle, BoxKind)] {
         &self.fill_colliders
     }
 
@@ -569,14 +570,14 @@ impl World {
             self.room_colliders
                 .push(physics.insert_collider(collider, Some(fixed)));
         }
-        for ring in &self.room.fill {
-            let ring: Vec<Point> = ring.iter().map(|&[x, y]| Point::new(x, y)).collect();
-            let Some(prism) = convex_prism(&ring, 2.0 * FRAME_HALF_DEPTH, PANE_ORIGIN) else {
+        for part in &self.room.fill {
+            let ring: Vec<Point> = part.ring.iter().map(|&[x, y]| Point::new(x, y)).collect();
+            let Some(prism) = convex_prism(&ring, 2.0 * part.half_depth, PANE_ORIGIN) else {
                 continue;
             };
             let collider = room_collider(ColliderBuilder::new(prism), s);
             self.fill_colliders
-                .push(physics.insert_collider(collider, Some(fixed)));
+                .push((physics.insert_collider(collider, Some(fixed)), part.kind));
         }
         self.physics = physics;
         self.held_body = self.insert_held();

@@ -348,28 +348,28 @@ impl RoomLayout {
             .collect()
     }
 
-    /// A shaped pane's fill (the part of its bounding box that is not
-    /// glass: its frame), 6 numbers per triangle: `x0, y0, x1, y1, x2, y2`,
-    /// world x and y, metres, counter-clockwise seen from +z; each triangle
-    /// is a prism from z = −`fillHalfDepth` to +`fillHalfDepth`. Empty for
-    /// a rectangular pane.
+    /// A shaped pane's frame and the wall around it (the wall's opening
+    /// minus the glass; a shaped pane has no frame bars), 8 numbers per
+    /// triangle: `x0, y0, x1, y1, x2, y2, halfDepth, kind`, world x and y,
+    /// metres, counter-clockwise seen from +z; each triangle is a prism from
+    /// z = −halfDepth to +halfDepth, kind 3 frame (the band along the
+    /// outline) or 2 wall. Empty for a rectangular pane.
     #[wasm_bindgen(getter)]
     pub fn fill(&self) -> Vec<f64> {
         self.0
             .fill
             .iter()
-            .flat_map(|ring| {
-                (1..ring.len().saturating_sub(1))
-                    .flat_map(move |i| [ring[0], ring[i], ring[i + 1]])
-                    .flatten()
+            .flat_map(|part| {
+                let ring = &part.ring;
+                let tail = [part.half_depth, part.kind as u8 as f64];
+                (1..ring.len().saturating_sub(1)).flat_map(move |i| {
+                    [ring[0], ring[i], ring[i + 1]]
+                        .into_iter()
+                        .flatten()
+                        .chain(tail)
+                })
             })
             .collect()
-    }
-
-    /// Half the depth of the fill and the frame bars along z, metres.
-    #[wasm_bindgen(getter, js_name = fillHalfDepth)]
-    pub fn fill_half_depth(&self) -> f64 {
-        splitter_sim::FRAME_HALF_DEPTH
     }
 
     /// The lowest corner of the room's inside (the air), x y z, metres.
@@ -442,23 +442,38 @@ mod tests {
         let circle = Pane::of(&pane).unwrap();
         let room = World::create(&circle).unwrap().room();
         let fill = room.fill();
-        assert!(!fill.is_empty() && fill.len() % 6 == 0);
-        // The triangles cover the box minus the circle, inside the box.
+        assert!(!fill.is_empty() && fill.len() % 8 == 0);
+        // The triangles cover the wall's opening (the box grown by a frame
+        // width) minus the circle; the frame as deep as the frame bars,
+        // the wall as the wall.
         let o = room.pane_origin();
-        let mut area = 0.0;
-        for t in fill.chunks_exact(6) {
-            area += 0.5 * ((t[2] - t[0]) * (t[5] - t[1]) - (t[4] - t[0]) * (t[3] - t[1]));
-            for v in t.chunks_exact(2) {
-                assert!(v[0] >= o[0] && v[0] <= o[0] + pane.width, "{v:?}");
-                assert!(v[1] >= o[1] && v[1] <= o[1] + pane.height, "{v:?}");
+        let f = splitter_sim::FRAME_WIDTH;
+        let mut area = [0.0; 2];
+        for t in fill.chunks_exact(8) {
+            let a = 0.5 * ((t[2] - t[0]) * (t[5] - t[1]) - (t[4] - t[0]) * (t[3] - t[1]));
+            assert!(a > 0.0, "{t:?}");
+            let (half, kind) = (t[6], t[7]);
+            match kind as u8 {
+                3 => assert_eq!(half, splitter_sim::FRAME_HALF_DEPTH),
+                2 => assert_eq!(half, 0.5 * splitter_sim::WINDOW_WALL_THICKNESS),
+                _ => panic!("kind {kind}"),
+            }
+            area[usize::from(kind == 3.0)] += a;
+            for v in t[..6].chunks_exact(2) {
+                assert!(v[0] >= o[0] - f && v[0] <= o[0] + pane.width + f, "{v:?}");
+                assert!(v[1] >= o[1] - f && v[1] <= o[1] + pane.height + f, "{v:?}");
             }
         }
-        let expected = pane.width * pane.height - pane.area();
+        let expected = (pane.width + 2.0 * f) * (pane.height + 2.0 * f) - pane.area();
+        let total = area[0] + area[1];
         assert!(
-            (area - expected).abs() < 1e-9 * expected,
-            "{area} vs {expected}"
+            (total - expected).abs() < 1e-9 * expected,
+            "{total} vs {expected}"
         );
-        assert!(room.fill_half_depth() > 0.0);
+        // The frame is a band a frame width wide around the circle.
+        let band = pane.perimeter() * f;
+        assert!((area[1] - band).abs() < 0.1 * band, "{} vs {band}", area[1]);
+        assert!(area[0] > 0.0);
     }
 
     #[test]
