@@ -274,6 +274,19 @@ export class App {
     return out;
   }
 
+  /**
+   * For shape checks, pane frame: the outline (x0, y0, …; empty for a
+   * rectangle), the crack segments (x0, y0, x1, y1, …) and the x, y of every
+   * vertex of the glass's merged mesh (the mesh built first).
+   */
+  shapeGeometry(): { outline: number[]; cracks: number[]; glass: number[] } {
+    this.finishBuild();
+    const pos = this.paneView.mesh.geometry.getAttribute('position');
+    const glass: number[] = [];
+    for (let i = 0; pos && i < pos.count; i++) glass.push(pos.getX(i), pos.getY(i));
+    return { outline: [...this.engine.outline()], cracks: [...this.engine.cracks()], glass };
+  }
+
   /** Fragment id of each physics body, in the order they started to fall. */
   bodyIds(): number[] {
     return [...this.engine.bodies().fragmentIds];
@@ -711,7 +724,7 @@ export class App {
 
   private newPaneView(): PaneView {
     const { width, height, thickness } = this.paneSize;
-    const view = new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.fx.mats, crackLook(this.glass), this.fx.uniforms);
+    const view = new PaneView(this.engine.room.paneOrigin, width, height, thickness, this.engine.outline(), this.fx.mats, crackLook(this.glass), this.fx.uniforms);
     view.group.visible = !this.hideGlass;
     return view;
   }

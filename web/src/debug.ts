@@ -6,6 +6,7 @@ import type { App, LastHit, StrikeTiming } from './app';
 import { renderBreak, renderImpacts, type Rendered } from './audio/offline';
 import { benchPhysics, type BenchOptions, type BenchResult } from './bench';
 import { isGlassKind, probeStrike } from './engine';
+import { FILL_STRIDE } from './scene/room';
 import type { RenderInfo } from './scene/stage';
 
 export interface GlbSummary {
@@ -33,8 +34,12 @@ export interface SplitterDebug {
   readonly glass: string;
   /** The pane's shape (rectangle, circle, …). */
   readonly shape: string;
-  /** Triangles of the room's fill around a shaped pane (0 for a rectangle). */
+  /** Triangles of the room's fill around a shaped pane (its frame and the wall; 0 for a rectangle). */
   readonly fillTriangles: number;
+  /** The room's fill, 8 numbers per triangle (`Room.fill`). */
+  roomFill(): number[];
+  /** Pane frame: outline, crack segments, the glass mesh's vertices (x, y each). */
+  shapeGeometry(): { outline: number[]; cracks: number[]; glass: number[] };
   /** Fragments in the pane's merged mesh (catches up with `fragments` a frame or more after a strike). */
   readonly meshFragments: number;
   /** True while the merged pane mesh is being rebuilt after a strike. */
@@ -189,7 +194,7 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       return getApp()?.params.shape ?? '';
     },
     get fillTriangles() {
-      return num((a) => a.room.fill.length / 6);
+      return num((a) => a.room.fill.length / FILL_STRIDE);
     },
     get meshFragments() {
       return num((a) => a.meshFragments);
@@ -248,6 +253,8 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       return { position: [p.x, p.y, p.z] as [number, number, number], yaw: app.controls.yaw, pitch: app.controls.pitch };
     },
     looseCenters: () => need().looseCenters(),
+    roomFill: () => [...need().room.fill],
+    shapeGeometry: () => need().shapeGeometry(),
     bodyIds: () => need().bodyIds(),
     bodyHeights: () => need().bodyHeights(),
     bodyCenters: () => need().bodyCenters(),

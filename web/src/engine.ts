@@ -34,12 +34,12 @@ export interface Room {
   paneOrigin: Vec3;
   boxes: RoomBox[];
   /**
-   * A shaped pane's frame: 6 numbers per triangle (world x, y, m; CCW
-   * from +z), each a prism from z = -fillHalfDepth to +fillHalfDepth.
-   * Empty for a rectangle.
+   * A shaped pane's frame and the wall around it: 8 numbers per triangle
+   * (world x0, y0, x1, y1, x2, y2, m, CCW from +z; halfDepth; kind 3 frame
+   * or 2 wall), each a prism from z = -halfDepth to +halfDepth. Empty for
+   * a rectangle (whose frame is four boxes).
    */
   fill: Float64Array;
-  fillHalfDepth: number;
   /** Corners of the room's inside (the air), world frame. */
   innerMin: Vec3;
   innerMax: Vec3;
@@ -283,6 +283,11 @@ export class Engine {
     return this.pane.crackSegments();
   }
 
+  /** The pane's outline, x0, y0, x1, y1, … (pane frame, m; empty for a rectangle). */
+  outline(): Float64Array {
+    return this.pane.outline ?? new Float64Array(0);
+  }
+
   /**
    * t0, t1, … per crack edge: seconds after its strike's impact when the
    * break's front reached each end (in the order of `cracks()`).
@@ -434,7 +439,6 @@ function readRoom(world: World): Room {
   const origin = layout.paneOrigin;
   const raw = layout.boxes;
   const fill = layout.fill;
-  const fillHalfDepth = layout.fillHalfDepth;
   const innerMin = vec3(layout.innerMin);
   const innerMax = vec3(layout.innerMax);
   freeIfClass(layout);
@@ -446,7 +450,7 @@ function readRoom(world: World): Room {
       kind: toKind(raw[i + 6]),
     });
   }
-  return { paneOrigin: vec3(origin), boxes, fill, fillHalfDepth, innerMin, innerMax };
+  return { paneOrigin: vec3(origin), boxes, fill, innerMin, innerMax };
 }
 
 function toKind(k: number): BoxKind {

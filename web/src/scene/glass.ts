@@ -27,11 +27,16 @@ export class PaneView {
   private readonly plane: THREE.Plane;
   private meshFragments = 0;
 
+  /**
+   * `outline`: a shaped pane's outline, x0, y0, x1, y1, … (pane frame, m),
+   * empty for a rectangle; picks off it miss (its frame is there).
+   */
   constructor(
     origin: Vec3,
     private readonly width: number,
     private readonly height: number,
     thickness: number,
+    private readonly outline: Float64Array,
     mats: GlassMaterials,
     look: CrackLook,
     uniforms: CrackUniforms,
@@ -84,8 +89,8 @@ export class PaneView {
   }
 
   /**
-   * Where a ray meets the pane's front face, pane frame; null off the pane
-   * (holes included: what is there is the engine's to say).
+   * Where a ray meets the pane's front face, pane frame; null off the
+   * pane's outline (holes included: what is there is the engine's to say).
    */
   pick(ray: THREE.Ray): { x: number; y: number } | null {
     const p = ray.intersectPlane(this.plane, new THREE.Vector3());
@@ -93,6 +98,7 @@ export class PaneView {
     const x = p.x - this.group.position.x;
     const y = p.y - this.group.position.y;
     if (x < 0 || y < 0 || x > this.width || y > this.height) return null;
+    if (this.outline.length > 0 && !insideOutline(this.outline, x, y)) return null;
     return { x, y };
   }
 
@@ -127,4 +133,21 @@ export class PaneView {
     this.cracks.object.material.dispose();
     this.marks.dispose();
   }
+}
+
+/** True when (x, y) is inside the closed outline x0, y0, x1, y1, … (winding number). */
+export function insideOutline(outline: Float64Array, x: number, y: number): boolean {
+  const n = outline.length >> 1;
+  let w = 0;
+  for (let i = 0; i < n; i++) {
+    const ax = outline[2 * i];
+    const ay = outline[2 * i + 1];
+    const j = (i + 1) % n;
+    const bx = outline[2 * j];
+    const by = outline[2 * j + 1];
+    const side = (bx - ax) * (y - ay) - (x - ax) * (by - ay);
+    if (ay <= y && by > y && side > 0) w++;
+    else if (ay > y && by <= y && side < 0) w--;
+  }
+  return w !== 0;
 }

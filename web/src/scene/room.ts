@@ -1,8 +1,8 @@
 // The room: exactly the static boxes of `World.room()` (floor, ceiling,
 // walls, the wall around the window, frame bars), so what is drawn is what
-// the shards collide with; a shaped pane's fill (the frame around its
-// outline, `RoomLayout.fill`) as the prisms the shards hit; plus, drawn only (flush with the ceiling and the
-// wall), a ceiling light on each side of the window and a window to a
+// the shards collide with; a shaped pane's frame along its outline and the
+// wall around it (`RoomLayout.fill`) as the prisms the shards hit; plus,
+// drawn only (flush with the ceiling and the wall), a ceiling light on each side of the window and a window to a
 // bright sky behind the player: what the glass mirrors.
 
 import * as THREE from 'three';
@@ -63,18 +63,22 @@ function placedBox(center: Vec3Like, half: Vec3Like): THREE.BufferGeometry {
   return geo;
 }
 
+/** Numbers per triangle of `Room.fill`: x0, y0, x1, y1, x2, y2, halfDepth, kind. */
+export const FILL_STRIDE = 8;
+
 /**
- * A shaped pane's fill: each triangle (world x, y) a prism from z = -half
- * to +half, with its two faces and three sides; UVs are world x, y (faces)
- * or x + y and z (sides), 1 repeat per metre as for the boxes. Null when there is none.
+ * The prisms of a shaped pane's fill of one kind (frame or wall): each
+ * triangle (world x, y) a prism from z = -halfDepth to +halfDepth, with its
+ * two faces and three sides; UVs are world x, y (faces) or x + y and z
+ * (sides), 1 repeat per metre as for the boxes. Null when there is none.
  */
-export function fillGeometry(fill: Float64Array, half: number): THREE.BufferGeometry | null {
-  const n = Math.floor(fill.length / 6);
-  if (n === 0) return null;
+export function fillGeometry(fill: Float64Array, kind: BoxKind): THREE.BufferGeometry | null {
   const pos: number[] = [];
   const uv: number[] = [];
-  for (let t = 0; t < n; t++) {
-    const p = [0, 1, 2].map((k) => [fill[6 * t + 2 * k], fill[6 * t + 2 * k + 1]]);
+  for (let t = 0; t + FILL_STRIDE <= fill.length; t += FILL_STRIDE) {
+    if (toFillKind(fill[t + 7]) !== kind) continue;
+    const half = fill[t + 6];
+    const p = [0, 1, 2].map((k) => [fill[t + 2 * k], fill[t + 2 * k + 1]]);
     // Front (+z, counter-clockwise seen from +z) and back (reversed).
     for (const [x, y] of p) pos.push(x, y, half), uv.push(x, y);
     for (const [x, y] of [p[0], p[2], p[1]]) pos.push(x, y, -half), uv.push(x, y);
@@ -93,6 +97,7 @@ export function fillGeometry(fill: Float64Array, half: number): THREE.BufferGeom
       for (const [x, y, z] of quad) pos.push(x, y, z), uv.push(x + y, z);
     }
   }
+  if (pos.length === 0) return null;
   const geo = new THREE.BufferGeometry();
   geo.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
   geo.setAttribute('uv', new THREE.Float32BufferAttribute(uv, 2));
@@ -101,6 +106,11 @@ export function fillGeometry(fill: Float64Array, half: number): THREE.BufferGeom
   geo.setIndex([...Array(pos.length / 3).keys()]);
   geo.computeVertexNormals();
   return geo;
+}
+
+/** The kind of a fill triangle (its 8th number): frame (3) or wall. */
+export function toFillKind(k: number): BoxKind {
+  return Math.round(k) === 3 ? BoxKind.Frame : BoxKind.Wall;
 }
 
 /**
@@ -122,9 +132,11 @@ export function buildRoom(room: Room): RoomView {
     const far = box.kind === BoxKind.Wall && box.center[2] + box.half[2] < room.paneOrigin[2] - 0.01;
     add(far ? 'farWall' : box.kind, placedBox(box.center, box.half));
   }
-  const fill = fillGeometry(room.fill, room.fillHalfDepth);
-  // In the wall's material: it closes the wall's opening around the glass.
-  if (fill) add(BoxKind.Wall, fill);
+  // A shaped pane's frame along its outline and the wall closing in on it.
+  for (const kind of [BoxKind.Frame, BoxKind.Wall]) {
+    const fill = fillGeometry(room.fill, kind);
+    if (fill) add(kind, fill);
+  }
   // A window behind the player: a frame around the sky seen through it.
   const back = room.innerMax[2] - 0.004;
   const midX = 0.5 * (room.innerMin[0] + room.innerMax[0]);
