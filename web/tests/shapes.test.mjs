@@ -1,5 +1,6 @@
 // Browser test of shaped panes (issue 12), every preset from the panel's
-// shape selector, at 960×600:
+// shape selector, at 960×600 (the ellipse in a 1.8 × 1.2 m box, the others
+// in the default 1.4 × 1.4 m):
 //  - the frame follows the outline: frame prisms lie along it (every point
 //    2 cm outside each outline edge is frame, no frame corner is farther
 //    than a mitre's tip), the wall closes in beyond the frame and nothing of
@@ -108,6 +109,24 @@ async function shot(name) {
   writeFileSync(join(OUT, `shape-${name}.png`), await page.screenshot());
 }
 
+/** Rebuilds the pane at width × height (m) from the panel. */
+async function applySize(width, height) {
+  await openPanel(page);
+  for (const [name, v] of [
+    ['width (m)', width],
+    ['height (m)', height],
+  ]) {
+    const input = page.locator('.lil-controller', { hasText: name }).locator('input');
+    await input.fill(String(v));
+    await input.press('Enter');
+  }
+  await page.getByText('apply size').click();
+  await openPanel(page, false);
+  // A preset's box may come out up to 0.5 mm smaller (its chord error).
+  await page.waitForFunction(([w, h]) => Math.abs(window.splitterDebug.pane.width - w) < 1e-3 && Math.abs(window.splitterDebug.pane.height - h) < 1e-3, [width, height]);
+  await frames(page, 2);
+}
+
 async function chooseShape(shape) {
   await openPanel(page);
   await page.locator('.lil-controller', { hasText: /^shape/ }).locator('select').selectOption(shape);
@@ -127,6 +146,9 @@ describe('shaped panes', () => {
   for (const shape of process.env.SHAPES?.split(',') ?? PRESETS) {
     test(`a ${shape}: the frame follows the outline, it breaks inside it, the pieces come to rest`, async () => {
       await chooseShape(shape);
+      // The ellipse in a wide box (in the default square one it is the circle).
+      if (shape === 'ellipse') await applySize(1.8, 1.2);
+      else if (shape === 'arch') await applySize(1.4, 1.4);
       const o = await page.evaluate(() => window.splitterDebug.paneOrigin);
       const pane = await page.evaluate(() => window.splitterDebug.pane);
       const geo = await page.evaluate(() => window.splitterDebug.shapeGeometry());
