@@ -18,10 +18,18 @@
 //! inside rapier, a body's own origin is its centre of mass, so that its
 //! sleep and contact-recycling tests see the shard's own motion).
 //!
+//! Instead of the room, a [`World`] can be made of the user's own static
+//! [`Environment`] (boxes at any rotation, planes, triangle meshes, the
+//! gravity) with the pane at any [`PanePose`]
+//! ([`World::in_environment`]): the pane frame then maps into the world
+//! by that pose, rotation included, and so do the shards' starting poses
+//! and the projectile's push.
+//!
 //! Deterministic per platform: the same calls give bit-identical transforms
 //! (rapier's `enhanced-determinism`; no clock, threads or randomness).
 #![warn(missing_docs)]
 
+mod environment;
 mod fill;
 mod floor;
 mod mass;
@@ -33,6 +41,9 @@ mod settings;
 mod shape;
 mod world;
 
+pub use environment::{
+    Environment, EnvironmentError, PanePose, Plane, StaticBox, TriangleMesh, MAX_COORDINATE,
+};
 pub use material::{
     GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, MAX_SPIN, ROOM_FRICTION, ROOM_RESTITUTION,
     TIME_STEP,

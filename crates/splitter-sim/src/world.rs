@@ -7,6 +7,7 @@ use rapier3d::prelude::{
 };
 use splitter::{Error, Fracture, Fragment, Pane, Point, Strike};
 
+use crate::environment::{Environment, EnvironmentError, PanePose};
 use crate::floor;
 use crate::mass::{centroid, prism_mass};
 use crate::material::{
@@ -151,6 +152,12 @@ pub struct World {
     /// The fill's colliders, in [`Room::fill`] order (degenerate rings
     /// skipped).
     fill_colliders: Vec<ColliderHandle>,
+    /// Where the pane frame lies in the world: the room's
+    /// [`Room::pane_origin`], unrotated, or the user's pose.
+    pose: PanePose,
+    /// The user's environment and its static colliders, in
+    /// [`Environment::colliders`] order; `None` in the room.
+    environment: Option<(Environment, Vec<ColliderBuilder>)>,
     held: Option<SharedShape>,
     held_body: Option<RigidBodyHandle>,
     bodies: Vec<Body>,
@@ -181,13 +188,75 @@ impl World {
     pub fn with_settings(pane: &Pane, settings: Settings) -> Result<World, Error> {
         pane.validate()?;
         settings.validate()?;
+        let room = Room::for_pane(pane);
+        let pose = PanePose::at(room.pane_origin);
+        Ok(World::build(pane, settings, room, pose, None))
+    }
+
+    /// A world made of the user's `environment` instead of the room, with
+    /// the pane frame at `pose` in it: the held glass is a fixed body
+    /// there, each shard starts at `pose` × its place in the pane, and the
+    /// projectile's push and the release speed point along the pane's
+    /// −z turned by `pose`. There is no frame, wall or fill: what holds
+    /// the pane, if anything, is the environment's. Gravity is the
+    /// environment's.
+    ///
+    /// The floor guard ([`Settings::floor_guard`]) is turned off: it knows
+    /// only the room's floor, the plane y = 0, and a user environment has
+    /// no such floor (its planes, boxes and meshes are rapier's own
+    /// colliders, with rapier's continuous collision detection).
+    /// [`World::room`] is then a room with no boxes and no fill, whose
+    /// `pane_origin` is `pose.position`.
+    ///
+    /// Fails when the pane, the settings, the pose or the environment are
+    /// invalid (see [`Environment::validate`]).
+    pub fn in_environment(
+        pane: &Pane,
+        pose: PanePose,
+        environment: &Environment,
+        settings: Settings,
+    ) -> Result<World, EnvironmentError> {
+        pane.validate()?;
+        settings.validate()?;
+        let pose = pose.validate()?;
+        let environment = environment.validate()?;
+        let colliders = environment.colliders()?;
+        let settings = Settings {
+            floor_guard: false,
+            ..settings
+        };
+        let room = Room {
+            pane_origin: pose.position,
+            boxes: Vec::new(),
+            inner_min: pose.position,
+            inner_max: pose.position,
+            fill: Vec::new(),
+        };
+        Ok(World::build(
+            pane,
+            settings,
+            room,
+            pose,
+            Some((environment, colliders)),
+        ))
+    }
+
+    fn build(
+        pane: &Pane,
+        settings: Settings,
+        room: Room,
+        pose: PanePose,
+        environment: Option<(Environment, Vec<ColliderBuilder>)>,
+    ) -> World {
         let mut world = World {
             physics: PhysicsWorld::new(),
-            room: Room::for_pane(pane),
+            room,
             pane: pane.clone(),
             settings,
             room_colliders: Vec::new(),
             fill_colliders: Vec::new(),
+            pose,
+            environment,
             held: None,
             held_body: None,
             bodies: Vec::new(),
@@ -198,12 +267,25 @@ impl World {
             corners: Vec::new(),
         };
         world.rebuild();
-        Ok(world)
+        world
     }
 
-    /// The room.
+    /// The room (for a world in a user environment, one with no boxes:
+    /// see [`World::in_environment`]).
     pub fn room(&self) -> &Room {
         &self.room
+    }
+
+    /// The user's environment, validated (quaternions and normals
+    /// normalised); `None` for a world in the room.
+    pub fn environment(&self) -> Option<&Environment> {
+        self.environment.as_ref().map(|(e, _)| e)
+    }
+
+    /// Where the pane frame lies in the world (in the room: at
+    /// [`Room::pane_origin`], unrotated).
+    pub fn pose(&self) -> PanePose {
+        self.pose
     }
 
     /// The pane this world was made for.
@@ -234,15 +316,16 @@ impl World {
     /// ([`Fracture::knock_out_loose`]); with [`Release::OnKnockOut`] only
     /// what the strike itself knocked out does. Whatever falls is pushed
     /// by the projectile ([`Settings::projectile_mass`] at the strike's
-    /// velocity into the pane, towards −z, shared as [`Settings::push_radius`]
-    /// and [`Settings::push_fraction`] say) and leaves at 0.5 m/s at least.
-    /// Returns how many started to fall.
+    /// velocity into the pane, towards the pane frame's −z, shared as
+    /// [`Settings::push_radius`] and [`Settings::push_fraction`] say) and
+    /// leaves at 0.5 m/s at least. Returns how many started to fall.
     pub fn struck(&mut self, fracture: &mut Fracture, strike: &Strike) -> usize {
         if self.settings.release == Release::OnStrike {
             fracture.knock_out_loose();
         }
         self.sync(fracture);
-        self.drop_new(fracture, [0.0, 0.0, -RELEASE_SPEED], Some(strike))
+        let release = self.pose.rotate([0.0, 0.0, -RELEASE_SPEED]);
+        self.drop_new(fracture, release, Some(strike))
     }
 
     /// Knocks every loose piece still in place out of `fracture` (the
@@ -314,10 +397,10 @@ impl World {
             let outline = shape::corners(fragment, thickness, origin);
             let index = self.add_shard(fragment.id, origin, collider, outline, push);
             if let Some(kick) = kicks.as_ref().map(|k| k[i]) {
-                let o = self.room.pane_origin;
-                let at = vec3([kick.at.x + o[0], kick.at.y + o[1], o[2]]);
+                let at = vec3(self.pose.apply([kick.at.x, kick.at.y, 0.0]));
+                let impulse = vec3(self.pose.rotate([0.0, 0.0, -kick.impulse]));
                 let rb = &mut self.physics.bodies[self.bodies[index].handle];
-                rb.apply_impulse_at_point(Vector::new(0.0, 0.0, -kick.impulse as f32), at, true);
+                rb.apply_impulse_at_point(impulse, at, true);
             }
         }
         count
@@ -418,11 +501,13 @@ impl World {
     }
 
     /// Lets the shards that are clear of the pane's slab collide with the
-    /// held glass.
+    /// held glass: their bounding box in the pane frame lies beyond a
+    /// face. (In the room, whose pane frame is the world's moved by
+    /// (x, y, 0), that box's z is the world box's to the bit.)
     fn clear_leaving(&mut self) {
-        let z = self.room.pane_origin[2];
         let half = 0.5 * self.pane.thickness + CLEARANCE;
-        let (lo, hi) = ((z - half) as f32, (z + half) as f32);
+        let (lo, hi) = ((-half) as f32, half as f32);
+        let to_pane = self.pose.to_rapier().inverse();
         let colliders = &mut self.physics.colliders;
         let bodies = &self.bodies;
         let groups = clear(&self.settings);
@@ -430,7 +515,7 @@ impl World {
             let Some(co) = colliders.get_mut(bodies[i].collider) else {
                 return false;
             };
-            let aabb = co.compute_aabb();
+            let aabb = co.shape().compute_aabb(&(to_pane * *co.position()));
             let clear = aabb.maxs.z < lo || aabb.mins.z > hi;
             if clear {
                 co.set_collision_groups(groups);
@@ -549,6 +634,9 @@ impl World {
         self.room_colliders.clear();
         self.fill_colliders.clear();
         let mut physics = PhysicsWorld::new();
+        if let Some((environment, _)) = &self.environment {
+            physics.gravity = vec3(environment.gravity);
+        }
         let s = &self.settings;
         let p = &mut physics.integration_parameters;
         p.dt = TIME_STEP as f32;
@@ -578,14 +666,17 @@ impl World {
             self.fill_colliders
                 .push(physics.insert_collider(collider, Some(fixed)));
         }
+        for statics in self.environment.iter().flat_map(|(_, c)| c) {
+            physics.insert_collider(room_collider(statics.clone(), s), Some(fixed));
+        }
         self.physics = physics;
         self.held_body = self.insert_held();
     }
 
-    /// The held glass as a fixed body at the pane's origin.
+    /// The held glass as a fixed body at the pane's pose.
     fn insert_held(&mut self) -> Option<RigidBodyHandle> {
         let held = self.held.clone()?;
-        let body = RigidBodyBuilder::fixed().translation(vec3(self.room.pane_origin));
+        let body = RigidBodyBuilder::fixed().pose(self.pose.to_rapier());
         let groups = InteractionGroups::new(HELD, Group::ALL, InteractionTestMode::And);
         let collider = glass(held, &self.settings).collision_groups(groups);
         Some(self.physics.insert(body, collider).0)
@@ -603,11 +694,13 @@ impl World {
         push: [f64; 3],
     ) -> usize {
         let s = &self.settings;
-        let o = self.room.pane_origin;
+        let at = vec3(self.pose.apply([origin.x, origin.y, 0.0]));
+        let mut pose = self.pose.to_rapier();
+        pose.translation = at;
         let mut body = RigidBodyBuilder::dynamic()
-            .translation(vec3([o[0] + origin.x, o[1] + origin.y, o[2]]))
+            .pose(pose)
             .linvel(vec3(push))
-            .angvel(vec3(spin(fragment_id)))
+            .angvel(vec3(self.pose.rotate(spin(fragment_id))))
             .ccd_enabled(s.ccd)
             .soft_ccd_prediction(s.soft_ccd)
             .angular_damping(s.angular_damping)
