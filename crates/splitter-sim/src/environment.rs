@@ -10,7 +10,7 @@
 
 use core::fmt;
 
-use rapier3d::prelude::{ColliderBuilder, Pose, Rotation, SharedShape, Vector};
+use rapier3d::prelude::{ColliderBuilder, Pose, Rotation, SharedShape, TriMeshFlags, Vector};
 
 /// Largest distance from the world's origin of any point given, metres:
 /// rapier works in f32, which resolves about 1 mm at 10 km.
@@ -19,6 +19,13 @@ pub const MAX_COORDINATE: f64 = 1e4;
 const UNIT_TOLERANCE: f64 = 1e-3;
 /// Most vertices (and most triangles) in one mesh.
 const MAX_MESH_SIZE: usize = 10_000_000;
+/// Contact skin of a triangle mesh, metres (at least; more when the
+/// settings' `contact_skin` is larger): a mesh has no inside, and a shard
+/// lying flat on one sank until its mid-plane crossed the triangles
+/// (rapier holds a face with at most four contact points), then fell
+/// through (seen at 132 m below a floor mesh after 6 s). With 2 mm the
+/// same shard rests 1.9 mm above it.
+pub(crate) const MESH_SKIN: f32 = 0.002;
 /// Largest gravity, m/s² (any direction).
 const MAX_GRAVITY: f64 = 1e3;
 
@@ -98,8 +105,18 @@ pub struct Plane {
     pub normal: [f64; 3],
 }
 
-/// A static triangle mesh (a floor, a terrain, furniture): the shards
-/// collide with its triangles from either side.
+/// A static triangle mesh (a floor, a terrain, furniture). The shards
+/// collide with the front of its triangles, the side from which their
+/// corners run counter-clockwise: contacts from behind are dropped, so a
+/// shard that sinks into a floor mesh is pushed back up (parry's
+/// `FIX_INTERNAL_EDGES`, which also keeps shards sliding over the edges
+/// between triangles from bumping), and the mesh has a contact skin of
+/// 2 mm, so shards rest up to 2 mm above it. Duplicate vertices are
+/// merged and degenerate triangles dropped.
+///
+/// Not solid: a thin shard lying flat on a mesh can still sink through
+/// it (2 of about 150 after 6 s on a 10 m floor mesh of two triangles, the
+/// pane struck at 30 m/s); prefer a plane or a box for a floor.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleMesh {
     /// Vertex positions, metres.
@@ -221,15 +238,32 @@ impl Environment {
         }
         for (i, m) in self.meshes.iter().enumerate() {
             let vertices = m.vertices.iter().map(|&v| vec3(v)).collect();
-            let shape = SharedShape::trimesh(vertices, m.indices.clone()).map_err(|e| {
-                EnvironmentError::Mesh {
+            let flags =
+                TriMeshFlags::FIX_INTERNAL_EDGES | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES;
+            let shape = SharedShape::trimesh_with_flags(vertices, m.indices.clone(), flags)
+                .map_err(|e| EnvironmentError::Mesh {
                     what: format!("meshes[{i}]"),
                     problem: e.to_string(),
-                }
-            })?;
+                })?;
             out.push(ColliderBuilder::new(shape));
         }
         Ok(out)
+    }
+
+    /// The height of the floor the floor guard keeps shards above, world
+    /// y, metres: the highest plane whose normal is +y, when gravity
+    /// points straight down (−y); else `None` (the guard knows only a
+    /// horizontal floor plane under −y gravity).
+    pub fn guarded_floor(&self) -> Option<f64> {
+        let [gx, gy, gz] = self.gravity;
+        if !(gx == 0.0 && gz == 0.0 && gy < 0.0) {
+            return None;
+        }
+        self.planes
+            .iter()
+            .filter(|p| p.normal == [0.0, 1.0, 0.0])
+            .map(|p| p.point[1])
+            .reduce(f64::max)
     }
 }
 

@@ -7,7 +7,7 @@ use rapier3d::prelude::{
 };
 use splitter::{Error, Fracture, Fragment, Pane, Point, Strike};
 
-use crate::environment::{Environment, EnvironmentError, PanePose};
+use crate::environment::{Environment, EnvironmentError, PanePose, MESH_SKIN};
 use crate::floor;
 use crate::mass::{centroid, prism_mass};
 use crate::material::{
@@ -201,12 +201,16 @@ impl World {
     /// the pane, if anything, is the environment's. Gravity is the
     /// environment's.
     ///
-    /// The floor guard ([`Settings::floor_guard`]) is turned off: it knows
-    /// only the room's floor, the plane y = 0, and a user environment has
-    /// no such floor (its planes, boxes and meshes are rapier's own
-    /// colliders, with rapier's continuous collision detection).
+    /// The floor guard ([`Settings::floor_guard`]) keeps the shards above
+    /// one horizontal floor plane, as it does the room's floor: here the
+    /// environment's [`Environment::guarded_floor`], the highest plane
+    /// with normal +y under gravity along −y. Without such a plane it is
+    /// off (a box's top, a mesh or a sloping plane is left to rapier's
+    /// contacts and continuous collision detection).
     /// [`World::room`] is then a room with no boxes and no fill, whose
-    /// `pane_origin` is `pose.position`.
+    /// `pane_origin` is `pose.position` and whose `inner_min` and
+    /// `inner_max` are `pose.position` with y the guarded floor's height
+    /// (if any) in `inner_min`.
     ///
     /// Fails when the pane, the settings, the pose or the environment are
     /// invalid (see [`Environment::validate`]).
@@ -221,14 +225,16 @@ impl World {
         let pose = pose.validate()?;
         let environment = environment.validate()?;
         let colliders = environment.colliders()?;
+        let floor = environment.guarded_floor();
         let settings = Settings {
-            floor_guard: false,
+            floor_guard: settings.floor_guard && floor.is_some(),
             ..settings
         };
+        let [x, y, z] = pose.position;
         let room = Room {
             pane_origin: pose.position,
             boxes: Vec::new(),
-            inner_min: pose.position,
+            inner_min: [x, floor.unwrap_or(y), z],
             inner_max: pose.position,
             fill: Vec::new(),
         };
@@ -667,7 +673,11 @@ impl World {
                 .push(physics.insert_collider(collider, Some(fixed)));
         }
         for statics in self.environment.iter().flat_map(|(_, c)| c) {
-            physics.insert_collider(room_collider(statics.clone(), s), Some(fixed));
+            let mut collider = room_collider(statics.clone(), s);
+            if collider.shape.as_trimesh().is_some() {
+                collider = collider.contact_skin(s.contact_skin.max(MESH_SKIN));
+            }
+            physics.insert_collider(collider, Some(fixed));
         }
         self.physics = physics;
         self.held_body = self.insert_held();
