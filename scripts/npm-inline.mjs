@@ -26,7 +26,14 @@ const patched = glue.replace(
   "throw new Error('splitter-glass: the WebAssembly module is inlined; pass its bytes');",
 );
 writeFileSync(join(out, 'splitter_wasm.js'), patched);
-writeFileSync(join(out, 'splitter_wasm.d.ts'), readFileSync(join(bindgen, 'splitter_wasm.d.ts')));
+const types = readFileSync(join(bindgen, 'splitter_wasm.d.ts'), 'utf8');
+writeFileSync(join(out, 'splitter_wasm.d.ts'), types);
+
+// The physics module's `WorldOptions` (crates/splitter-wasm/src/options.rs)
+// on its own: the glue's .d.ts names DOM types (its init's inputs), which
+// a user's declarations checked against lib ES2022 alone must not reach.
+const options = types.match(/\/\*\*[^]*?\*\/\s*export type Release = [^]*?\nexport interface WorldOptions \{[^]*?\n\}\n/);
+if (options) writeFileSync(join(out, 'world-options.d.ts'), `${options[0]}`);
 
 const bytes = readFileSync(wasm);
 const gzipped = gzipSync(bytes, { level: 9 });

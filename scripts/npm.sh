@@ -16,6 +16,10 @@
 #      scripts/npm-strip-comments.mjs: the comments out of the .js files
 #      (the docs stay in the .d.ts), about 6 KB less gzipped
 #   6. npm pack
+# Steps 1–4 run twice: for the core module (dist/wasm/) and for the physics
+# module of `splitter-glass/physics` (dist/physics/wasm/): the same crate with
+# its default feature `physics` (splitter-sim, rapier3d), a module of its own
+# that the core entry never loads.
 # Everything is staged in target/npm/package; the source tree is not
 # written to except packages/splitter-glass/node_modules (npm ci, once).
 # Prints the sizes of the module (raw and gzipped) and of the tarball.
@@ -28,6 +32,7 @@ TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
 OUT="$ROOT/target/npm"
 STAGE="$OUT/package"
 BINDGEN="$OUT/bindgen"
+PHYSICS_BINDGEN="$OUT/bindgen-physics"
 
 step() { printf '==> %s\n' "$*" >&2; }
 started=$SECONDS
@@ -51,13 +56,26 @@ rm -rf "$BINDGEN" "$STAGE"
 mkdir -p "$BINDGEN" "$STAGE"
 "$WBG" --target web --weak-refs --out-dir "$BINDGEN" "$RAW"
 
-step "wasm-opt -O2"
 # The post-MVP features rustc targets by default, as in scripts/build-wasm.sh.
-"$PKG/node_modules/.bin/wasm-opt" -O2 \
-    --enable-bulk-memory --enable-nontrapping-float-to-int \
-    --enable-sign-ext --enable-mutable-globals --enable-multivalue \
-    --enable-reference-types \
-    "$BINDGEN/splitter_wasm_bg.wasm" -o "$BINDGEN/splitter_wasm_bg.opt.wasm"
+wasm_opt() {
+    "$PKG/node_modules/.bin/wasm-opt" -O2 \
+        --enable-bulk-memory --enable-nontrapping-float-to-int \
+        --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+        --enable-reference-types \
+        "$1/splitter_wasm_bg.wasm" -o "$1/splitter_wasm_bg.opt.wasm"
+}
+step "wasm-opt -O2"
+wasm_opt "$BINDGEN"
+
+# The same artifact path as the core build: the core's glue and module are
+# in $BINDGEN already (cargo keeps both builds and only re-copies).
+step "cargo build (wasm32-unknown-unknown, profile npm-module, physics) for splitter-glass/physics"
+cargo build --profile npm-module --target wasm32-unknown-unknown -p splitter-wasm
+rm -rf "$PHYSICS_BINDGEN"
+mkdir -p "$PHYSICS_BINDGEN"
+"$WBG" --target web --weak-refs --out-dir "$PHYSICS_BINDGEN" "$RAW"
+step "wasm-opt -O2 (physics)"
+wasm_opt "$PHYSICS_BINDGEN"
 
 step "staging $STAGE"
 cp "$PKG/package.json" "$PKG/tsconfig.json" "$PKG/README.md" "$PKG/LICENSE-MIT" \
@@ -65,6 +83,9 @@ cp "$PKG/package.json" "$PKG/tsconfig.json" "$PKG/README.md" "$PKG/LICENSE-MIT" 
 cp -r "$PKG/src" "$STAGE/src"
 mkdir -p "$STAGE/src/wasm"
 node scripts/npm-inline.mjs "$BINDGEN" "$BINDGEN/splitter_wasm_bg.opt.wasm" "$STAGE/src/wasm"
+mkdir -p "$STAGE/src/physics/wasm"
+node scripts/npm-inline.mjs "$PHYSICS_BINDGEN" "$PHYSICS_BINDGEN/splitter_wasm_bg.opt.wasm" \
+    "$STAGE/src/physics/wasm"
 
 step "tsc"
 # src/three imports `three` (types from @types/three): the package's own
@@ -75,6 +96,8 @@ ln -sfn "$ROOT/$PKG/node_modules" "$STAGE/node_modules"
 rm "$STAGE/node_modules"
 mkdir -p "$STAGE/dist/wasm"
 cp "$STAGE"/src/wasm/*.js "$STAGE"/src/wasm/*.d.ts "$STAGE/dist/wasm/"
+mkdir -p "$STAGE/dist/physics/wasm"
+cp "$STAGE"/src/physics/wasm/*.js "$STAGE"/src/physics/wasm/*.d.ts "$STAGE/dist/physics/wasm/"
 step "comments out of dist/**/*.js (the .d.ts keep the docs)"
 node scripts/npm-strip-comments.mjs "$ROOT/$PKG/node_modules/typescript" "$STAGE/dist"
 
@@ -87,6 +110,12 @@ wasm_bytes=$(wc -c <"$BINDGEN/splitter_wasm_bg.opt.wasm")
 wasm_gz=$(gzip -9 -c "$BINDGEN/splitter_wasm_bg.opt.wasm" | wc -c)
 js_bytes=$(cat "$STAGE"/dist/*.js "$STAGE"/dist/wasm/*.js | wc -c)
 js_gz=$(cat "$STAGE"/dist/*.js "$STAGE"/dist/wasm/*.js | gzip -9 -c | wc -c)
+physics_bytes=$(wc -c <"$PHYSICS_BINDGEN/splitter_wasm_bg.opt.wasm")
+physics_gz=$(gzip -9 -c "$PHYSICS_BINDGEN/splitter_wasm_bg.opt.wasm" | wc -c)
+physics_js_bytes=$(cat "$STAGE"/dist/physics/*.js "$STAGE"/dist/physics/wasm/*.js | wc -c)
+physics_js_gz=$(cat "$STAGE"/dist/physics/*.js "$STAGE"/dist/physics/wasm/*.js | gzip -9 -c | wc -c)
 step "done in $((SECONDS - started)) s: $TGZ ($(wc -c <"$TGZ") bytes)"
 step "  wasm module: $wasm_bytes bytes, $wasm_gz gzipped (-9)"
 step "  all JS loaded on import (the module inlined gzipped, base64): $js_bytes bytes, $js_gz gzipped"
+step "  physics wasm module (splitter-glass/physics): $physics_bytes bytes, $physics_gz gzipped (-9)"
+step "  splitter-glass/physics's own JS (the physics module inlined): $physics_js_bytes bytes, $physics_js_gz gzipped"

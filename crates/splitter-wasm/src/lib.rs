@@ -14,11 +14,16 @@
 //!   JSON document (`Pane.exportJson()`): the npm package's bulk readouts.
 //! - [`World`], [`RoomLayout`]: the physics of the window (rapier3d), with
 //!   the cargo feature `physics` (on by default; off for the npm package's
-//!   core module, which is then the engine alone).
+//!   core module, which is then the engine alone). `World.inEnvironment`
+//!   makes one of the user's static boxes, planes and triangle meshes
+//!   with the pane at any pose instead (the npm package's
+//!   `splitter-glass/physics`).
 #![warn(missing_docs)]
 
 mod args;
 mod bulk;
+#[cfg(feature = "physics")]
+mod environment;
 mod error;
 mod mesh;
 #[cfg(feature = "physics")]

@@ -2,6 +2,7 @@
 //! `splitter_sim`).
 
 use crate::args;
+use crate::environment;
 use crate::error::{self, js_error};
 use crate::options;
 use crate::pane::Pane;
@@ -48,6 +49,51 @@ impl World {
         let settings = options::settings(options)?;
         let fracture = fracture.borrow();
         World::for_fracture(&fracture, settings)
+    }
+
+    /// A world made of the user's static environment instead of the room,
+    /// with the pane frame (its lower-left corner, mid-thickness) at
+    /// `pose` in it (see `splitter_sim::World::in_environment`): `pose` is
+    /// 7 numbers, position x y z (metres) and rotation quaternion x y z w;
+    /// `boxes` 10 numbers per box (centre x y z, half extents x y z,
+    /// metres; rotation x y z w); `planes` 6 per plane (a point, metres;
+    /// the normal out of the solid); the meshes' vertices (x y z, metres)
+    /// and triangles (3 indices each, local to their mesh, counter-
+    /// clockwise seen from the side shards collide with), one mesh after
+    /// the other, with a vertex count and a triangle count per mesh in
+    /// `meshSizes`; `gravity` x y z, m/s². The floor guard keeps to the
+    /// highest plane with normal +y under gravity along −y, and is off
+    /// without one. Throws a `TypeError` when `pane` is not a `Pane` or
+    /// `options` not a `WorldOptions` object, a `RangeError` for wrong
+    /// lengths or a value out of range (the message names it, e.g.
+    /// `boxes[1].halfExtents[0]`).
+    #[wasm_bindgen(js_name = inEnvironment)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn in_environment(
+        #[wasm_bindgen(unchecked_param_type = "Pane")] pane: &JsValue,
+        pose: &[f64],
+        boxes: &[f64],
+        planes: &[f64],
+        #[wasm_bindgen(js_name = meshVertices)] mesh_vertices: &[f64],
+        #[wasm_bindgen(js_name = meshIndices)] mesh_indices: &[u32],
+        #[wasm_bindgen(js_name = meshSizes)] mesh_sizes: &[u32],
+        gravity: &[f64],
+        #[wasm_bindgen(unchecked_optional_param_type = "WorldOptions | null")] options: &JsValue,
+    ) -> Result<World, JsValue> {
+        let fracture = args::pane("pane", pane)?;
+        let settings = options::settings(options)?;
+        let pose = environment::pose(pose).map_err(js_error)?;
+        let environment = environment::environment(
+            boxes,
+            planes,
+            mesh_vertices,
+            mesh_indices,
+            mesh_sizes,
+            gravity,
+        )
+        .map_err(js_error)?;
+        let fracture = fracture.borrow();
+        World::for_fracture_in(&fracture, settings, pose, &environment)
     }
 
     /// The physics settings this world uses, as a `WorldOptions` object
@@ -244,6 +290,29 @@ impl World {
         };
         let mut world =
             splitter_sim::World::with_settings(fracture.pane(), sim).map_err(js_error)?;
+        world.sync(fracture);
+        Ok(World {
+            world,
+            release: settings.release,
+            pane: fracture.pane().clone(),
+            transforms: Vec::new(),
+        })
+    }
+
+    /// `inEnvironment` from a Rust fracture and a parsed environment.
+    pub fn for_fracture_in(
+        fracture: &Fracture,
+        settings: Settings,
+        pose: splitter_sim::PanePose,
+        environment: &splitter_sim::Environment,
+    ) -> Result<World, JsValue> {
+        let sim = Settings {
+            release: Release::OnKnockOut,
+            ..settings
+        };
+        let mut world =
+            splitter_sim::World::in_environment(fracture.pane(), pose, environment, sim)
+                .map_err(js_error)?;
         world.sync(fracture);
         Ok(World {
             world,
@@ -507,5 +576,44 @@ mod tests {
             world.knock_out_with(&mut pane, [0.0, 0.0, -1.0]).unwrap(),
             loose
         );
+    }
+
+    #[test]
+    fn a_world_in_an_environment_follows_the_pane_like_splitter_sim() {
+        let mut pane = Pane::create(1.4, 1.4, 0.006, None).unwrap();
+        let h = 0.5 * 0.4f64;
+        let pose = environment::pose(&[-0.7, 1.0, 0.0, h.sin(), 0.0, 0.0, h.cos()]).unwrap();
+        let env = environment::environment(
+            &[0.0, -0.1, 0.0, 3.0, 0.1, 3.0, 0.0, 0.0, 0.0, 1.0],
+            &[0.0, -0.5, 0.0, 0.0, 1.0, 0.0],
+            &[],
+            &[],
+            &[],
+            &[0.0, -9.81, 0.0],
+        )
+        .unwrap();
+        let mut world =
+            World::for_fracture_in(&pane.fracture(), Settings::default(), pose, &env).unwrap();
+        assert!(world.room().boxes().is_empty());
+        let mut sim = splitter_sim::World::in_environment(
+            &pane.fracture().pane().clone(),
+            pose,
+            &env,
+            Settings::default(),
+        )
+        .unwrap();
+        pane.strike(0.7, 0.7, 30.0, 1.0).unwrap();
+        let mut fracture = pane.fracture().clone();
+        let strike = fracture.strikes().last().unwrap().strike;
+        let n = world.struck_with(&mut pane).unwrap();
+        assert!(n > 10, "{n}");
+        assert_eq!(sim.struck(&mut fracture, &strike), n as usize);
+        for _ in 0..30 {
+            world.step();
+            sim.step();
+        }
+        let mut expected = Vec::new();
+        sim.transforms_into(&mut expected);
+        assert_eq!(world.body_transforms(), expected);
     }
 }
