@@ -171,7 +171,7 @@ impl Environment {
                 let what = |field: &str| format!("boxes[{i}].{field}");
                 let half_extents = finite3(&what("halfExtents"), b.half_extents)?;
                 for (axis, &h) in half_extents.iter().enumerate() {
-                    if !(h > 0.0 && h <= MAX_COORDINATE) {
+                    if h <= 0.0 || h > MAX_COORDINATE {
                         return Err(EnvironmentError::OutOfRange {
                             what: format!("boxes[{i}].halfExtents[{axis}]"),
                             value: h,
@@ -193,7 +193,7 @@ impl Environment {
             .map(|(i, p)| {
                 let normal = finite3(&format!("planes[{i}].normal"), p.normal)?;
                 let length = libm::sqrt(normal.iter().map(|v| v * v).sum());
-                if !(length > 1e-9) {
+                if length <= 1e-9 {
                     return Err(EnvironmentError::OutOfRange {
                         what: format!("planes[{i}].normal"),
                         value: length,
