@@ -30,7 +30,7 @@ impl World {
     }
 
     /// How many cluster bodies are at rest: asleep, or still long enough
-    /// to have joined the heap as fixed bodies (see [`crate::clusters`]).
+    /// to have joined the heap as fixed bodies (see `clusters.rs`).
     pub fn clusters_sleeping(&self) -> usize {
         let bodies = &self.physics().bodies;
         self.dice
