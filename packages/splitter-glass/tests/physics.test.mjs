@@ -132,6 +132,21 @@ test('a tilted pane struck over a floor plane and a box drops every loose shard 
   pane.free();
 });
 
+test('a shaped pane falls as itself: its copy in the physics module has its outline', () => {
+  const pane = new core.Pane({ outline: 'ellipse', width: 1.0, height: 0.8 });
+  const w = world({ pane });
+  const report = w.strike(STRIKE);
+  assert.ok(report.broke && report.falling > 5, `${report.falling} pieces fell`);
+  // The world checks its copy against the pane by fingerprint on every strike: a second one passes.
+  w.strike({ x: 0.5, y: 0.2, velocity: 40, seed: 6 });
+  // A point in the box's corner is off the glass for both.
+  assert.throws(() => w.strike({ x: 0.02, y: 0.02, velocity: 30 }), (e) => e.constructor === RangeError && /outside the outline/.test(e.message));
+  w.step(60);
+  assert.equal(w.poses().length, 7 * w.bodyCount);
+  w.free();
+  pane.free();
+});
+
 test('the same inputs give bit-identical poses twice', () => {
   const run = () => {
     const w = world();

@@ -85,7 +85,12 @@ export class GlassWorld {
     if (physics !== undefined && (typeof physics !== 'object' || physics === null)) {
       throw new TypeError("GlassWorld options: 'physics' must be a WorldOptions object");
     }
-    const copy = new RawPhysicsPane(pane.width, pane.height, pane.thickness, pane.glass);
+    // The same pane in the physics module: a rectangle, or the pane's own outline.
+    const outline = pane.outline;
+    const copy =
+      outline === undefined
+        ? new RawPhysicsPane(pane.width, pane.height, pane.thickness, pane.glass)
+        : RawPhysicsPane.withOutline(Float64Array.from(outline.flat()), pane.thickness, pane.glass);
     try {
       this.#world = RawWorld.inEnvironment(
         copy,
