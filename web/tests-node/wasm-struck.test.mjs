@@ -24,6 +24,8 @@ const DEFAULTS = {
   softCcd: 0,
   contactSkin: 0,
   contactClustering: true,
+  contactFrequency: 30,
+  staticContactFrequency: 60,
   lengthUnit: 0.5,
   sleepSpeed: 0.025,
   timeUntilSleep: 0.5,
