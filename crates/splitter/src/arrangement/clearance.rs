@@ -3,6 +3,7 @@
 //! come within half the tolerance of an edge are checked, and the claim is
 //! dropped when one has.
 
+use super::candidates::Near;
 use super::{Arrangement, VertexId};
 use crate::geometry::{closest_on_segment, Point};
 use crate::tolerance::{FAN_END, FAN_REACH, SEPARATION};
@@ -49,15 +50,13 @@ pub(super) fn fan_overlaps(a: Point, other: Point, p: Point, o: f64, tol: f64) -
 }
 
 impl Arrangement {
-    /// After a crack edge `from → to` was added that ends where
-    /// `self.close` was gathered: if a vertex of another edge there lies
-    /// within half the tolerance of it, the arrangement is no longer
-    /// well separated.
-    pub(super) fn note_clearance(&mut self, from: VertexId, to: VertexId) {
+    /// After a crack edge `from → to` was added that ends where `close`
+    /// was gathered: if a vertex of another edge there lies within half
+    /// the tolerance of it, the arrangement is no longer well separated.
+    pub(super) fn note_clearance(&mut self, from: VertexId, to: VertexId, close: &[Near]) {
         let (a, q) = (self.position(from), self.position(to));
         let limit = SEPARATION * self.tolerance;
-        let close = self
-            .close
+        let close = close
             .iter()
             .flat_map(|n| [(n.edge.a, n.u), (n.edge.b, n.v)]);
         let crowded = close
@@ -71,8 +70,8 @@ impl Arrangement {
     /// one of them at a small angle to the new edge can have its far end
     /// within half the tolerance of the new edge, or the new edge's end
     /// `to`, when it is a new free vertex, within half the tolerance of it.
-    /// Either drops the claim. Measures every edge at `from` in
-    /// `self.near`.
+    /// Either drops the claim. Measures every edge at `from` in `near`
+    /// (candidates gathered from `from`, so they hold them all).
     ///
     /// `extend` calls this only when one of those edges is suspect: its far
     /// end within `FAN_REACH` tolerances of the line the segment was aimed
@@ -82,13 +81,13 @@ impl Arrangement {
     /// already clear: an existing vertex (when the claim holds), or a split
     /// point `extend` has kept a tolerance from every edge but the one it
     /// splits.
-    pub(super) fn note_fan(&mut self, from: VertexId, to: VertexId) {
+    pub(super) fn note_fan(&mut self, from: VertexId, to: VertexId, near: &[Near]) {
         if !self.separated {
             return;
         }
         let (a, q) = (self.position(from), self.position(to));
         let limit = SEPARATION * self.tolerance;
-        let crowded = self.near.iter().any(|n| {
+        let crowded = near.iter().any(|n| {
             let (w, o) = match (n.edge.a == from, n.edge.b == from) {
                 (true, _) => (n.edge.b, n.v),
                 (_, true) => (n.edge.a, n.u),

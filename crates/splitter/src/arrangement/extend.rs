@@ -1,5 +1,6 @@
 //! Growing a crack by one straight segment.
 
+use super::candidates::{gather_close, Bounds, Candidates, Near, Scratch};
 use super::clearance::{fan_crowds, fan_overlaps};
 use super::{Arrangement, EdgeId, EdgeKind, Formation, Front, VertexId};
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
@@ -65,6 +66,14 @@ impl Arrangement {
     /// it leaves `from`: the new edge records it (see [`Formation`]), its
     /// far end reached that much farther on.
     pub fn extend_front(&mut self, from: VertexId, to: Point, front: Front) -> Step {
+        let mut scratch = self.take_scratch();
+        let step = self.add_segment(from, to, front, &mut scratch);
+        self.put_scratch(scratch);
+        step
+    }
+
+    /// [`Arrangement::extend_front`], gathering into the buffers `s`.
+    fn add_segment(&mut self, from: VertexId, to: Point, front: Front, s: &mut Scratch) -> Step {
         if !to.is_finite() || from.0 as usize >= self.vertices.len() {
             return Step::Blocked;
         }
@@ -73,8 +82,8 @@ impl Arrangement {
             return Step::Blocked;
         };
         let tol = self.tolerance;
-        self.gather_near(a, p);
-        if !self.pane.is_rectangle() && !self.points_inward(from, a, p) {
+        self.gather_near(a, p, &mut s.near);
+        if !self.pane.is_rectangle() && !self.points_inward(from, a, p, s.near.all()) {
             return Step::Blocked;
         }
 
@@ -95,7 +104,7 @@ impl Arrangement {
         let mut fan_close = false;
         let span = self.pane.width + self.pane.height;
         let fan_bound = (FAN_REACH * tol * len).max(FAN_END * tol * span);
-        for &Near { id, edge, u, v } in &self.near {
+        for &Near { id, edge, u, v } in s.near.all() {
             let e = EdgeId(id);
             if edge.a == from || edge.b == from {
                 // An edge at `from` can only be met by running along it:
@@ -176,17 +185,17 @@ impl Arrangement {
                 let w = self.push_vertex(p);
                 self.push_edge(from, w, EdgeKind::Crack, Formation::grown(front, len));
                 if fan_close {
-                    self.note_fan(from, w);
+                    self.note_fan(from, w, s.near.all());
                 }
                 Step::Open(w)
             }
-            Some(Hit::Vertex(w)) => self.join_vertex(from, w, front, fan_close),
+            Some(Hit::Vertex(w)) => self.join_vertex(from, w, front, fan_close, s),
             Some(Hit::Edge(e, x)) => {
-                self.gather_close(x);
+                gather_close(s.near.all(), x, tol, &mut s.close);
                 let edge = self.edges[e.0 as usize];
                 for w in [edge.a, edge.b] {
                     if self.position(w).distance(x) <= tol {
-                        return self.join_vertex(from, w, front, fan_close);
+                        return self.join_vertex(from, w, front, fan_close, s);
                     }
                 }
                 // A split point that would sit within the tolerance of a
@@ -194,21 +203,23 @@ impl Arrangement {
                 // onto the nearest vertex there instead, or refused: no
                 // vertex is ever left closer than the tolerance to an edge
                 // it is not on.
-                if let Some(w) = self.crowding(e, x) {
+                if let Some(w) = self.crowding(e, x, &s.close) {
                     return match w {
-                        Some(w) => self.join_vertex(from, w, front, fan_close),
+                        Some(w) => self.join_vertex(from, w, front, fan_close, s),
                         None => Step::Blocked,
                     };
                 }
-                if !self.is_clear(from, a, x, Some(e)) || !self.split_is_clear(e, x) {
+                if !self.is_clear(from, a, x, Some(e), &mut s.near)
+                    || !self.split_is_clear(e, x, &s.close)
+                {
                     return Step::Blocked;
                 }
                 let m = self.split_edge(e, x);
                 let formation = Formation::grown(front, a.distance(x));
                 self.push_edge(from, m, EdgeKind::Crack, formation);
-                self.note_clearance(from, m);
+                self.note_clearance(from, m, &s.close);
                 if fan_close {
-                    self.note_fan(from, m);
+                    self.note_fan(from, m, s.near.all());
                 }
                 Step::Joined(m)
             }
@@ -223,15 +234,15 @@ impl Arrangement {
     /// Of vertices at the same distance, the one with the smaller id: the
     /// order the candidates come in decides nothing.
     ///
-    /// Looks at `self.close` (filled around `x`).
-    fn crowding(&self, e: EdgeId, x: Point) -> Option<Option<VertexId>> {
+    /// Looks at `close`, the candidates gathered around `x`.
+    fn crowding(&self, e: EdgeId, x: Point, close: &[Near]) -> Option<Option<VertexId>> {
         let tol = self.tolerance;
         let near_x = Bounds::of(x, x).grown(tol);
         let mut crowded = false;
         let edge = self.edges[e.0 as usize];
         let ends = [edge.a, edge.b].map(|w| (self.position(w).distance(x), w));
         let mut best = Some(if ends[1] < ends[0] { ends[1] } else { ends[0] });
-        for n in &self.close {
+        for n in close {
             if n.id == e.0 || !near_x.overlaps(&Bounds::of(n.u, n.v)) {
                 continue;
             }
@@ -251,22 +262,30 @@ impl Arrangement {
     /// Joins `from` to the existing vertex `w` with a new crack edge, unless
     /// they are already joined or the edge would cross something.
     /// `front`: the crack's front at `from`. `fan_close`: an edge at `from`
-    /// may crowd the new edge (see [`Arrangement::note_fan`]).
-    fn join_vertex(&mut self, from: VertexId, w: VertexId, front: Front, fan_close: bool) -> Step {
+    /// may crowd the new edge (see [`Arrangement::note_fan`]). `s`: the
+    /// candidates gathered along the segment aimed from `from`.
+    fn join_vertex(
+        &mut self,
+        from: VertexId,
+        w: VertexId,
+        front: Front,
+        fan_close: bool,
+        s: &mut Scratch,
+    ) -> Step {
         let (a, q) = (self.position(from), self.position(w));
-        self.gather_close(q);
-        let already = self.close.iter().any(|n| {
+        gather_close(s.near.all(), q, self.tolerance, &mut s.close);
+        let already = s.close.iter().any(|n| {
             let e = n.edge;
             (e.a == from && e.b == w) || (e.a == w && e.b == from)
         });
-        if already || w == from || !self.is_clear(from, a, q, None) {
+        if already || w == from || !self.is_clear(from, a, q, None, &mut s.near) {
             return Step::Blocked;
         }
         let formation = Formation::grown(front, a.distance(q));
         self.push_edge(from, w, EdgeKind::Crack, formation);
-        self.note_clearance(from, w);
+        self.note_clearance(from, w, &s.close);
         if fan_close {
-            self.note_fan(from, w);
+            self.note_fan(from, w, s.near.all());
         }
         Step::Joined(w)
     }
@@ -276,8 +295,8 @@ impl Arrangement {
     /// the tolerance away from its ends. `ignore` is an edge that is about
     /// to be split at `q`.
     ///
-    /// `q` is the first hit on the segment last gathered from `a`, moved
-    /// onto the vertex or edge it hit: by at most the tolerance, or up to
+    /// `q` is the first hit on the segment `near` was gathered along from
+    /// `a`, moved onto the vertex or edge it hit: by at most the tolerance, or up to
     /// [`SNAP_REACH`] tolerances when a crowded split point was moved to a
     /// vertex. Every edge that crosses `a q` comes within the candidate
     /// reach of the gathered segment when `q` lies within two tolerances
@@ -293,14 +312,21 @@ impl Arrangement {
     /// onto one, which would leave a sliver thinner than the tolerance:
     /// refused. (Vertices within the tolerance of `a` or `q` are those
     /// points themselves.)
-    fn is_clear(&mut self, from: VertexId, a: Point, q: Point, ignore: Option<EdgeId>) -> bool {
+    fn is_clear(
+        &mut self,
+        from: VertexId,
+        a: Point,
+        q: Point,
+        ignore: Option<EdgeId>,
+        near: &mut Candidates,
+    ) -> bool {
         let tol = self.tolerance;
         if a.distance(q) <= tol {
             return false;
         }
-        let [g0, g1] = self.gathered;
+        let [g0, g1] = near.along;
         if g0 != a || closest_on_segment(g0, g1, q).1 > CLOSE * tol {
-            self.gather_near(a, q);
+            self.gather_near(a, q, near);
         }
         let limit = SEPARATION * tol;
         let span = Bounds::of(a, q).grown(limit);
@@ -332,7 +358,7 @@ impl Arrangement {
             let c = d.cross(p - a);
             (c * c > margin2).then_some(c > 0.0)
         };
-        self.near.iter().all(|&Near { id, edge, u, v }| {
+        near.all().iter().all(|&Near { id, edge, u, v }| {
             if Some(EdgeId(id)) == ignore || !span.overlaps(&Bounds::of(u, v)) {
                 return true;
             }
@@ -350,26 +376,14 @@ impl Arrangement {
     ///
     /// The halves differ from the edge by a sliver of rounding width at `x`;
     /// an edge that does not cross `e` and keeps its ends away from `e` can
-    /// only cross a half by passing near `x` (`self.close`, filled around
-    /// `x`).
-    fn split_is_clear(&self, e: EdgeId, x: Point) -> bool {
+    /// only cross a half by passing near `x` (`close`, the candidates
+    /// gathered around `x`).
+    fn split_is_clear(&self, e: EdgeId, x: Point, close: &[Near]) -> bool {
         let edge = self.edges[e.0 as usize];
         let (u, v) = (self.position(edge.a), self.position(edge.b));
-        self.close.iter().all(|&Near { id, u: p, v: q, .. }| {
+        close.iter().all(|&Near { id, u: p, v: q, .. }| {
             id == e.0 || (!segments_cross(u, x, p, q) && !segments_cross(x, v, p, q))
         })
-    }
-
-    /// Fills `self.close` with the entries of `self.near` that come within
-    /// two tolerances of `q`.
-    pub(super) fn gather_close(&mut self, q: Point) {
-        let reach = CLOSE * self.tolerance;
-        let around = Bounds::of(q, q).grown(reach);
-        self.close.clear();
-        let near = self.near.iter().filter(|n| {
-            around.overlaps(&Bounds::of(n.u, n.v)) && closest_on_segment(n.u, n.v, q).1 <= reach
-        });
-        self.close.extend(near);
     }
 
     /// Clips the segment `a → to` to the pane's bounding box (for a pane
@@ -409,71 +423,6 @@ impl Arrangement {
         p.x = p.x.clamp(0.0, w);
         p.y = p.y.clamp(0.0, h);
         (a.distance(p) > self.tolerance).then_some(p)
-    }
-}
-
-/// A candidate edge that came near the segment being added, with its
-/// endpoints' positions.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Near {
-    pub id: u32,
-    pub edge: super::Edge,
-    pub u: Point,
-    pub v: Point,
-}
-
-impl Near {
-    /// A placeholder (edge 0 from vertex 0 to itself at the origin).
-    pub const NONE: Near = Near {
-        id: 0,
-        edge: super::Edge {
-            a: VertexId(0),
-            b: VertexId(0),
-            kind: EdgeKind::Frame,
-        },
-        u: Point::new(0.0, 0.0),
-        v: Point::new(0.0, 0.0),
-    };
-}
-
-/// An axis-aligned box, for cheap rejection before exact tests.
-#[derive(Clone, Copy)]
-pub(super) struct Bounds {
-    lo: Point,
-    hi: Point,
-}
-
-impl Bounds {
-    /// The box spanned by `a` and `b` (finite points). Plain comparisons
-    /// rather than `f64::min`/`max`, whose NaN rules cost instructions in
-    /// the candidate loops; for finite coordinates the box is the same
-    /// (up to the sign of a zero, which no comparison sees).
-    #[inline]
-    pub fn of(a: Point, b: Point) -> Self {
-        let min = |p: f64, q: f64| if p < q { p } else { q };
-        let max = |p: f64, q: f64| if p > q { p } else { q };
-        Bounds {
-            lo: Point::new(min(a.x, b.x), min(a.y, b.y)),
-            hi: Point::new(max(a.x, b.x), max(a.y, b.y)),
-        }
-    }
-
-    pub fn grown(self, d: f64) -> Self {
-        Bounds {
-            lo: Point::new(self.lo.x - d, self.lo.y - d),
-            hi: Point::new(self.hi.x + d, self.hi.y + d),
-        }
-    }
-
-    /// True when the closed boxes share a point. All four comparisons are
-    /// made, with no branch between them: the candidate loops call this
-    /// for boxes that miss often and unpredictably.
-    #[inline]
-    pub fn overlaps(&self, o: &Bounds) -> bool {
-        (self.lo.x <= o.hi.x)
-            & (o.lo.x <= self.hi.x)
-            & (self.lo.y <= o.hi.y)
-            & (o.lo.y <= self.hi.y)
     }
 }
 

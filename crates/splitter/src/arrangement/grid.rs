@@ -101,13 +101,25 @@ impl Grid {
         });
     }
 
-    /// Calls `visit` with every edge listed in a cell within `margin` of the
-    /// segment `a b` (an edge may come more than once).
-    pub fn for_each(&self, a: Point, b: Point, margin: f64, mut visit: impl FnMut(u32)) {
+    /// The cells within `margin` of the segment `a b`, into `cells`
+    /// (cleared first): one range of cell indices per row, first and last
+    /// included. Walk them with [`Grid::for_each_in`].
+    pub fn cells_near(&self, a: Point, b: Point, margin: f64, cells: &mut Vec<(u32, u32)>) {
         let nx = self.shape.nx;
-        let (heads, entries) = (self.heads.as_slice(), self.entries.as_slice());
+        cells.clear();
         self.shape.spans(a, b, margin, |r, c0, c1| {
-            for &head in &heads[r * nx + c0..=r * nx + c1] {
+            cells.push(((r * nx + c0) as u32, (r * nx + c1) as u32));
+        });
+    }
+
+    /// Calls `visit` with every edge listed in `cells` (ranges from
+    /// [`Grid::cells_near`]; an edge may come more than once). Inlined,
+    /// so that the caller's loop state stays in registers.
+    #[inline(always)]
+    pub fn for_each_in(&self, cells: &[(u32, u32)], mut visit: impl FnMut(u32)) {
+        let (heads, entries) = (self.heads.as_slice(), self.entries.as_slice());
+        for &(first, last) in cells {
+            for &head in &heads[first as usize..=last as usize] {
                 let mut e = head;
                 while e != NONE {
                     let (id, next) = entries[e as usize];
@@ -115,7 +127,7 @@ impl Grid {
                     e = next;
                 }
             }
-        });
+        }
     }
 }
 
@@ -229,8 +241,9 @@ mod tests {
         // A long diagonal is listed only in the cells it passes.
         g.insert(9, Point::new(0.0, 0.0), Point::new(1.0, 1.0), m);
         let near = |a: Point, b: Point| {
-            let mut seen = Vec::new();
-            g.for_each(a, b, m, |e| seen.push(e));
+            let (mut seen, mut cells) = (Vec::new(), Vec::new());
+            g.cells_near(a, b, m, &mut cells);
+            g.for_each_in(&cells, |e| seen.push(e));
             seen.sort();
             seen.dedup();
             seen

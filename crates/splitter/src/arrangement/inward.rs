@@ -1,5 +1,6 @@
 //! A crack leaving the frame of a shaped pane must go into the glass.
 
+use super::candidates::Near;
 use super::{Arrangement, EdgeKind, VertexId};
 use crate::geometry::{orient, Point};
 
@@ -9,16 +10,16 @@ impl Arrangement {
     /// their left (counter-clockwise), so at `from` the glass is the
     /// wedge left of the frame edge coming in and of the one going out:
     /// both at a convex corner (or a straight point on an edge), either at
-    /// a reflex one. Exact signs. Reads the edges at `from` from
-    /// `self.near` (gathered along the segment, so it holds them).
+    /// a reflex one. Exact signs. Reads the edges at `from` from `near`
+    /// (the candidates gathered along the segment, so it holds them).
     ///
     /// The rectangle does not need this: its segments are clipped to it.
     /// On an outline, a segment from the frame going out would otherwise
     /// cross the first frame edge beyond (or none).
-    pub(super) fn points_inward(&self, from: VertexId, a: Point, p: Point) -> bool {
+    pub(super) fn points_inward(&self, from: VertexId, a: Point, p: Point, near: &[Near]) -> bool {
         let mut before = None;
         let mut after = None;
-        for n in &self.near {
+        for n in near {
             if n.edge.kind != EdgeKind::Frame {
                 continue;
             }

@@ -10,6 +10,7 @@
 //! it afterwards by [`crate::fragments`].
 
 mod buckets;
+mod candidates;
 mod clearance;
 mod extend;
 mod front;
@@ -17,7 +18,7 @@ mod grid;
 mod inward;
 mod validate;
 
-use extend::Near;
+use candidates::{gather_close, Near, Scratch};
 pub use extend::Step;
 pub use front::{Formation, Front};
 pub use grid::BroadPhase;
@@ -25,7 +26,7 @@ pub use grid::BroadPhase;
 use crate::error::{check_range, Error};
 use crate::geometry::Point;
 use crate::pane::Pane;
-use crate::tolerance::{CANDIDATE_REACH, SEPARATION};
+use crate::tolerance::SEPARATION;
 use grid::Grid;
 
 /// Index of a vertex in an [`Arrangement`].
@@ -75,17 +76,9 @@ pub struct Arrangement {
     stamp: u32,
     /// Endpoint positions of each edge, beside `edges` for fast scans.
     segs: Vec<[Point; 2]>,
-    /// The edges near the last segment looked at, with their endpoints
-    /// (scratch, reused between insertions).
-    near: Vec<Near>,
-    /// Scratch slots `gather_near` writes each grid candidate to before
-    /// it knows whether to keep it (reused between insertions).
-    slots: Vec<Near>,
-    /// The segment `near` was gathered along.
-    gathered: [Point; 2],
-    /// The part of `near` within two tolerances of where the last segment
-    /// ends.
-    close: Vec<Near>,
+    /// Buffers the candidates of an insertion are gathered into (reused
+    /// between insertions; nothing is read from them across calls).
+    scratch: Scratch,
     /// No vertex lies within half the tolerance of an edge it is not on.
     separated: bool,
     /// Vertices on no edge yet ([`Arrangement::insert_point`] in open
@@ -132,10 +125,7 @@ impl Arrangement {
             stamps: Vec::new(),
             stamp: 0,
             segs: Vec::new(),
-            near: Vec::new(),
-            slots: Vec::new(),
-            gathered: [Point::default(); 2],
-            close: Vec::new(),
+            scratch: Scratch::default(),
             separated: true,
             cracks: 0,
             formations: Vec::new(),
@@ -472,11 +462,15 @@ impl Arrangement {
     /// `q`.
     fn crowds(&mut self, e: EdgeId, q: Point) -> bool {
         let limit = SEPARATION * self.tolerance;
-        self.gather_near(q, q);
-        self.gather_close(q);
-        self.close
+        let mut scratch = self.take_scratch();
+        self.gather_near(q, q, &mut scratch.near);
+        gather_close(scratch.near.all(), q, self.tolerance, &mut scratch.close);
+        let crowded = scratch
+            .close
             .iter()
-            .any(|n| n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, q).1 < limit)
+            .any(|n| n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, q).1 < limit);
+        self.put_scratch(scratch);
+        crowded
     }
 
     /// Splits edge `e` at `at` (a point on it, away from its ends); returns
@@ -492,64 +486,6 @@ impl Arrangement {
         m
     }
 
-    /// Fills `self.near` with every edge that comes within
-    /// [`CANDIDATE_REACH`] tolerances of the segment `a b`'s bounding box,
-    /// once each, with its endpoints.
-    fn gather_near(&mut self, a: Point, b: Point) {
-        self.list_unlisted();
-        let mut near = std::mem::take(&mut self.near);
-        near.clear();
-        self.gathered = [a, b];
-        let reach = CANDIDATE_REACH * self.tolerance;
-        let bounds = extend::Bounds::of(a, b).grown(reach);
-        // Plain slices, captured by value: the loop below keeps them in
-        // registers rather than reloading each vector through a reference.
-        let (edges, segs) = (self.edges.as_slice(), self.segs.as_slice());
-        match self.broad_phase {
-            // No broad phase at all: every edge goes to the exact tests.
-            BroadPhase::AllPairs => near.extend((0..edges.len()).map(|i| Near {
-                id: i as u32,
-                edge: edges[i],
-                u: segs[i][0],
-                v: segs[i][1],
-            })),
-            BroadPhase::Grid => {
-                self.stamp = self.stamp.wrapping_add(1);
-                if self.stamp == 0 {
-                    self.stamps.iter_mut().for_each(|s| *s = 0);
-                    self.stamp = 1;
-                }
-                let (stamp, stamps) = (self.stamp, self.stamps.as_mut_slice());
-                // Every candidate is written to the next free slot, and
-                // the count moves past it only when it is kept: no branch
-                // on the two tests, which fail often and unpredictably
-                // (most entries are edges seen already or whose box lies
-                // elsewhere). The kept ones come out in the same order.
-                let slots = &mut self.slots;
-                let mut kept = 0usize;
-                self.grid.for_each(a, b, reach, |id| {
-                    if kept == slots.len() {
-                        slots.push(Near::NONE);
-                    }
-                    let i = id as usize;
-                    let fresh = stamps[i] != stamp;
-                    stamps[i] = stamp;
-                    let [u, v] = segs[i];
-                    let overlaps = bounds.overlaps(&extend::Bounds::of(u, v));
-                    slots[kept] = Near {
-                        id,
-                        edge: edges[i],
-                        u,
-                        v,
-                    };
-                    kept += (fresh & overlaps) as usize;
-                });
-                near.extend_from_slice(&slots[..kept]);
-            }
-        }
-        self.near = near;
-    }
-
     /// Adds the point `p` (on the pane, its edge included) as a vertex and
     /// returns it: an existing vertex within the tolerance (the nearest),
     /// or a new vertex splitting the edge it lies on (the nearest), or a
@@ -558,7 +494,16 @@ impl Arrangement {
         if !p.is_finite() || !self.pane.in_box(p) {
             return None;
         }
-        self.gather_near(p, p);
+        let mut scratch = self.take_scratch();
+        self.gather_near(p, p, &mut scratch.near);
+        let vertex = self.insert_point_among(p, scratch.near.all());
+        self.put_scratch(scratch);
+        vertex
+    }
+
+    /// [`Arrangement::insert_point`] with the candidates `near` gathered
+    /// at `p`.
+    fn insert_point_among(&mut self, p: Point, near: &[Near]) -> Option<VertexId> {
         let tol = self.tolerance;
         if let Some(&w) = self
             .lone
@@ -572,7 +517,7 @@ impl Arrangement {
         // come in decides nothing.
         let mut nearest_vertex: Option<(f64, VertexId)> = None;
         let mut nearest_edge: Option<(f64, EdgeId)> = None;
-        for &Near { id, edge, u, v } in &self.near {
+        for &Near { id, edge, u, v } in near {
             for (w, wp) in [(edge.a, u), (edge.b, v)] {
                 let d = wp.distance(p);
                 if d <= tol && nearest_vertex.is_none_or(|best| (d, w) < best) {
@@ -594,7 +539,7 @@ impl Arrangement {
                 let (t, _) = crate::geometry::closest_on_segment(a, b, p);
                 let x = a + (b - a) * t;
                 let limit = SEPARATION * self.tolerance;
-                let crowded = self.near.iter().any(|n| {
+                let crowded = near.iter().any(|n| {
                     n.id != e.0 && crate::geometry::closest_on_segment(n.u, n.v, x).1 < limit
                 });
                 self.separated &= !crowded;
