@@ -13,6 +13,7 @@
 //! near-degenerate corner at the frame), every Voronoi edge goes through
 //! [`Arrangement::extend`] instead, like any crack.
 
+mod border;
 mod bulk;
 mod cells;
 mod sweep;
