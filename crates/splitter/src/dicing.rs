@@ -20,6 +20,7 @@ mod sweep;
 
 use crate::arrangement::{Arrangement, Front, Step, VertexId};
 use crate::fragments::Faces;
+use crate::frame_box::FrameBox;
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::rng::Random;
@@ -273,32 +274,11 @@ fn cached(
     Some(v)
 }
 
-/// The parameter range `[t0, t1]` of segment `a b` inside the pane
-/// (Liang–Barsky), or `None` when it misses the pane or is a point there.
+/// The parameter range `[t0, t1]` of segment `a b` inside the pane's
+/// bounding box, or `None` when it misses the box or is a point there.
 fn clip(arrangement: &Arrangement, a: Point, b: Point) -> Option<(f64, f64)> {
-    let pane = arrangement.pane();
-    let d = b - a;
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-d.x, a.x),
-        (d.x, pane.width - a.x),
-        (-d.y, a.y),
-        (d.y, pane.height - a.y),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return None;
-            }
-        } else {
-            let t = q / p;
-            if p < 0.0 {
-                t0 = t0.max(t);
-            } else {
-                t1 = t1.min(t);
-            }
-        }
-    }
-    (t0 < t1).then_some((t0, t1))
+    let ((t0, _), (t1, _)) = FrameBox::of(arrangement.pane()).clip(a, b)?;
+    Some((t0, t1))
 }
 
 #[cfg(test)]

@@ -25,6 +25,7 @@ mod error;
 pub mod export;
 mod fracture;
 mod fragments;
+mod frame_box;
 mod geometry;
 mod glass;
 mod growth;

@@ -2,6 +2,7 @@
 
 use super::clearance::{fan_crowds, fan_overlaps};
 use super::{Arrangement, EdgeId, EdgeKind, Formation, Front, VertexId};
+use crate::frame_box::FrameBox;
 use crate::geometry::{closest_on_segment, on_segment, orient, segments_cross, Point};
 use crate::tolerance::{CLOSE, FAN_END, FAN_REACH, SEPARATION, SNAP_REACH};
 
@@ -381,33 +382,15 @@ impl Arrangement {
         if self.pane.in_box(to) {
             return (a.distance(to) > self.tolerance).then_some(to);
         }
-        let (w, h) = (self.pane.width, self.pane.height);
-        let d = to - a;
-        let mut t_max = 1.0f64;
-        let mut side = None;
-        // (distance to the border along d, which border)
-        let limits = [
-            (d.x < 0.0, -a.x / d.x, 0u8),
-            (d.x > 0.0, (w - a.x) / d.x, 1),
-            (d.y < 0.0, -a.y / d.y, 2),
-            (d.y > 0.0, (h - a.y) / d.y, 3),
-        ];
-        for (active, t, s) in limits {
-            if active && t < t_max {
-                t_max = t.max(0.0);
-                side = Some(s);
-            }
-        }
-        let mut p = a + d * t_max;
-        match side {
-            Some(0) => p.x = 0.0,
-            Some(1) => p.x = w,
-            Some(2) => p.y = 0.0,
-            Some(3) => p.y = h,
-            _ => {}
-        }
-        p.x = p.x.clamp(0.0, w);
-        p.y = p.y.clamp(0.0, h);
+        // `a` is in the box, so the clip enters at 0; it leaves where the
+        // segment crosses a side, or at `to`.
+        let frame = FrameBox::of(&self.pane);
+        let (_, (t, side)) = frame.clip(a, to)?;
+        let p = a + (to - a) * t;
+        let p = match side {
+            Some(side) => frame.onto(side, p),
+            None => frame.clamp(p),
+        };
         (a.distance(p) > self.tolerance).then_some(p)
     }
 }

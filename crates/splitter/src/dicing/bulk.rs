@@ -40,9 +40,10 @@
 //! area and frame contact bits, in key order (a unit test compares them).
 
 use super::border::Border;
-use super::cells::{self, Frame, Side, Sides};
+use super::cells::{self, CellSide, Frame, Sides};
 use crate::arrangement::Arrangement;
 use crate::fragments::Faces;
+use crate::frame_box::{FrameBox, Side};
 use crate::geometry::Point;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
@@ -68,8 +69,7 @@ pub(super) fn dice(
     let pane = arrangement.pane().clone();
     let tol = arrangement.tolerance();
     let border = Border {
-        w: pane.width,
-        h: pane.height,
+        frame: FrameBox::of(&pane),
         band: crate::tolerance::CLOSE * tol,
     };
     let mut corners = Corners::merged(delaunay, tol);
@@ -185,7 +185,7 @@ struct Cut {
     points: Vec<Point>,
     /// Vertex id of each corner group once made, else `NONE`.
     vertex_of: Vec<u32>,
-    /// Frame crossings per side: (position along the side, vertex id).
+    /// Frame crossings per [`Side`]: (position along it, vertex id).
     crossings: [Vec<(f64, u32)>; 4],
     /// Each crack's two vertex ids.
     cracks: Vec<[u32; 2]>,
@@ -256,10 +256,11 @@ impl Cut {
         }
         // Both ends more than two tolerances inside: nothing to clip (the
         // clip would give exactly this).
-        let clipped = if sp.is_none() && sq.is_none() && border.inside(p) && border.inside(q) {
+        let inside = |c| border.frame.inside(c);
+        let clipped = if sp.is_none() && sq.is_none() && inside(p) && inside(q) {
             Some(((0.0, None), (1.0, None)))
         } else {
-            border.clip(p, q)
+            border.frame.clip(p, q)
         };
         let Some(((t0, s0), (t1, s1))) = clipped else {
             return Some(());
@@ -295,13 +296,13 @@ impl Cut {
 
     /// The vertex of corner group `group` at `at` (made on first use; a
     /// frame crossing too when it was `snapped` onto a side).
-    fn corner(&mut self, group: u32, at: Point, snapped: Option<usize>, border: &Border) -> u32 {
+    fn corner(&mut self, group: u32, at: Point, snapped: Option<Side>, border: &Border) -> u32 {
         let v = &mut self.vertex_of[group as usize];
         if *v == NONE {
             *v = 4 + self.points.len() as u32;
             self.points.push(at);
             if let Some(side) = snapped {
-                self.crossings[side].push((border.along(side, at), *v));
+                self.crossings[side.index()].push((border.frame.along(side, at), *v));
             }
         }
         *v
@@ -309,15 +310,15 @@ impl Cut {
 
     /// A new vertex where a crack crosses side `side` near `x`; `None`
     /// within the band of a pane corner.
-    fn crossing(&mut self, side: usize, x: Point, border: &Border) -> Option<u32> {
-        let x = border.onto(side, x);
-        let along = border.along(side, x);
-        if !border.clear_of_corners(along, border.length(side)) {
+    fn crossing(&mut self, side: Side, x: Point, border: &Border) -> Option<u32> {
+        let x = border.frame.onto(side, x);
+        let along = border.frame.along(side, x);
+        if !border.clear_of_corners(side, along) {
             return None;
         }
         let v = 4 + self.points.len() as u32;
         self.points.push(x);
-        self.crossings[side].push((along, v));
+        self.crossings[side.index()].push((along, v));
         Some(v)
     }
 
@@ -331,12 +332,12 @@ impl Cut {
             self.parted.iter().zip(&self.cracks).enumerate()
         {
             let half = 2 * k as u32;
-            let forwards_side = Side {
+            let forwards_side = CellSide {
                 from: u,
                 to: v,
                 half,
             };
-            let backwards_side = Side {
+            let backwards_side = CellSide {
                 from: v,
                 to: u,
                 half: half + 1,

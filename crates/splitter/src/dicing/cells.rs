@@ -23,7 +23,7 @@ const FRAME_RUN: usize = 6;
 /// One side of a cell: from corner `from` to corner `to` (vertex ids), and
 /// its half-edge relative to the first crack's (`2·crack + backwards`).
 #[derive(Clone, Copy, Debug, Default)]
-pub(super) struct Side {
+pub(super) struct CellSide {
     pub from: u32,
     pub to: u32,
     pub half: u32,
@@ -34,7 +34,7 @@ pub(super) struct Side {
 pub(super) struct Sides {
     /// Seed `s`'s sides are `list[start[s]..start[s + 1]]` once placed.
     start: Vec<u32>,
-    list: Vec<Side>,
+    list: Vec<CellSide>,
 }
 
 impl Sides {
@@ -57,12 +57,12 @@ impl Sides {
             self.start[s] += self.start[s - 1];
         }
         let total = self.start[self.start.len() - 1] as usize;
-        self.list = vec![Side::default(); total];
+        self.list = vec![CellSide::default(); total];
     }
 
     /// Places `side` of `seed`'s cell. `fill[seed]` counts the sides placed
     /// so far (zeroed by the caller).
-    pub fn place(&mut self, seed: usize, side: Side, fill: &mut [u32]) {
+    pub fn place(&mut self, seed: usize, side: CellSide, fill: &mut [u32]) {
         let at = self.start[seed] + fill[seed];
         fill[seed] += 1;
         self.list[at as usize] = side;
@@ -74,7 +74,7 @@ impl Sides {
     }
 
     /// The sides of `seed`'s cell, in no particular order.
-    fn of(&self, seed: usize) -> &[Side] {
+    fn of(&self, seed: usize) -> &[CellSide] {
         &self.list[self.start[seed] as usize..self.start[seed + 1] as usize]
     }
 }
@@ -209,7 +209,7 @@ pub(super) fn build(
 /// next side comes back in. `None` when the sides do not make one closed
 /// ring.
 fn chain(
-    list: &[Side],
+    list: &[CellSide],
     frame: &Frame<'_>,
     crack_half: u32,
     ring: &mut Vec<(u32, u32)>,
