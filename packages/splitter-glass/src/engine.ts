@@ -21,7 +21,7 @@ export { decodeBase64 } from './inflate.js';
 
 /** The module's linear memory (the part of WebAssembly.Memory used here;
  * the ES2022 library does not declare it). */
-interface LinearMemory {
+export interface LinearMemory {
   readonly buffer: ArrayBuffer;
   grow(pages: number): number;
 }
@@ -30,14 +30,20 @@ const exports = (await init({ module_or_path: await inflate(gzipBase64) })) as u
   readonly memory: LinearMemory;
 };
 
-/** The module's memory as it is now. Views of it hold until it grows. */
-export function engineMemory(): ArrayBuffer {
-  return exports.memory.buffer;
+/** A module's memory, as readout views see it. */
+export interface ModuleMemory {
+  /** The memory as it is now. Views of it hold until it grows. */
+  buffer(): ArrayBuffer;
+  /** Detaches every view of the memory (a zero-page grow gives it a new
+   * buffer and detaches the old one, so a view left behind reads as
+   * empty instead of as whatever is written there next). */
+  detach(): void;
 }
 
-/** Detaches every view of the module's memory (a zero-page grow gives
- * the memory a new buffer and detaches the old one, so a view left
- * behind reads as empty instead of as whatever is written there next). */
-export function detachViews(): void {
-  exports.memory.grow(0);
+/** Wraps a module's `memory` export as a `ModuleMemory`. */
+export function moduleMemory(memory: LinearMemory): ModuleMemory {
+  return { buffer: () => memory.buffer, detach: () => void memory.grow(0) };
 }
+
+/** The core module's memory. */
+export const CORE_MEMORY = moduleMemory(exports.memory);

@@ -1,13 +1,27 @@
 // `Pane`: a glass pane and every strike it took (the engine, no physics).
 /// <reference lib="esnext.disposable" preserve="true" />
-import { RawPane } from './engine.js';
-import type { RawShardBuffers, RawShardMesh } from './engine.js';
+import { CORE_MEMORY, RawPane } from './engine.js';
+import type { ModuleMemory, RawShardBuffers, RawShardMesh } from './engine.js';
 import { optionsObject, orDefault } from './options.js';
 import { Shards, viewOf } from './shards.js';
 import type { Cracks, Glass, PaneOptions, ReadoutOptions, Shard, StrikeOptions, StrikeReport } from './types.js';
 
 const PANE_OPTIONS = ['width', 'height', 'thickness', 'glass', 'outline'] as const;
 const STRIKE_OPTIONS = ['x', 'y', 'velocity', 'seed'] as const;
+
+/** A WebAssembly module that holds panes: its pane class and its memory.
+ * The core module by default; `splitter-glass/physics` makes a world's
+ * own pane in its module (see `paneInModule`). */
+export interface PaneModule {
+  readonly Pane: typeof RawPane;
+  readonly memory: ModuleMemory;
+}
+
+const CORE: PaneModule = { Pane: RawPane, memory: CORE_MEMORY };
+/** The module the constructor makes its pane in (see `paneInModule`). */
+let making: PaneModule = CORE;
+/** The engine pane of a `Pane` (set in its static block). */
+let rawOfPane: (pane: Pane) => RawPane;
 
 /**
  * A glass pane and every strike it took, under the engine's default model
@@ -29,11 +43,17 @@ const STRIKE_OPTIONS = ['x', 'y', 'velocity', 'seed'] as const;
  */
 export class Pane {
   #raw: RawPane | undefined;
+  readonly #module: PaneModule;
+
+  static {
+    rawOfPane = (pane) => pane.#pane;
+  }
 
   /** An intact pane; see `PaneOptions` for the options, their units and
    * defaults (1.4 m × 1.4 m × 6 mm of annealed glass). */
   constructor(options?: PaneOptions) {
-    this.#raw = rawPane(optionsObject('Pane options', options, PANE_OPTIONS, true));
+    this.#module = making;
+    this.#raw = rawPane(optionsObject('Pane options', options, PANE_OPTIONS, true), making.Pane);
   }
 
   /** The live engine pane; throws once freed. */
@@ -130,14 +150,14 @@ export class Pane {
    * copy; see `ReadoutOptions` for how long they hold). */
   shards(options?: ReadoutOptions): Shards {
     const view = viewOption('shards', options);
-    return bulk(this.#pane.shardBuffers(), view);
+    return bulk(this.#pane.shardBuffers(), view, this.#module.memory);
   }
 
   /** Every piece knocked out of the pane, as a solid, in the order they
    * fell, in one call; `options` as for `shards`. */
   fallen(options?: ReadoutOptions): Shards {
     const view = viewOption('fallen', options);
-    return bulk(this.#pane.fallenBuffers(), view);
+    return bulk(this.#pane.fallenBuffers(), view, this.#module.memory);
   }
 
   /** Piece `index` still in place (0 to `fragmentCount` − 1, the order of
@@ -151,6 +171,24 @@ export class Pane {
    * `fallen()`) on its own. */
   fallenShard(index: number): Shard {
     return single(this.#pane.fallenMesh(index));
+  }
+
+  /** The id of each piece in place, in the order of `shards()` (ids last
+   * across strikes: a piece that a strike leaves whole keeps its id). */
+  ids(): Uint32Array {
+    return this.#pane.fragmentIds();
+  }
+
+  /** 1 for each piece in place that is loose (the frame no longer holds
+   * it), 0 for held glass, in the order of `shards()`. */
+  looseFlags(): Uint8Array {
+    return this.#pane.fragmentLoose();
+  }
+
+  /** The id of each piece knocked out of the pane, in the order of
+   * `fallen()` (the order they fell). */
+  fallenIds(): Uint32Array {
+    return this.#pane.fallenIds();
   }
 
   /** Knocks every loose piece still in place out of the pane (they move to
@@ -218,16 +256,33 @@ if (typeof Symbol.dispose === 'symbol') {
   Pane.prototype[Symbol.dispose] = Pane.prototype.free;
 }
 
-/** The engine's pane for checked `Pane` options: a rectangle, a preset
- * shape in the width × height box, or a polygon. */
-function rawPane(o: Record<string, unknown>): RawPane {
+/** A `Pane` made in `module` rather than the core module (for
+ * `splitter-glass/physics`, whose world and pane then share one memory);
+ * not part of the public entries. */
+export function paneInModule(module: PaneModule, options?: PaneOptions): Pane {
+  making = module;
+  try {
+    return new Pane(options);
+  } finally {
+    making = CORE;
+  }
+}
+
+/** The engine pane inside a `Pane` (throws once it is freed). */
+export function rawOf(pane: Pane): RawPane {
+  return rawOfPane(pane);
+}
+
+/** The engine's pane for checked `Pane` options, made with `Raw`: a
+ * rectangle, a preset shape in the width × height box, or a polygon. */
+function rawPane(o: Record<string, unknown>, Raw: typeof RawPane): RawPane {
   const width = orDefault(o.width, 1.4) as number;
   const height = orDefault(o.height, 1.4) as number;
   const thickness = orDefault(o.thickness, 0.006) as number;
   const glass = o.glass as string | undefined;
   const outline = o.outline;
-  if (outline === undefined) return new RawPane(width, height, thickness, glass);
-  if (typeof outline === 'string') return RawPane.shaped(outline, width, height, thickness, glass);
+  if (outline === undefined) return new Raw(width, height, thickness, glass);
+  if (typeof outline === 'string') return Raw.shaped(outline, width, height, thickness, glass);
   if (!Array.isArray(outline)) {
     throw new TypeError(
       `Pane options: outline must be a shape name or an array of [x, y] points in metres, got ${typeof outline}`,
@@ -247,7 +302,7 @@ function rawPane(o: Record<string, unknown>): RawPane {
     flat[2 * i] = pair[0];
     flat[2 * i + 1] = pair[1];
   });
-  return RawPane.withOutline(flat, thickness, glass);
+  return Raw.withOutline(flat, thickness, glass);
 }
 
 /** `options.view` of a readout `method`, checked; false when not given. */
@@ -261,8 +316,8 @@ function viewOption(method: string, options: ReadoutOptions | undefined): boolea
 
 /** A `Shards` set of the engine's buffers: views that keep them (`view`),
  * or copies, after which they are freed. */
-function bulk(raw: RawShardBuffers, view: boolean): Shards {
-  if (view) return viewOf(raw);
+function bulk(raw: RawShardBuffers, view: boolean, memory: ModuleMemory): Shards {
+  if (view) return viewOf(raw, memory);
   try {
     return new Shards(raw);
   } finally {

@@ -2,7 +2,7 @@
 // `ShardBuffers` (docs/bulk-shards.md), as typed arrays: copies, or views
 // of the engine's memory.
 /// <reference lib="esnext.disposable" preserve="true" />
-import { detachViews, engineMemory } from './engine.js';
+import type { ModuleMemory } from './engine.js';
 
 /** The engine's side of a readout whose arrays are viewed, not copied. */
 interface EngineBuffers {
@@ -32,7 +32,7 @@ const VIEWED = [
 ] as const;
 
 /** The engine buffers a view set looks into, by set. */
-const ENGINE = new WeakMap<Shards, EngineBuffers>();
+const ENGINE = new WeakMap<Shards, { buffers: EngineBuffers; memory: ModuleMemory }>();
 /** The key under which each view holds its engine buffers, so that the
  * garbage collector frees them only once no view is left. */
 const HOLDS = Symbol('splitter-glass engine buffers');
@@ -44,17 +44,17 @@ function holding<T extends object>(view: T, engine: EngineBuffers | undefined): 
 }
 
 /** A `Shards` set whose arrays are views of `engine`'s arrays in the
- * module's memory (no copy); it keeps `engine` until `free()` or until
+ * module's `memory` (no copy); it keeps `engine` until `free()` or until
  * neither it nor any of its arrays is reachable. */
-export function viewOf(engine: EngineBuffers): Shards {
+export function viewOf(engine: EngineBuffers, moduleMemory: ModuleMemory): Shards {
   const layout = engine.layout();
-  const memory = engineMemory();
+  const memory = moduleMemory.buffer();
   const arrays: Record<string, unknown> = { count: engine.count };
   VIEWED.forEach(([name, Kind], k) => {
     arrays[name] = holding(new Kind(memory, layout[2 * k]!, layout[2 * k + 1]!), engine);
   });
   const shards = new Shards(arrays as unknown as ShardArrays);
-  ENGINE.set(shards, engine);
+  ENGINE.set(shards, { buffers: engine, memory: moduleMemory });
   return shards;
 }
 /** One shard's part of a `Shards` set: views (no copies) into its arrays
@@ -200,8 +200,8 @@ export class Shards implements ShardArrays {
     const engine = ENGINE.get(this);
     if (engine === undefined) return;
     ENGINE.delete(this);
-    engine.free();
-    detachViews();
+    engine.buffers.free();
+    engine.memory.detach();
   }
 
   /** Shard `index`'s convex parts, as views into `convexPoints`. Throws a
@@ -211,7 +211,7 @@ export class Shards implements ShardArrays {
     const parts: ConvexPartView[] = [];
     for (let j = this.convexPartOffsets[index]!; j < this.convexPartOffsets[index + 1]!; j++) {
       const [c0, c1] = [this.convexPointOffsets[j]!, this.convexPointOffsets[j + 1]!];
-      parts.push({ corners: holding(this.convexPoints.subarray(2 * c0, 2 * c1), ENGINE.get(this)) });
+      parts.push({ corners: holding(this.convexPoints.subarray(2 * c0, 2 * c1), ENGINE.get(this)?.buffers) });
     }
     return parts;
   }
@@ -228,7 +228,7 @@ export class Shards implements ShardArrays {
     this.#check(index);
     const [v0, v1] = [this.vertexOffsets[index]!, this.vertexOffsets[index + 1]!];
     const [i0, i1] = [this.indexOffsets[index]!, this.indexOffsets[index + 1]!];
-    const engine = ENGINE.get(this);
+    const engine = ENGINE.get(this)?.buffers;
     return {
       positions: holding(this.positions.subarray(3 * v0, 3 * v1), engine),
       normals: holding(this.normals.subarray(3 * v0, 3 * v1), engine),

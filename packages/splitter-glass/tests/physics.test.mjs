@@ -228,7 +228,7 @@ test('the core entry does not load the physics module', () => {
 test('a TypeScript user of splitter-glass/physics type-checks with tsc --strict and runs', async () => {
   cpSync(join(here, 'consumer-physics'), join(project, 'consumer-physics'), { recursive: true });
   execFileSync(join(own, '.bin/tsc'), ['-p', join(project, 'consumer-physics/tsconfig.json')], { stdio: 'inherit' });
-  const { run } = await import(pathToFileURL(join(project, 'consumer-physics/out/falling.js')).href);
+  const { run, room } = await import(pathToFileURL(join(project, 'consumer-physics/out/falling.js')).href);
   const result = run();
   assert.ok(result.falling > 10, JSON.stringify(result));
   assert.equal(result.bodies, result.falling);
@@ -237,4 +237,12 @@ test('a TypeScript user of splitter-glass/physics type-checks with tsc --strict 
   assert.ok(result.lowestOrigin < 0.9);
   assert.equal(result.options.projectileMass, 0.1);
   assert.equal(result.options.floorGuard, true, 'the floor plane is guarded');
+  const r = room();
+  assert.deepEqual([...new Set(r.kinds)].sort(), ['ceiling', 'floor', 'frame', 'wall'], JSON.stringify(r));
+  assert.ok(r.falling > 10, JSON.stringify(r));
+  assert.equal(r.followed, r.secondHit === 'loose' ? 1 : 0, `onKnockOut: only a struck loose piece falls (${JSON.stringify(r)})`);
+  assert.equal(r.release, 'onKnockOut');
+  assert.ok(r.loose > 0, JSON.stringify(r));
+  assert.equal(r.fallen, r.falling + r.followed);
+  assert.equal(r.afterReset, 0);
 });

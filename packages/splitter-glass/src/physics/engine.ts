@@ -4,10 +4,26 @@
 // and base64-encoded in ./wasm/inline.js, as the core module is (see
 // ../engine.ts). It is a module of its own, with its own memory: the core
 // entry never loads it.
-import init from './wasm/splitter_wasm.js';
+import init, { Pane } from './wasm/splitter_wasm.js';
 import { gzipBase64 } from './wasm/inline.js';
 import { inflate } from '../inflate.js';
+import { moduleMemory, type LinearMemory, type RawPane } from '../engine.js';
+import type { PaneModule } from '../pane.js';
 
-export { Pane as RawPhysicsPane, World as RawWorld } from './wasm/splitter_wasm.js';
+export {
+  Pane as RawPhysicsPane,
+  World as RawWorld,
+  RoomLayout as RawRoomLayout,
+} from './wasm/splitter_wasm.js';
 
-await init({ module_or_path: await inflate(gzipBase64) });
+const exports = (await init({ module_or_path: await inflate(gzipBase64) })) as unknown as {
+  readonly memory: LinearMemory;
+};
+
+/** The physics module as a home for panes: a world's own pane lives here,
+ * beside the world, so a strike is computed once. (Its pane class is the
+ * core's, built from the same crate with the same bindings.) */
+export const PHYSICS_MODULE: PaneModule = {
+  Pane: Pane as unknown as typeof RawPane,
+  memory: moduleMemory(exports.memory),
+};

@@ -15,3 +15,4 @@ export type {
   Vec3,
 } from './environment.js';
 export type { Release, WorldOptions } from './wasm/world-options.js';
+export type { RoomBox, RoomBoxKind, RoomLayout } from './room.js';

@@ -8,6 +8,10 @@ import {
   type GlassWorldOptions,
   type PanePose,
   type Quat,
+  type Release,
+  type RoomBox,
+  type RoomBoxKind,
+  type RoomLayout,
   type StaticBox,
   type StaticMesh,
   type StaticPlane,
@@ -60,5 +64,45 @@ export function run(): Result {
   };
   world.free();
   pane.free();
+  return result;
+}
+
+export interface RoomResult {
+  kinds: RoomBoxKind[];
+  falling: number;
+  followed: number;
+  secondHit: string;
+  release: Release;
+  loose: number;
+  fallen: number;
+  afterReset: number;
+}
+
+/** A world that makes its own pane, in Splitter's room: a strike through
+ * the world, then one on the pane followed later, then a reset. */
+export function room(): RoomResult {
+  const world = new GlassWorld({ pane: { width: 1.2, height: 1.0 }, environment: 'room' });
+  const layout: RoomLayout = world.room!;
+  const kinds = layout.boxes.map((b: RoomBox) => b.kind);
+  const falling = world.strike({ x: 0.6, y: 0.5, velocity: 25, seed: 1 }).falling;
+  world.release = 'onKnockOut';
+  const second = world.pane.strike({ x: 0.3, y: 0.3, velocity: 30, seed: 2 });
+  const followed = world.followStrike();
+  world.syncHeld();
+  const flags: Uint8Array = world.pane.looseFlags();
+  const fallen: Uint32Array = world.pane.fallenIds();
+  const result: RoomResult = {
+    kinds,
+    falling,
+    followed,
+    secondHit: second.hit,
+    release: world.release,
+    loose: flags.reduce((n, f) => n + f, 0),
+    fallen: fallen.length,
+    afterReset: 0,
+  };
+  world.reset();
+  result.afterReset = world.bodyCount + world.pane.strikeCount;
+  world.free();
   return result;
 }

@@ -84,8 +84,14 @@ export function run(): Summary {
     check(views.isView && !kept.isView && views.mass[0] === shards.mass[0], 'a view readout and its copy');
   }
 
+  const ids: Uint32Array = pane.ids();
+  const flags: Uint8Array = pane.looseFlags();
+  check(ids.every((id, i) => id === shards.ids[i]) && ids.length === shards.count, 'ids in shards() order');
+  check(flags.reduce((n, f) => n + f, 0) === pane.looseCount, 'loose flags');
   const loose = pane.looseCount;
   const knocked: Uint32Array = pane.knockOutLoose();
+  const fallenIds: Uint32Array = pane.fallenIds();
+  check(fallenIds.length === loose && fallenIds.every((id, i) => id === knocked[i]), 'fallen ids');
   check(knocked.length === loose && pane.fallenCount === loose, 'knock out');
   const fallen: Shards = pane.fallen();
   check(fallen.count === loose && (loose === 0 || pane.fallenShard(0).id === fallen.ids[0]), 'fallen');
