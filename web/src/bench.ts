@@ -31,21 +31,21 @@ export function benchPhysics(app: App, opts: BenchOptions = {}): BenchResult {
   app.reset();
   const release = app.params.release;
   app.setRelease('onKnockOut');
-  const { width, height } = app.paneSize;
+  const { width, height } = app.read.paneSize;
   let strikes = 0;
   const t0 = performance.now();
   // The centre first (one hit at 40 m/s gives about 300 loose pieces on the
   // default pane), then points of a 5 × 5 grid, each pass shifted.
   app.strikeAt(width / 2, height / 2, velocity);
   strikes++;
-  for (let pass = 0; pass < 8 && app.looseCount < minShards; pass++) {
-    for (let k = 0; k < 25 && app.looseCount < minShards; k++) {
+  for (let pass = 0; pass < 8 && app.read.looseCount < minShards; pass++) {
+    for (let k = 0; k < 25 && app.read.looseCount < minShards; k++) {
       const gx = ((k % 5) + 0.5 + 0.31 * pass) % 5;
       const gy = (Math.floor(k / 5) + 0.5 + 0.17 * pass) % 5;
       app.strikeAt(width * (0.1 + 0.16 * gx), height * (0.1 + 0.16 * gy), velocity);
       strikes++;
     }
-    if (app.looseCount < minShards) velocity = Math.min(2000, velocity * 2);
+    if (app.read.looseCount < minShards) velocity = Math.min(2000, velocity * 2);
   }
   const strikeMs = performance.now() - t0;
   const shards = app.knockOut();

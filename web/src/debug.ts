@@ -152,71 +152,71 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
   };
   const api: SplitterDebug = {
     get ready() {
-      return getApp() !== null && (getApp()?.frameCount ?? 0) > 0;
+      return getApp() !== null && (getApp()?.read.frameCount ?? 0) > 0;
     },
     get error() {
       return getError();
     },
     get fragments() {
-      return num((a) => a.fragmentCount);
+      return num((a) => a.read.fragmentCount);
     },
     get loose() {
-      return num((a) => a.looseCount);
+      return num((a) => a.read.looseCount);
     },
     get bodies() {
-      return num((a) => a.bodyCount);
+      return num((a) => a.read.bodyCount);
     },
     get sleeping() {
-      return num((a) => a.sleepingCount);
+      return num((a) => a.read.sleepingCount);
     },
     get strikes() {
-      return num((a) => a.strikeCount);
+      return num((a) => a.read.strikeCount);
     },
     get release() {
       return getApp()?.params.release ?? '';
     },
     get fallen() {
-      return num((a) => a.fallenCount);
+      return num((a) => a.read.fallenCount);
     },
     get debris() {
-      return num((a) => a.debrisCount);
+      return num((a) => a.read.debrisCount);
     },
     get velocity() {
       return num((a) => a.params.velocity);
     },
     get maxVelocity() {
-      return num((a) => a.maxVelocity);
+      return num((a) => a.read.maxVelocity);
     },
     get glass() {
-      return getApp()?.glass ?? '';
+      return getApp()?.read.glass ?? '';
     },
     get shape() {
       return getApp()?.params.shape ?? '';
     },
     get fillTriangles() {
-      return num((a) => a.room.fill.length / FILL_STRIDE);
+      return num((a) => a.read.room.fill.length / FILL_STRIDE);
     },
     get meshFragments() {
-      return num((a) => a.meshFragments);
+      return num((a) => a.read.meshFragments);
     },
     get building() {
-      return getApp()?.building ?? false;
+      return getApp()?.read.building ?? false;
     },
     get crackSegments() {
-      return num((a) => a.crackSegments);
+      return num((a) => a.read.crackSegments);
     },
     get lastHit() {
       const h = getApp()?.lastHit;
       return h ? { ...h } : null;
     },
     get fps() {
-      return num((a) => a.fps);
+      return num((a) => a.read.fps);
     },
     get renderFps() {
-      return num((a) => a.renderFps);
+      return num((a) => a.read.renderFps);
     },
     get frames() {
-      return num((a) => a.frameCount);
+      return num((a) => a.read.frameCount);
     },
     get renders() {
       return num((a) => a.stage.renders);
@@ -231,7 +231,7 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       return getApp()?.stage.quality.renderer ?? '';
     },
     get stepMs() {
-      return getApp()?.stepTimes.median() ?? NaN;
+      return getApp()?.read.stepTimes.median() ?? NaN;
     },
     get lastStrikeMs() {
       return getApp()?.lastStrike?.totalMs ?? NaN;
@@ -241,10 +241,10 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       return s ? { ...s } : null;
     },
     get pane() {
-      return { ...need().paneSize };
+      return { ...need().read.paneSize };
     },
     get paneOrigin() {
-      const o = need().room.paneOrigin;
+      const o = need().read.room.paneOrigin;
       return [o[0], o[1], o[2]] as [number, number, number];
     },
     get camera() {
@@ -252,17 +252,17 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
       const p = app.stage.camera.position;
       return { position: [p.x, p.y, p.z] as [number, number, number], yaw: app.controls.yaw, pitch: app.controls.pitch };
     },
-    looseCenters: () => need().looseCenters(),
-    roomFill: () => [...need().room.fill],
-    shapeGeometry: () => need().shapeGeometry(),
-    bodyIds: () => need().bodyIds(),
-    bodyHeights: () => need().bodyHeights(),
-    bodyCenters: () => need().bodyCenters(),
-    bodyBottoms: () => need().bodyBottoms(),
-    paneRegion: () => need().paneRegion(),
-    screenOf: (x, y, z) => need().screenOf(x, y, z),
+    looseCenters: () => need().read.looseCenters(),
+    roomFill: () => [...need().read.room.fill],
+    shapeGeometry: () => need().read.shapeGeometry(),
+    bodyIds: () => need().read.bodyIds(),
+    bodyHeights: () => need().read.bodyHeights(),
+    bodyCenters: () => need().read.bodyCenters(),
+    bodyBottoms: () => need().read.bodyBottoms(),
+    paneRegion: () => need().read.paneRegion(),
+    screenOf: (x, y, z) => need().read.screenOf(x, y, z),
     aim: (x, y) => need().aim(x, y),
-    fingerprint: () => need().fingerprint(),
+    fingerprint: () => need().read.fingerprint(),
     benchPhysics: (opts) => benchPhysics(need(), opts),
     advance: (steps) => need().stepTimed(Math.max(0, Math.min(6000, Math.floor(steps)))),
     parseGlb,
@@ -305,13 +305,13 @@ export function installDebug(getApp: () => App | null, getError: () => string | 
     setQuality: (tier) => need().fx.setTier(tier === 'fast' ? 'fast' : 'high'),
     showGlass: (on) => need().setGlassVisible(on),
     get glassVisible() {
-      return getApp()?.glassVisible ?? false;
+      return getApp()?.read.glassVisible ?? false;
     },
     look: (eye, at) => need().lookFrom(eye, at),
     get impacts() {
-      return num((a) => a.impactCount);
+      return num((a) => a.read.impactCount);
     },
-    impactRadii: () => getApp()?.impactRadii() ?? [],
+    impactRadii: () => getApp()?.read.impactRadii() ?? [],
     get replay() {
       const r = need().fx.replay;
       return { active: r.active, ...r.position, strike: r.lastStrike, enabled: r.enabled, slowdown: r.slowdown };

@@ -1,9 +1,12 @@
-// The one place that talks to the wasm module (docs/wasm-api.md): loads it,
-// owns the Pane and the World, frees wasm objects, and hands out plain
-// TypeScript data. Everything else in the app works with these types.
+// The one place that talks to the engine, through the npm package's public
+// entries as any user would: `splitter-glass` (the core `Pane`) and
+// `splitter-glass/physics` (`GlassWorld` in Splitter's room, which makes
+// the pane beside its physics, so a strike is computed once). Loads them,
+// owns the world, and hands out plain TypeScript data. Everything else in
+// the app works with these types.
 
-import init, { Pane, World, type ShardMesh } from './wasm/splitter_wasm.js';
-import wasmUrl from './wasm/splitter_wasm_bg.wasm?url';
+import type { Pane, Shard } from 'splitter-glass';
+import type { GlassWorld, RoomLayout } from 'splitter-glass/physics';
 
 export type Vec3 = [number, number, number];
 
@@ -97,12 +100,28 @@ export interface Bodies {
   transforms: Float32Array;
 }
 
+/** The package's classes, once loaded. */
+interface Library {
+  Pane: typeof Pane;
+  GlassWorld: typeof GlassWorld;
+}
+
+let library: Library | null = null;
 let loaded: Promise<void> | null = null;
 
-/** Loads and instantiates the wasm module once. */
+/** Loads the package's modules once (each instantiates its inlined
+ * WebAssembly on import); a failure rejects, for the page to show. */
 export function loadEngine(): Promise<void> {
-  loaded ??= init({ module_or_path: wasmUrl }).then(warmUp);
+  loaded ??= Promise.all([import('splitter-glass'), import('splitter-glass/physics')]).then(([core, physics]) => {
+    library = { Pane: core.Pane, GlassWorld: physics.GlassWorld };
+    warmUp(library);
+  });
   return loaded;
+}
+
+function lib(): Library {
+  if (library === null) throw new Error('the engine is not loaded yet (loadEngine)');
+  return library;
 }
 
 /**
@@ -112,51 +131,29 @@ export function loadEngine(): Promise<void> {
  * the first physics step (which otherwise takes 100+ ms while the wasm
  * tier-up compiles rapier; later steps with 300 shards take 1–2 ms).
  */
-function warmUp(): void {
-  const pane = new Pane(1.4, 1.4, 0.006);
-  const world = new World(pane);
+function warmUp({ GlassWorld }: Library): void {
+  const world = new GlassWorld({ pane: { width: 1.4, height: 1.4, thickness: 0.006 }, environment: 'room' });
   try {
-    const report = pane.strike(0.7, 0.7, 40, 0);
-    report.free();
-    pane.crackSegments();
-    world.sync(pane);
-    world.knockOut(pane, 0, 0, -1.5);
-    for (let i = 0; i < 20; i++) world.step();
-    world.bodyTransforms();
+    world.pane.strike({ x: 0.7, y: 0.7, velocity: 40, seed: 0 });
+    world.pane.cracks();
+    world.syncHeld();
+    world.knockOut({ push: [0, 0, -1.5] });
+    world.step(20);
+    world.poses();
   } finally {
     world.free();
-    pane.free();
   }
   // Tempered glass's dicing code too, on a small pane (about 1 800 dice,
   // a few ms), so that the first tempered strike runs compiled code.
-  const tempered = new Pane(0.3, 0.3, 0.006, 'tempered');
+  const tempered = new GlassWorld({ pane: { width: 0.3, height: 0.3, thickness: 0.006, glass: 'tempered' }, environment: 'room' });
   try {
-    tempered.strike(0.15, 0.15, 100, 0).free();
+    tempered.pane.strike({ x: 0.15, y: 0.15, velocity: 100, seed: 0 });
   } finally {
     tempered.free();
   }
 }
 
-interface Freeable {
-  free(): void;
-}
-
-function freeIfClass(value: unknown): void {
-  if (typeof value === 'object' && value !== null && 'free' in value) {
-    const f = (value as Freeable).free;
-    if (typeof f === 'function') (value as Freeable).free();
-  }
-}
-
-function errorText(err: unknown): string {
-  return err instanceof Error ? err.message : String(err);
-}
-
-function toHit(s: string): HitKind {
-  return s === 'loose' || s === 'hole' ? s : 'glass';
-}
-
-/** A glass pane in its room: the fracture (Pane) and its physics (World). */
+/** A glass pane in its room: the fracture (`world.pane`) and its physics. */
 export class Engine {
   readonly width: number;
   readonly height: number;
@@ -164,12 +161,14 @@ export class Engine {
   readonly glass: GlassKind;
   readonly shape: ShapeName;
   readonly room: Room;
-  private pane: Pane;
-  private world: World;
+  private readonly world: GlassWorld;
+  private readonly pane: Pane;
   /** The held glass changed since the world last saw it. */
   private unsynced = false;
+  /** The crack arrays of the pane as it is (cleared by strikes and resets). */
+  private crackData: ReturnType<Pane['cracks']> | null = null;
 
-  /** Throws the engine's message on bad sizes. */
+  /** Throws the engine's message (TypeError, RangeError) on bad sizes. */
   constructor(
     width: number,
     height: number,
@@ -178,43 +177,38 @@ export class Engine {
     release: Release = 'onStrike',
     shape: ShapeName = 'rectangle',
   ) {
-    this.pane = shape === 'rectangle' ? new Pane(width, height, thickness, glass) : Pane.shaped(shape, width, height, thickness, glass);
+    const pane = shape === 'rectangle' ? { width, height, thickness, glass } : { outline: shape, width, height, thickness, glass };
+    this.world = new (lib().GlassWorld)({ pane, environment: 'room', physics: { release } });
+    this.pane = this.world.pane;
     this.shape = shape;
-    try {
-      this.world = new World(this.pane, { release });
-    } catch (err) {
-      this.pane.free();
-      throw new Error(errorText(err));
-    }
     this.width = this.pane.width;
     this.height = this.pane.height;
     this.thickness = this.pane.thickness;
     const g = this.pane.glass;
     this.glass = isGlassKind(g) ? g : glass;
-    this.room = readRoom(this.world);
+    this.room = toRoom(this.world.room!);
   }
 
   /**
    * Strikes the pane at (x, y) in the pane frame. Throws the engine's error.
    * A strike that broke leaves the physics' held glass stale until
-   * `syncWorld()` (cheap to defer, costly to do in the click handler).
+   * `syncWorld()` or `struck()` (cheap to defer, costly to do in the click
+   * handler).
    */
   strike(x: number, y: number, velocity: number, seed: number): StrikeOutcome {
     const t0 = performance.now();
-    const report = this.pane.strike(x, y, velocity, seed);
-    const outcome: StrikeOutcome = {
-      hit: toHit(report.hit),
-      fragment: report.fragment,
+    const report = this.pane.strike({ x, y, velocity, seed });
+    this.crackData = null;
+    if (report.broke) this.unsynced = true;
+    return {
+      hit: report.hit,
+      fragment: report.fragment ?? undefined,
       broke: report.broke,
       radials: report.radials,
       limit: report.limit,
       energy: report.energy,
-      ms: 0,
+      ms: performance.now() - t0,
     };
-    freeIfClass(report);
-    if (outcome.broke) this.unsynced = true;
-    outcome.ms = performance.now() - t0;
-    return outcome;
   }
 
   /** True while the physics' held glass lags behind the pane. */
@@ -226,37 +220,37 @@ export class Engine {
   syncWorld(): number {
     if (!this.unsynced) return 0;
     const t0 = performance.now();
-    this.world.sync(this.pane);
+    this.world.syncHeld();
     this.unsynced = false;
     return performance.now() - t0;
   }
 
   /** Strikes since the last reset (those that did not break included). */
   strikeCount(): number {
-    return this.pane.strikeCount();
+    return this.pane.strikeCount;
   }
 
   fragmentCount(): number {
-    return this.pane.fragmentCount();
+    return this.pane.fragmentCount;
   }
 
   looseCount(): number {
-    return this.pane.looseCount();
+    return this.pane.looseCount;
   }
 
   /** Id of each fragment in place, in fragment order (ids last across strikes). */
   fragmentIds(): Uint32Array {
-    return this.pane.fragmentIds();
+    return this.pane.ids();
   }
 
   /** 1 where the fragment in place is loose, in fragment order. */
   fragmentLoose(): Uint8Array {
-    return this.pane.fragmentLoose();
+    return this.pane.looseFlags();
   }
 
   /** The solid of fragment `index` (fragment order: the pieces in place). */
   fragment(index: number): FragmentMesh {
-    return copyMesh(this.pane.shardMesh(index));
+    return toMesh(this.pane.shard(index));
   }
 
   /** Ids of the pieces knocked out of the pane so far, in the order they fell. */
@@ -266,7 +260,7 @@ export class Engine {
 
   /** The solid of fallen piece `index` (in the order they fell). */
   fallen(index: number): FragmentMesh {
-    return copyMesh(this.pane.fallenMesh(index));
+    return toMesh(this.pane.fallenShard(index));
   }
 
   /**
@@ -278,14 +272,20 @@ export class Engine {
     return this.pane.knockOutLoose();
   }
 
+  /** The pane's cracks, read once per strike. */
+  private crackArrays(): ReturnType<Pane['cracks']> {
+    this.crackData ??= this.pane.cracks();
+    return this.crackData;
+  }
+
   /** x0, y0, x1, y1, … of every crack edge, pane frame. */
   cracks(): Float32Array {
-    return this.pane.crackSegments();
+    return this.crackArrays().segments;
   }
 
   /** The pane's outline, x0, y0, x1, y1, … (pane frame, m; empty for a rectangle). */
   outline(): Float64Array {
-    return this.pane.outline ?? new Float64Array(0);
+    return Float64Array.from((this.pane.outline ?? []).flat());
   }
 
   /**
@@ -293,22 +293,22 @@ export class Engine {
    * break's front reached each end (in the order of `cracks()`).
    */
   crackTimes(): Float32Array {
-    return this.pane.crackTimes();
+    return this.crackArrays().times;
   }
 
   /** The strike that grew each crack edge (as floats, for the GPU). */
   crackStrikes(): Float32Array {
-    return Float32Array.from(this.pane.crackStrikes());
+    return Float32Array.from(this.crackArrays().strikes);
   }
 
   /**
    * Contact events since the last call, 4 floats each: fragment id,
    * impulse (N·s), area (m²), what was hit (0 room, 1 another piece, 2
-   * held glass or frame); null while the physics does not report them.
+   * held glass or frame); null while the physics does not report them
+   * (it does not yet: the package's GlassWorld has no contact events).
    */
   takeImpacts(): Float32Array | null {
-    const world = this.world as unknown as { takeImpacts?: () => Float32Array };
-    return typeof world.takeImpacts === 'function' ? world.takeImpacts() : null;
+    return null;
   }
 
   /**
@@ -318,17 +318,7 @@ export class Engine {
    */
   knockOut(push: Vec3): number {
     this.syncWorld();
-    return this.world.knockOut(this.pane, push[0], push[1], push[2]);
-  }
-
-  /**
-   * Only the pieces that left the pane and are not falling yet (e.g. the
-   * loose piece a strike knocked out) become bodies with this velocity
-   * (m/s); the loose pieces in place stay. Returns how many started to fall.
-   */
-  dropFallen(push: Vec3): number {
-    this.syncWorld();
-    return this.world.dropFallen(this.pane, push[0], push[1], push[2]);
+    return this.world.knockOut({ push });
   }
 
   /**
@@ -339,15 +329,14 @@ export class Engine {
    * pieces near the impact hardest. Returns how many started to fall.
    */
   struck(): number {
-    const n = this.world.struck(this.pane);
+    const n = this.world.followStrike();
     this.unsynced = false;
     return n;
   }
 
   /** When freed pieces fall, from the next `struck` on. */
   get release(): Release {
-    const r = this.world.release;
-    return isRelease(r) ? r : 'onStrike';
+    return this.world.release;
   }
 
   set release(mode: Release) {
@@ -360,36 +349,32 @@ export class Engine {
   }
 
   bodyCount(): number {
-    return this.world.bodyCount();
+    return this.world.bodyCount;
   }
 
   sleepingCount(): number {
-    return this.world.sleepingCount();
+    return this.world.sleepingCount;
   }
 
   /** 7 per body: tx, ty, tz, qx, qy, qz, qw. */
   bodyTransforms(): Float32Array {
-    return this.world.bodyTransforms();
+    return this.world.poses();
   }
 
   bodies(): Bodies {
-    return {
-      fragmentIds: this.world.bodyFragmentIds(),
-      transforms: this.world.bodyTransforms(),
-    };
+    return { fragmentIds: this.world.ids(), transforms: this.world.poses() };
   }
 
   /** Intact pane again, no falling bodies. */
   reset(): void {
     this.world.reset();
-    this.pane.reset();
-    this.world.sync(this.pane);
+    this.crackData = null;
     this.unsynced = false;
   }
 
   /** glTF 2.0 binary of every shard. */
   exportGlb(): Uint8Array {
-    return this.pane.exportGlb();
+    return this.pane.toGLB();
   }
 
   fingerprint(): string {
@@ -398,70 +383,46 @@ export class Engine {
 
   dispose(): void {
     this.world.free();
-    this.pane.free();
   }
 }
 
 /** What a strike at the centre of a default pane does (for tests of its sound). */
 export function probeStrike(glass: GlassKind, velocity: number, seed: number): { broke: boolean; energy: number; fragments: number } {
-  const pane = new Pane(1.4, 1.4, 0.006, glass);
+  const pane = new (lib().Pane)({ width: 1.4, height: 1.4, thickness: 0.006, glass });
   try {
-    const report = pane.strike(0.7, 0.7, velocity, seed);
-    const out = { broke: report.broke, energy: report.energy, fragments: pane.fragmentCount() + pane.fallenCount() };
-    freeIfClass(report);
-    return out;
+    const report = pane.strike({ x: 0.7, y: 0.7, velocity, seed });
+    return { broke: report.broke, energy: report.energy, fragments: pane.fragmentCount + pane.fallenCount };
   } finally {
     pane.free();
   }
 }
 
-function copyMesh(m: ShardMesh): FragmentMesh {
-  const c = m.center;
-  const out: FragmentMesh = {
-    id: m.id,
-    loose: m.loose,
-    positions: m.positions,
-    normals: m.normals,
-    uvs: m.uvs,
-    indices: m.indices,
-    center: [c[0], c[1], c[2]],
+function toMesh(s: Shard): FragmentMesh {
+  const c = s.center;
+  return {
+    id: s.id,
+    loose: s.loose,
+    positions: s.positions,
+    normals: s.normals,
+    uvs: s.uvs,
+    indices: s.indices,
+    center: [c[0]!, c[1]!, c[2]!],
   };
-  m.free();
-  return out;
 }
 
-function vec3(a: Float64Array): Vec3 {
-  return [a[0], a[1], a[2]];
-}
+const BOX_KINDS: Record<RoomLayout['boxes'][number]['kind'], BoxKind> = {
+  floor: BoxKind.Floor,
+  ceiling: BoxKind.Ceiling,
+  wall: BoxKind.Wall,
+  frame: BoxKind.Frame,
+};
 
-function readRoom(world: World): Room {
-  const layout = world.room();
-  const origin = layout.paneOrigin;
-  const raw = layout.boxes;
-  const fill = layout.fill;
-  const innerMin = vec3(layout.innerMin);
-  const innerMax = vec3(layout.innerMax);
-  freeIfClass(layout);
-  const boxes: RoomBox[] = [];
-  for (let i = 0; i + 6 < raw.length; i += 7) {
-    boxes.push({
-      center: [raw[i], raw[i + 1], raw[i + 2]],
-      half: [raw[i + 3], raw[i + 4], raw[i + 5]],
-      kind: toKind(raw[i + 6]),
-    });
-  }
-  return { paneOrigin: vec3(origin), boxes, fill, innerMin, innerMax };
-}
-
-function toKind(k: number): BoxKind {
-  switch (Math.round(k)) {
-    case 0:
-      return BoxKind.Floor;
-    case 1:
-      return BoxKind.Ceiling;
-    case 3:
-      return BoxKind.Frame;
-    default:
-      return BoxKind.Wall;
-  }
+function toRoom(layout: RoomLayout): Room {
+  return {
+    paneOrigin: [...layout.paneOrigin],
+    boxes: layout.boxes.map((b) => ({ center: [...b.center], half: [...b.halfExtents], kind: BOX_KINDS[b.kind] })),
+    fill: layout.fill,
+    innerMin: [...layout.innerMin],
+    innerMax: [...layout.innerMax],
+  };
 }
