@@ -1,5 +1,5 @@
 # The two commands of the README.
-#   make demo  - build the engine, the wasm module and the web app, then
+#   make demo  - build the engine, the npm package and the web app on it, then
 #                serve the 3D simulator at http://127.0.0.1:$(PORT)/
 #   make test  - everything CI checks (scripts/ci.sh): Rust, wasm, browser
 # And a few more:
@@ -20,7 +20,7 @@ demo: web
 
 web:
 	bash scripts/setup.sh
-	bash scripts/build-wasm.sh
+	bash scripts/npm.sh
 	cd web && npm run build
 
 test:
@@ -49,4 +49,4 @@ npm:
 
 clean:
 	cargo clean
-	rm -rf out web/dist web/src/wasm
+	rm -rf out web/dist packages/splitter-glass/dist

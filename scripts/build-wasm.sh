@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Builds the browser module: crates/splitter-wasm → web/src/wasm/
+# Builds the raw wasm API module for the Node tests in web/tests-node/
+# (docs/wasm-api.md; the simulator itself runs on the npm package, built by
+# scripts/npm.sh): crates/splitter-wasm → target/wasm-api/
 #   1. cargo build --release --target wasm32-unknown-unknown -p splitter-wasm
 #   2. wasm-bindgen --target web (CLI pinned to the crate's 0.2.130; installed
 #      by scripts/wasm-bindgen-cli.sh when missing, ~3.5 min once)
@@ -10,13 +12,13 @@
 #      of strikes or physics steps; -O1 is 1.4% larger. SKIP_WASM_OPT=1 skips
 #      this step for quick development builds (2.66 MB).
 # Everything is built in $CARGO_TARGET_DIR/splitter-wasm-out (CARGO_TARGET_DIR
-# defaults to ./target) and moved into web/src/wasm/ only at the end, so a
-# running dev server never sees half a build. Prints the module's size.
+# defaults to ./target) and moved into target/wasm-api/ only at the end, so a
+# test never sees half a build. Prints the module's size.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
-OUT=web/src/wasm
+OUT=target/wasm-api
 WASM_OPT=web/node_modules/.bin/wasm-opt
 
 step() { printf '==> %s\n' "$*" >&2; }

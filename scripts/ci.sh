@@ -56,7 +56,7 @@ node scripts/validate-gltf.mjs target/gltf/*.glb
 step "animated fall plays in three.js (GLTFLoader, AnimationMixer: one clip, a track per falling shard, the simulator's final poses)"
 node scripts/check-fall-gltf.mjs target/gltf/fall.glb target/gltf/fall-contacts.glb
 
-step "browser module (wasm-bindgen, wasm-opt)"
+step "wasm API module for the Node tests (wasm-bindgen, wasm-opt → target/wasm-api)"
 bash scripts/build-wasm.sh
 
 step "wasm API under Node"
@@ -69,7 +69,7 @@ node --test packages/splitter-glass/tests/
 step "examples/three-minimal in Chromium (the tarball as a user installs it, vite, a click breaks the rotated pane where clicked, the shards rest on the floor through rapier.js)"
 node --test examples/three-minimal/test.mjs
 
-step "web app builds and passes its browser tests (Chromium headless, software WebGL)"
+step "web app builds on the npm package (splitter-glass, splitter-glass/physics) and passes its browser tests (Chromium headless, software WebGL)"
 (cd web && npm test)
 
 step "benchmarks compile"

@@ -21,7 +21,10 @@
 # its default feature `physics` (splitter-sim, rapier3d), a module of its own
 # that the core entry never loads.
 # Everything is staged in target/npm/package; the source tree is not
-# written to except packages/splitter-glass/node_modules (npm ci, once).
+# written to except packages/splitter-glass/node_modules (npm ci, once) and
+# packages/splitter-glass/dist (a copy of the built dist/, git-ignored), which
+# the simulator's `"splitter-glass": "file:../packages/splitter-glass"`
+# dependency links to.
 # Prints the sizes of the module (raw and gzipped) and of the tarball.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -102,6 +105,11 @@ step "comments out of dist/**/*.js (the .d.ts keep the docs)"
 node scripts/npm-strip-comments.mjs "$ROOT/$PKG/node_modules/typescript" "$STAGE/dist"
 
 step "npm pack"
+# The built package for web/'s file: link, swapped in whole.
+rm -rf "$PKG/.dist.tmp"
+cp -r "$STAGE/dist" "$PKG/.dist.tmp"
+rm -rf "$PKG/dist"
+mv "$PKG/.dist.tmp" "$PKG/dist"
 (cd "$STAGE" && npm pack --pack-destination "$OUT" --silent >/dev/null)
 version=$(node -p "require('$ROOT/$PKG/package.json').version")
 TGZ="$OUT/splitter-glass-$version.tgz"

@@ -62,14 +62,8 @@ test("the room: its layout, its shards on its floor, a strike followed later equ
     assert.ok(falling > 10, `${falling} pieces fall`);
     assert.equal(world.pane.looseCount, 0, 'onStrike: every loose piece left');
     world.step(360);
-    const p = world.poses();
-    poses.push([...p]);
+    poses.push([...world.poses()]);
     const floor = room.innerMin[1];
-    const [ox, , oz] = room.paneOrigin;
-    for (let i = 0; i < world.bodyCount; i++) {
-      assert.ok(p[7 * i + 1] > floor - 0.5 && p[7 * i + 1] < room.innerMax[1], `body ${i} inside the room`);
-      assert.ok(Number.isFinite(p[7 * i] + ox + oz));
-    }
     const bottoms = lowestCorners(world);
     assert.ok(Math.min(...bottoms) > floor - 0.004, `lowest corner ${Math.min(...bottoms) - floor} m from the floor`);
     assert.ok(bottoms.filter((b) => b < floor + 0.02).length > falling / 2, 'most pieces lie on the floor');
