@@ -9,6 +9,7 @@
 import init from './wasm/splitter_wasm.js';
 import { gzipBase64 } from './wasm/inline.js';
 import { inflate } from './inflate.js';
+import { moduleMemory, type LinearMemory } from './memory.js';
 
 export {
   Pane as RawPane,
@@ -19,31 +20,9 @@ export {
 
 export { decodeBase64 } from './inflate.js';
 
-/** The module's linear memory (the part of WebAssembly.Memory used here;
- * the ES2022 library does not declare it). */
-export interface LinearMemory {
-  readonly buffer: ArrayBuffer;
-  grow(pages: number): number;
-}
-
 const exports = (await init({ module_or_path: await inflate(gzipBase64) })) as unknown as {
   readonly memory: LinearMemory;
 };
-
-/** A module's memory, as readout views see it. */
-export interface ModuleMemory {
-  /** The memory as it is now. Views of it hold until it grows. */
-  buffer(): ArrayBuffer;
-  /** Detaches every view of the memory (a zero-page grow gives it a new
-   * buffer and detaches the old one, so a view left behind reads as
-   * empty instead of as whatever is written there next). */
-  detach(): void;
-}
-
-/** Wraps a module's `memory` export as a `ModuleMemory`. */
-export function moduleMemory(memory: LinearMemory): ModuleMemory {
-  return { buffer: () => memory.buffer, detach: () => void memory.grow(0) };
-}
 
 /** The core module's memory. */
 export const CORE_MEMORY = moduleMemory(exports.memory);

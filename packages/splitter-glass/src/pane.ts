@@ -1,7 +1,8 @@
 // `Pane`: a glass pane and every strike it took (the engine, no physics).
 /// <reference lib="esnext.disposable" preserve="true" />
 import { CORE_MEMORY, RawPane } from './engine.js';
-import type { ModuleMemory, RawShardBuffers, RawShardMesh } from './engine.js';
+import type { RawShardBuffers, RawShardMesh } from './engine.js';
+import type { ModuleMemory } from './memory.js';
 import { optionsObject, orDefault } from './options.js';
 import { Shards, viewOf } from './shards.js';
 import type { Cracks, Glass, PaneOptions, ReadoutOptions, Shard, StrikeOptions, StrikeReport } from './types.js';
@@ -13,7 +14,9 @@ const STRIKE_OPTIONS = ['x', 'y', 'velocity', 'seed'] as const;
  * The core module by default; `splitter-glass/physics` makes a world's
  * own pane in its module (see `paneInModule`). */
 export interface PaneModule {
-  readonly Pane: typeof RawPane;
+  /** Its pane class (the glue's `Pane`; untyped here, so that the
+   * published declarations never name the glue's types). */
+  readonly Pane: unknown;
   readonly memory: ModuleMemory;
 }
 
@@ -53,7 +56,7 @@ export class Pane {
    * defaults (1.4 m × 1.4 m × 6 mm of annealed glass). */
   constructor(options?: PaneOptions) {
     this.#module = making;
-    this.#raw = rawPane(optionsObject('Pane options', options, PANE_OPTIONS, true), making.Pane);
+    this.#raw = rawPane(optionsObject('Pane options', options, PANE_OPTIONS, true), making.Pane as typeof RawPane);
   }
 
   /** The live engine pane; throws once freed. */
@@ -268,8 +271,9 @@ export function paneInModule(module: PaneModule, options?: PaneOptions): Pane {
   }
 }
 
-/** The engine pane inside a `Pane` (throws once it is freed). */
-export function rawOf(pane: Pane): RawPane {
+/** The engine pane inside a `Pane` (the glue's `Pane` of the module it
+ * was made in; throws once it is freed). */
+export function rawOf(pane: Pane): unknown {
   return rawOfPane(pane);
 }
 

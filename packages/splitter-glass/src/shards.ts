@@ -2,7 +2,7 @@
 // `ShardBuffers` (docs/bulk-shards.md), as typed arrays: copies, or views
 // of the engine's memory.
 /// <reference lib="esnext.disposable" preserve="true" />
-import type { ModuleMemory } from './engine.js';
+import type { ModuleMemory } from './memory.js';
 
 /** The engine's side of a readout whose arrays are viewed, not copied. */
 interface EngineBuffers {

@@ -7,7 +7,7 @@
 import init, { Pane } from './wasm/splitter_wasm.js';
 import { gzipBase64 } from './wasm/inline.js';
 import { inflate } from '../inflate.js';
-import { moduleMemory, type LinearMemory, type RawPane } from '../engine.js';
+import { moduleMemory, type LinearMemory } from '../memory.js';
 import type { PaneModule } from '../pane.js';
 
 export {
@@ -21,9 +21,9 @@ const exports = (await init({ module_or_path: await inflate(gzipBase64) })) as u
 };
 
 /** The physics module as a home for panes: a world's own pane lives here,
- * beside the world, so a strike is computed once. (Its pane class is the
- * core's, built from the same crate with the same bindings.) */
+ * beside the world, so a strike is computed once. (Its pane class has the
+ * core's methods: the same crate with the same bindings.) */
 export const PHYSICS_MODULE: PaneModule = {
-  Pane: Pane as unknown as typeof RawPane,
+  Pane,
   memory: moduleMemory(exports.memory),
 };

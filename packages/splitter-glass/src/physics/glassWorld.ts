@@ -122,7 +122,7 @@ export class GlassWorld {
     } else {
       throw new TypeError("GlassWorld options: 'pane' must be a Pane from splitter-glass or a PaneOptions object");
     }
-    const held = copy ?? (rawOf(pane) as unknown as RawPhysicsPane);
+    const held = copy ?? (rawOf(pane) as RawPhysicsPane);
     const settings = (physics as WorldOptions | undefined) ?? null;
     let world: RawWorld;
     try {
@@ -158,7 +158,7 @@ export class GlassWorld {
 
   /** The pane as the physics module holds it: the copy, or the world's own. */
   get #held(): RawPhysicsPane {
-    return this.#copy ?? (rawOf(this.pane) as unknown as RawPhysicsPane);
+    return this.#copy ?? (rawOf(this.pane) as RawPhysicsPane);
   }
 
   /** The physics settings in use, every option filled in. */
