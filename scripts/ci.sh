@@ -59,12 +59,12 @@ node scripts/check-fall-gltf.mjs target/gltf/fall.glb target/gltf/fall-contacts.
 step "wasm API module for the Node tests (wasm-bindgen, wasm-opt → target/wasm-api)"
 bash scripts/build-wasm.sh
 
-step "wasm API under Node"
-node --test web/tests-node/
-
 step "npm package splitter-glass (make npm): the tarball installed into a fresh project (Node ESM, tsc --strict, goldens, the CLI's JSON bytes, errors, memory, convex parts; splitter-glass/three in Node: poses, hits, meshes, events, tsc --strict; splitter-glass/rapier with the real rapier.js: falls, mass properties, pushes, errors)"
 bash scripts/npm.sh
 node --test packages/splitter-glass/tests/
+
+step "wasm API under Node (raw module; and the package's room world = the raw World, bit for bit)"
+node --test web/tests-node/
 
 step "examples/three-minimal in Chromium (the tarball as a user installs it, vite, a click breaks the rotated pane where clicked, the shards rest on the floor through rapier.js)"
 node --test examples/three-minimal/test.mjs
