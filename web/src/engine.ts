@@ -22,7 +22,7 @@ export function isRelease(s: string): s is Release {
   return (RELEASES as readonly string[]).includes(s);
 }
 
-/** Kinds of the room's static boxes, as numbered by `World.room()`. */
+/** Kinds of the room's static boxes (`world.room.boxes[i].kind` of the package, as numbers). */
 export const BoxKind = { Floor: 0, Ceiling: 1, Wall: 2, Frame: 3 } as const;
 export type BoxKind = (typeof BoxKind)[keyof typeof BoxKind];
 
@@ -81,7 +81,7 @@ export interface StrikeOutcome {
   ms: number;
 }
 
-/** One fragment's solid, copied out of wasm memory (pane frame). */
+/** One fragment's solid, copied out of the engine (pane frame). */
 export interface FragmentMesh {
   id: number;
   loose: boolean;

@@ -171,7 +171,7 @@ test('bad environments, poses and strikes throw TypeError or RangeError, and the
   const make = (over) => () => new physics.GlassWorld({ pane, pose: POSE, environment: ENVIRONMENT, ...over });
   const cases = [
     [() => new physics.GlassWorld(), TypeError, /GlassWorld options must be an object/],
-    [() => new physics.GlassWorld({ pane: {} }), TypeError, /'pane' must be a Pane/],
+    [() => new physics.GlassWorld({ pane: [] }), TypeError, /'pane' must be a Pane/],
     [make({ colour: 1 }), TypeError, /unknown option 'colour'/],
     [make({ pose: { position: [0, 1] } }), TypeError, /pose.position must be an array of 3 numbers/],
     [make({ pose: { position: [0, '1', 0] } }), TypeError, /pose.position\[1\] must be a number/],

@@ -13,7 +13,6 @@ import type { PaneModule } from '../pane.js';
 export {
   Pane as RawPhysicsPane,
   World as RawWorld,
-  RoomLayout as RawRoomLayout,
 } from './wasm/splitter_wasm.js';
 
 const exports = (await init({ module_or_path: await inflate(gzipBase64) })) as unknown as {

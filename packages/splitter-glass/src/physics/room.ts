@@ -1,7 +1,6 @@
 // The demo room of a GlassWorld made with `environment: 'room'`: Splitter's
 // own room (floor, ceiling, four walls, the window's frame) built around
 // the pane, as plain data for drawing it.
-import type { RawRoomLayout } from './engine.js';
 import type { Vec3 } from './environment.js';
 
 /** What a room box is. */
@@ -38,6 +37,17 @@ export interface RoomLayout {
 }
 
 const KINDS: readonly RoomBoxKind[] = ['floor', 'ceiling', 'wall', 'frame'];
+
+/** The physics module's `RoomLayout` (its getters; the glue's own type is
+ * not named here, so that the published declarations never reach it). */
+export interface RawRoomLayout {
+  readonly boxes: Float64Array;
+  readonly fill: Float64Array;
+  readonly paneOrigin: Float64Array;
+  readonly innerMin: Float64Array;
+  readonly innerMax: Float64Array;
+  free(): void;
+}
 
 /** The layout as plain data; frees `raw`. */
 export function readRoom(raw: RawRoomLayout): RoomLayout {
