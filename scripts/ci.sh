@@ -56,20 +56,20 @@ node scripts/validate-gltf.mjs target/gltf/*.glb
 step "animated fall plays in three.js (GLTFLoader, AnimationMixer: one clip, a track per falling shard, the simulator's final poses)"
 node scripts/check-fall-gltf.mjs target/gltf/fall.glb target/gltf/fall-contacts.glb
 
-step "browser module (wasm-bindgen, wasm-opt)"
+step "wasm API module for the Node tests (wasm-bindgen, wasm-opt → target/wasm-api)"
 bash scripts/build-wasm.sh
-
-step "wasm API under Node"
-node --test web/tests-node/
 
 step "npm package splitter-glass (make npm): the tarball installed into a fresh project (Node ESM, tsc --strict, goldens, the CLI's JSON bytes, errors, memory, convex parts; splitter-glass/three in Node: poses, hits, meshes, events, tsc --strict; splitter-glass/rapier with the real rapier.js: falls, mass properties, pushes, errors)"
 bash scripts/npm.sh
 node --test packages/splitter-glass/tests/
 
+step "wasm API under Node (raw module; and the package's room world = the raw World, bit for bit)"
+node --test web/tests-node/
+
 step "examples/three-minimal in Chromium (the tarball as a user installs it, vite, a click breaks the rotated pane where clicked, the shards rest on the floor through rapier.js)"
 node --test examples/three-minimal/test.mjs
 
-step "web app builds and passes its browser tests (Chromium headless, software WebGL)"
+step "web app builds on the npm package (splitter-glass, splitter-glass/physics) and passes its browser tests (Chromium headless, software WebGL)"
 (cd web && npm test)
 
 step "benchmarks compile"
