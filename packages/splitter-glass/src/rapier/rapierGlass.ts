@@ -364,7 +364,7 @@ export class RapierGlass {
     const body = this.world.createRigidBody(desc.setCcdEnabled(this.#ccd));
     const colliders = descs.map((d) => this.world.createCollider(d.setCollisionGroups(this.#groups.leaving), body));
     body.recomputeMassPropertiesFromColliders(); // mass() and worldCom() right away, not after a step
-    const materials = [this.glass.materials.face, this.glass.materials.edge];
+    const materials = [this.glass.materials.shardFace, this.glass.materials.shardEdge];
     const mesh = new THREE.Mesh(shardGeometry(fallen, i), materials);
     mesh.name = `shard-${fallen.ids[i]!}`;
     mesh.matrixAutoUpdate = false;
