@@ -21,6 +21,7 @@ demo: web
 web:
 	bash scripts/setup.sh
 	bash scripts/build-wasm.sh
+	bash scripts/npm.sh
 	cd web && npm run build
 
 test:
@@ -49,4 +50,4 @@ npm:
 
 clean:
 	cargo clean
-	rm -rf out web/dist web/src/wasm
+	rm -rf out web/dist web/src/wasm packages/splitter-glass/dist

@@ -21,7 +21,9 @@
 # its default feature `physics` (splitter-sim, rapier3d), a module of its own
 # that the core entry never loads.
 # Everything is staged in target/npm/package; the source tree is not
-# written to except packages/splitter-glass/node_modules (npm ci, once).
+# written to except packages/splitter-glass/node_modules (npm ci, once) and
+# packages/splitter-glass/dist (a copy of the built dist/, for web/'s
+# "file:" dependency).
 # Prints the sizes of the module (raw and gzipped) and of the tarball.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -100,6 +102,11 @@ mkdir -p "$STAGE/dist/physics/wasm"
 cp "$STAGE"/src/physics/wasm/*.js "$STAGE"/src/physics/wasm/*.d.ts "$STAGE/dist/physics/wasm/"
 step "comments out of dist/**/*.js (the .d.ts keep the docs)"
 node scripts/npm-strip-comments.mjs "$ROOT/$PKG/node_modules/typescript" "$STAGE/dist"
+
+# The built package in the source tree too (packages/splitter-glass/dist,
+# git-ignored): web/ depends on it as "file:../packages/splitter-glass".
+rm -rf "$PKG/dist"
+cp -r "$STAGE/dist" "$PKG/dist"
 
 step "npm pack"
 (cd "$STAGE" && npm pack --pack-destination "$OUT" --silent >/dev/null)

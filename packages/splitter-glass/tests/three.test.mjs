@@ -106,7 +106,20 @@ test('a posed GlassPane breaks where its world point is, and its meshes hold eve
     assert.equal(walls.start + walls.count, mesh.geometry.index.count);
     assert.ok(faces.count > 0 && walls.count > 0);
   }
-  assert.equal(glass.cracks.geometry.getAttribute('position').count, 4 * glass.pane.cracks().count);
+  // The cracks: one quad per segment, the segments in the crack material's texture.
+  const cracks = glass.pane.cracks();
+  assert.equal(glass.crackLines.count, cracks.count);
+  assert.equal(glass.cracks.geometry.drawRange.count, 6 * cracks.count);
+  const texels = glass.cracks.material.uniforms.uSegments.value.image.data;
+  const last = cracks.count - 1;
+  assert.deepEqual([...texels.subarray(8 * last, 8 * last + 7)], [...cracks.segments.subarray(4 * last, 4 * last + 4), cracks.times[2 * last], cracks.times[2 * last + 1], cracks.strikes[last]]);
+  // One crushed spot where it was hit, as large as the crack energy makes it.
+  assert.equal(glass.impacts.size, 1);
+  assert.ok(Math.abs(glass.impacts.radii()[0] - api.crushRadius(report.energy, false)) < 1e-7);
+  // Decorations are not raycast: a recursive Raycaster meets the glass only.
+  const from = target.clone().add(new THREE.Vector3(0, 0, 1).transformDirection(glass.frame.matrixWorld));
+  const hitsAfter = new THREE.Raycaster(from, target.clone().sub(from).normalize()).intersectObject(glass, true);
+  assert.ok(hitsAfter.every((h) => h.object === glass.glass || h.object === glass.loose), hitsAfter.map((h) => h.object.name).join());
   assert.deepEqual(events, [['break', true], ['shardsloose', glass.pane.looseCount]]);
   // The same strike on a plain Pane, at the pane-frame point the pose maps to.
   const local = glass.frame.worldToLocal(target.clone());
@@ -168,6 +181,9 @@ test('bad arguments throw TypeError or RangeError and the pane keeps working', (
   kind(() => new api.GlassPane({ materials: 3 }), TypeError, /materials/);
   kind(() => new api.GlassPane({ materials: { face: 'glass' } }), TypeError, /'face' must be a THREE.Material/);
   kind(() => new api.GlassPane({ materials: { rim: new THREE.MeshBasicMaterial() } }), TypeError, /unknown option 'rim'/);
+  kind(() => new api.GlassPane({ materials: { crack: new THREE.LineBasicMaterial() } }), TypeError, /'crack' must be a THREE.ShaderMaterial/);
+  kind(() => new api.GlassPane({ tier: 'ultra' }), TypeError, /'tier' must be 'high' or 'fast'/);
+  kind(() => new api.GlassPane({ environment: 3 }), TypeError, /'environment' must be a THREE.Texture or null/);
   const { glass } = posed();
   kind(() => glass.hit({ x: 0, y: 0, z: 0 }, 30), TypeError, /Vector3/);
   kind(() => glass.hit(onFront(glass, 0.5, 0.5), '30'), TypeError, /velocity/);
@@ -179,17 +195,90 @@ test('bad arguments throw TypeError or RangeError and the pane keeps working', (
   glass.dispose();
 });
 
-test('dispose frees the geometries, its own materials (not given ones) and the pane', () => {
+/** A stand-in for a browser's `document` in Node: canvases whose 2D context takes every call. */
+function fakeDocument() {
+  const context = new Proxy({}, { get: (_t, key) => (key === 'then' ? undefined : () => {}), set: () => true });
+  return { createElement: () => ({ width: 0, height: 0, getContext: () => context }) };
+}
+
+/** Every geometry, material and texture a GlassPane holds: in its tree, its material set, their maps and uniforms. */
+function resourcesOf(glass) {
+  const found = new Set();
+  const material = (m) => {
+    found.add(m);
+    for (const key of ['map', 'transmissionMap', 'roughnessMap', 'envMap']) if (m[key]) found.add(m[key]);
+    for (const u of Object.values(m.uniforms ?? {})) if (u.value instanceof THREE.Texture) found.add(u.value);
+  };
+  glass.traverse((o) => {
+    if (o.geometry) found.add(o.geometry);
+    if (o.material) [o.material].flat().forEach(material);
+  });
+  for (const m of [...glass.materialSet.pair, ...glass.materialSet.panePair, ...Object.values(glass.materials)]) material(m);
+  return found;
+}
+
+test('without a DOM or WebGL the default look degrades: clean glass, the studio environment made on first draw', () => {
+  const { scene, glass } = posed();
+  assert.equal(glass.materialSet.traces, null, 'no canvas in Node: no traces texture');
+  assert.equal(glass.materialSet.tier, 'high');
+  assert.equal(glass.materialSet.panePair[0].transmission, 1);
+  assert.equal(glass.materials.face, glass.materialSet.panePair[0]);
+  assert.equal(glass.materials.shardFace, glass.materialSet.face);
+  // Before the held glass draws: the scene has no environment, so the studio.
+  assert.equal(glass.materialSet.face.envMap, null);
+  glass.glass.onBeforeRender(undefined, scene);
+  const studio = glass.materialSet.face.envMap;
+  assert.ok(studio instanceof THREE.DataTexture && studio.mapping === THREE.EquirectangularReflectionMapping);
+  assert.equal(glass.materialSet.panePair[1].envMap, studio);
+  // The studio is HDR: its box light is far brighter than its walls.
+  const px = studio.image.data;
+  let peak = 0;
+  for (let k = 0; k < px.length; k += 4) peak = Math.max(peak, THREE.DataUtils.fromHalfFloat(px[k]));
+  assert.ok(peak > 5, `brightest texel ${peak}`);
+  // A scene with an environment of its own: three uses it (envMap null).
+  scene.environment = new THREE.Texture();
+  glass.glass.onBeforeRender(undefined, scene);
+  assert.equal(glass.materialSet.face.envMap, null);
+  const disposed = [];
+  studio.addEventListener('dispose', () => disposed.push(studio));
+  glass.dispose();
+  assert.deepEqual(disposed, [studio], 'the studio made on first draw is freed by dispose()');
+  // An environment given: used whatever the scene has; a tier given: used.
+  const own = new THREE.Texture();
+  const { scene: other, glass: given } = posed({ environment: own, tier: 'fast' });
+  given.glass.onBeforeRender(undefined, other);
+  assert.equal(given.materialSet.face.envMap, own);
+  assert.equal(given.materialSet.tier, 'fast');
+  assert.equal(given.materialSet.panePair[0].transmission, 0);
+  given.materialSet.setTier('high');
+  assert.equal(given.materialSet.panePair[0].transmission, 1, 'setTier switches in place');
+  given.dispose();
+});
+
+test('dispose frees every geometry, material and texture it made (not given ones) and the pane', () => {
+  globalThis.document = fakeDocument();
+  let glass;
   const face = new THREE.MeshBasicMaterial();
-  const glass = new api.GlassPane({ materials: { face, edge: undefined } });
+  try {
+    glass = new api.GlassPane({ materials: { face, edge: undefined } });
+  } finally {
+    delete globalThis.document;
+  }
   assert.equal(glass.glass.material[0], face);
   assert.ok(glass.materials.edge instanceof THREE.Material, 'an undefined material is the default');
+  assert.ok(glass.materialSet.traces instanceof THREE.CanvasTexture, 'with a canvas: the traces texture');
+  assert.equal(glass.materialSet.panePair[0].transmissionMap, glass.materialSet.traces);
+  glass.hit(onFront(glass, 0.7, 0.7), 40, { seed: 5 });
+  glass.glass.onBeforeRender(undefined, new THREE.Scene()); // makes the studio environment
+  const things = resourcesOf(glass);
+  const count = (type) => [...things].filter((t) => t instanceof type && t !== face).length;
+  // glass, loose, cracks, impacts; pane face and edge, shard face and
+  // edge, crack, impact; traces, studio, crack segments.
+  assert.deepEqual([count(THREE.BufferGeometry), count(THREE.Material), count(THREE.Texture)], [4, 6, 3]);
   const disposed = new Set();
-  for (const thing of [glass.glass.geometry, glass.loose.geometry, glass.cracks.geometry, glass.materials.edge, glass.materials.crack, face]) {
-    thing.addEventListener('dispose', () => disposed.add(thing));
-  }
+  for (const thing of things) thing.addEventListener('dispose', () => disposed.add(thing));
   glass.dispose();
-  assert.equal(disposed.size, 5);
+  assert.equal(disposed.size, things.size - 1, [...things].filter((t) => !disposed.has(t) && t !== face).map((t) => t.name || t.type).join());
   assert.ok(!disposed.has(face));
   assert.throws(() => glass.pane.width, /freed/);
 });

@@ -1,14 +1,22 @@
 // A user's TypeScript over splitter-glass/three (type-checked with
 // tsc --strict against the installed package, then run by three.test.mjs).
 import * as THREE from 'three';
-import { GlassPane, defaultMaterials, FACE_GROUP, EDGE_GROUP } from 'splitter-glass/three';
-import type { GlassMaterials, GlassPaneEventMap, GlassPaneOptions, HitOptions } from 'splitter-glass/three';
+import { GlassPane, defaultMaterials, glassMaterials, studioEnvironment, crackUniforms, FACE_GROUP, EDGE_GROUP } from 'splitter-glass/three';
+import type { DefaultMaterials, GlassMaterials, GlassMaterialSet, GlassPaneEventMap, GlassPaneOptions, HitOptions, Tier } from 'splitter-glass/three';
 import type { StrikeReport } from 'splitter-glass';
 
 export function run(): { report: StrikeReport; breaks: number; loose: number; groups: number[]; disposed: boolean } {
   const scene = new THREE.Scene();
-  const materials: GlassMaterials = defaultMaterials();
-  const options: GlassPaneOptions = { width: 1, height: 0.8, thickness: 0.005, glass: 'annealed', materials: { crack: materials.crack } };
+  const materials: DefaultMaterials = defaultMaterials({ thickness: 0.005, tier: 'high' });
+  const mine: Partial<GlassMaterials> = { crack: materials.crack, shardFace: materials.shardFace };
+  const tier: Tier = 'fast';
+  const set: GlassMaterialSet = glassMaterials(tier, 0.005);
+  set.setTier('high');
+  const environment: THREE.Texture = studioEnvironment();
+  set.setEnvironment(environment);
+  const uniforms = crackUniforms();
+  uniforms.time.value = 0;
+  const options: GlassPaneOptions = { width: 1, height: 0.8, thickness: 0.005, glass: 'annealed', materials: mine, environment, tier };
   const glass = new GlassPane(options);
   glass.position.set(0.5, 1.2, -2);
   glass.rotation.set(0.2, 0.9, -0.1);
@@ -32,9 +40,9 @@ export function run(): { report: StrikeReport; breaks: number; loose: number; gr
   const groups = glass.glass.geometry.groups.map((g) => g.materialIndex ?? -1);
   if (groups[0] !== FACE_GROUP || groups[1] !== EDGE_GROUP) throw new Error('groups');
   glass.dispose();
-  materials.face.dispose();
-  materials.edge.dispose();
-  materials.crack.dispose();
+  materials.dispose();
+  set.dispose();
+  environment.dispose();
   let disposed = false;
   try {
     void glass.pane.width;
