@@ -13,7 +13,7 @@ scene.background = new THREE.Color(0x1d2229);
 const camera = new THREE.PerspectiveCamera(45, innerWidth / innerHeight, 0.05, 50);
 camera.position.set(1.3, 1.6, 2.4);
 camera.lookAt(0, 0.7, 0);
-const renderer = new THREE.WebGLRenderer({ antialias: true });
+const renderer = new THREE.WebGLRenderer({ antialias: true, stencil: true }); // stencil: cracks only on glass
 renderer.setPixelRatio(devicePixelRatio);
 renderer.setSize(innerWidth, innerHeight);
 document.body.append(renderer.domElement);

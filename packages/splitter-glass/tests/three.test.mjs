@@ -232,9 +232,11 @@ test('without a DOM or WebGL the default look degrades: clean glass, the studio 
   assert.equal(glass.materialSet.panePair[1].envMap, studio);
   // The studio is HDR: its box light is far brighter than its walls.
   const px = studio.image.data;
-  let peak = 0;
-  for (let k = 0; k < px.length; k += 4) peak = Math.max(peak, THREE.DataUtils.fromHalfFloat(px[k]));
-  assert.ok(peak > 5, `brightest texel ${peak}`);
+  const red = [];
+  for (let k = 0; k < px.length; k += 4) red.push(THREE.DataUtils.fromHalfFloat(px[k]));
+  red.sort((a, b) => a - b);
+  const [median, peak] = [red[red.length >> 1], red[red.length - 1]];
+  assert.ok(peak > 1 && peak > 8 * median, `brightest texel ${peak}, median ${median}`);
   // A scene with an environment of its own: three uses it (envMap null).
   scene.environment = new THREE.Texture();
   glass.glass.onBeforeRender(undefined, scene);

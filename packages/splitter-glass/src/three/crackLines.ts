@@ -125,6 +125,11 @@ export class CrackLines {
       // line on the face towards the eye.
       const stencil = hasStencil(renderer);
       m.depthTest = !stencil;
+      // Pulled towards the eye a little: 0.3 mm off the face is within a
+      // 16-bit depth step a few metres away.
+      m.polygonOffset = !stencil;
+      m.polygonOffsetFactor = -2;
+      m.polygonOffsetUnits = -8;
       const faces = u.uFaces.value as THREE.Vector2;
       const near = Math.max(Math.abs(faces.x), Math.abs(faces.y));
       if (!stencil) faces.set(eye.z >= 0 ? near : -near, eye.z >= 0 ? -near : near);

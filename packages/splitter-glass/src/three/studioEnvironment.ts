@@ -20,17 +20,17 @@ interface Panel {
 }
 
 const PANELS: Panel[] = [
-  { dir: new THREE.Vector3(0.35, 0.75, 0.55).normalize(), size: [0.45, 0.3], radiance: 7 },
-  { dir: new THREE.Vector3(-0.9, 0.15, 0.4).normalize(), size: [0.12, 0.6], radiance: 3.5 },
-  { dir: new THREE.Vector3(0.1, 0.25, -1).normalize(), size: [0.5, 0.25], radiance: 1.2 },
+  { dir: new THREE.Vector3(0.35, 0.75, 0.55).normalize(), size: [0.4, 0.25], radiance: 2.6 },
+  { dir: new THREE.Vector3(-0.9, 0.15, 0.4).normalize(), size: [0.1, 0.55], radiance: 1.6 },
+  { dir: new THREE.Vector3(0.1, 0.25, -1).normalize(), size: [0.5, 0.25], radiance: 0.6 },
 ];
 
 /** Radiance seen along `d` (unit, world frame), linear RGB into `out`. */
 function radiance(d: THREE.Vector3, out: THREE.Color): THREE.Color {
   // Walls: pale above the horizon, a dark floor below, a soft horizon line.
   const up = d.y;
-  if (up >= 0) out.setRGB(0.42 + 0.28 * up, 0.44 + 0.28 * up, 0.48 + 0.3 * up);
-  else out.setRGB(0.08 - 0.03 * up, 0.075 - 0.03 * up, 0.07 - 0.03 * up);
+  if (up >= 0) out.setRGB(0.16 + 0.1 * up, 0.17 + 0.1 * up, 0.19 + 0.12 * up);
+  else out.setRGB(0.05 - 0.02 * up, 0.048 - 0.02 * up, 0.045 - 0.02 * up);
   for (const p of PANELS) {
     const along = d.dot(p.dir);
     if (along <= 0) continue;
