@@ -6,6 +6,11 @@ import { defineConfig } from 'vite';
 // and copies it).
 export default defineConfig({
   base: './',
+  // splitter-glass is linked from packages/ (file:), which has its own
+  // three for its tests: the app and the package must share one three.
+  resolve: {
+    dedupe: ['three'],
+  },
   build: {
     target: 'es2022',
     outDir: 'dist',

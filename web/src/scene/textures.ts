@@ -1,4 +1,5 @@
-// Small procedural textures drawn on a 2D canvas: no image files to load.
+// Small procedural textures of the room drawn on a 2D canvas: no image
+// files to load.
 
 import * as THREE from 'three';
 import { seeded } from '../random';
@@ -121,38 +122,4 @@ export function sky(): THREE.CanvasTexture {
   return t;
 }
 
-/**
- * A clean window's faint traces, 1 m per repeat: red is the share of light
- * the glass lets through (0.93–1: wiping streaks, a few prints, dust), green
- * its roughness. Barely there, like on real glass, but it catches the light.
- */
-export function glassTraces(): THREE.CanvasTexture {
-  const t = canvasTexture(512, 29, (g, s, rand) => {
-    g.fillStyle = 'rgb(255,6,0)';
-    g.fillRect(0, 0, s, s);
-    g.globalCompositeOperation = 'source-over';
-    // Wiping arcs.
-    for (let k = 0; k < 22; k++) {
-      const x = rand() * s;
-      const y = rand() * s;
-      const r = s * (0.12 + 0.3 * rand());
-      const a0 = rand() * Math.PI * 2;
-      g.strokeStyle = `rgba(${244 + Math.floor(rand() * 8)},${20 + Math.floor(rand() * 25)},0,${0.15 + 0.25 * rand()})`;
-      g.lineWidth = 4 + rand() * 14;
-      g.beginPath();
-      g.arc(x, y, r, a0, a0 + 0.6 + rand() * 1.4);
-      g.stroke();
-    }
-    // Prints and dust.
-    for (let k = 0; k < 1400; k++) {
-      const v = 242 + Math.floor(rand() * 12);
-      g.fillStyle = `rgba(${v},${30 + Math.floor(rand() * 40)},0,${0.25 + 0.45 * rand()})`;
-      const d = rand() < 0.985 ? 0.5 + rand() * 1 : 2 + rand() * 4;
-      g.beginPath();
-      g.arc(rand() * s, rand() * s, d, 0, Math.PI * 2);
-      g.fill();
-    }
-  });
-  t.colorSpace = THREE.NoColorSpace;
-  return t;
-}
+// The glass's own traces texture is splitter-glass/three's glassTraces().
