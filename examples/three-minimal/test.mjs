@@ -78,6 +78,15 @@ test('a click on the tilted pane breaks it where clicked, and its shards come to
   try {
     await page.goto(`http://127.0.0.1:${server.address().port}/`);
     await page.waitForFunction(() => window.example !== undefined, null, { timeout: 60_000 });
+    // The first frames compile the glass's shaders and prefilter its
+    // environment (seconds in software GL on a loaded machine): wait for
+    // two frames drawn before the first screenshot.
+    const firstFrames = await page.evaluate(async () => {
+      const t0 = performance.now();
+      for (let k = 0; k < 2; k++) await new Promise((done) => requestAnimationFrame(() => done()));
+      return performance.now() - t0;
+    });
+    console.log(`first two frames: ${Math.round(firstFrames)} ms`);
     await page.screenshot({ path: join(shots, 'three-minimal-intact.png') });
     // The pixel of a point on the pane off its centre (pane frame 0.45, 0.55 m), rounded.
     const [x, y] = await page.evaluate(() => {
