@@ -7,6 +7,11 @@ import { defineConfig } from 'vite';
 // ~0.43 MB, splitter-glass/physics ~1.5 MB: hence the chunk size limit).
 export default defineConfig({
   base: './',
+  // splitter-glass is linked from packages/ (file:), which has its own
+  // three for its tests: the app and the package must share one three.
+  resolve: {
+    dedupe: ['three'],
+  },
   build: {
     target: 'es2022',
     outDir: 'dist',
