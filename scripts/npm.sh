@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds the npm package splitter-glass (packages/splitter-glass) into
 # target/npm/splitter-glass-<version>.tgz, the output of `npm pack`:
-#   1. cargo build --profile npm-module --target wasm32-unknown-unknown -p splitter-wasm
+#   1. cargo build --profile npm-core --target wasm32-unknown-unknown -p splitter-wasm
 #      --no-default-features: the engine alone, without the physics World
 #      (rapier3d), which the simulator's module (scripts/build-wasm.sh) has;
-#      the profile is release at opt-level 2 (Cargo.toml: smaller), in its own
-#      target folder, so it never re-links the simulator's module
+#      the profile (Cargo.toml) is release at opt-level 2 for the workspace's
+#      crates and optimises the dependencies for size, in its own target
+#      folder, so it never re-links the simulator's module
 #   2. wasm-bindgen --target web --weak-refs (a FinalizationRegistry frees
 #      what the garbage collector takes); CLI from scripts/wasm-bindgen-cli.sh
 #   3. wasm-opt -O2 (npm `binaryen`, a devDependency of the package)
@@ -47,9 +48,9 @@ if [ ! -f "$PKG/node_modules/.package-lock.json" ] ||
     (cd "$PKG" && npm ci --no-audit --no-fund)
 fi
 
-step "cargo build (wasm32-unknown-unknown, profile npm-module, no physics)"
-cargo build --profile npm-module --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
-RAW="$TARGET_DIR/wasm32-unknown-unknown/npm-module/splitter_wasm.wasm"
+step "cargo build (wasm32-unknown-unknown, profile npm-core, no physics)"
+cargo build --profile npm-core --target wasm32-unknown-unknown -p splitter-wasm --no-default-features
+RAW="$TARGET_DIR/wasm32-unknown-unknown/npm-core/splitter_wasm.wasm"
 
 step "wasm-bindgen --target web --weak-refs"
 rm -rf "$BINDGEN" "$STAGE"
@@ -67,10 +68,9 @@ wasm_opt() {
 step "wasm-opt -O2"
 wasm_opt "$BINDGEN"
 
-# The same artifact path as the core build: the core's glue and module are
-# in $BINDGEN already (cargo keeps both builds and only re-copies).
 step "cargo build (wasm32-unknown-unknown, profile npm-module, physics) for splitter-glass/physics"
 cargo build --profile npm-module --target wasm32-unknown-unknown -p splitter-wasm
+RAW="$TARGET_DIR/wasm32-unknown-unknown/npm-module/splitter_wasm.wasm"
 rm -rf "$PHYSICS_BINDGEN"
 mkdir -p "$PHYSICS_BINDGEN"
 "$WBG" --target web --weak-refs --out-dir "$PHYSICS_BINDGEN" "$RAW"

@@ -6,6 +6,11 @@
 //! ```text
 //! cargo bench -p splitter --bench shards
 //! ```
+//!
+//! Each iteration allocates 61 MB afresh; glibc hands such blocks back to
+//! the kernel on free, so half the time is page faults unless the heap
+//! keeps them: `GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=4294967295`
+//! (every array of the set is under 32 MB).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use splitter::solid::ShardBuffers;
@@ -22,6 +27,19 @@ fn shards(c: &mut Criterion) {
     group.throughput(Throughput::Elements(fragments.len() as u64));
     group.bench_function("with_convex_parts/tempered_100ms", |b| {
         b.iter(|| black_box(ShardBuffers::with_convex_parts(black_box(fragments), &pane)))
+    });
+    // The same fragments deep-copied: each one's rings and triangles are
+    // then allocated one after the other, as a flat arena of them would
+    // lay them out; the gap to the case above is what reading the
+    // fracture's scattered per-fragment allocations costs.
+    let compacted = fragments.to_vec();
+    group.bench_function("with_convex_parts/tempered_100ms/compacted", |b| {
+        b.iter(|| {
+            black_box(ShardBuffers::with_convex_parts(
+                black_box(&compacted),
+                &pane,
+            ))
+        })
     });
     group.bench_function("of/tempered_100ms", |b| {
         b.iter(|| black_box(ShardBuffers::of(black_box(fragments), &pane)))

@@ -50,8 +50,14 @@ pub fn convex_parts(triangles: &Triangles) -> Vec<Vec<Point>> {
 
 /// The pairs of positive triangles that share an edge (the same two vertex
 /// indices, in opposite directions), in the order of the first triangle.
+///
+/// Sorted by stable counting sorts (radix, least significant key first),
+/// not by `sort_unstable`: the keys are small indices, and each comparison
+/// sort's monomorphic code costs the wasm module kilobytes. The order is
+/// the same: the keys are distinct.
 fn diagonals(triangles: &Triangles, parts: &[Option<Vec<u32>>]) -> Vec<(usize, usize)> {
-    // (lower index, higher index, triangle): sorted, twins are neighbours.
+    // (lower index, higher index, triangle), pushed in triangle order and
+    // sorted by (lower, higher), triangle order kept: twins are neighbours.
     let mut edges: Vec<(u32, u32, usize)> = Vec::with_capacity(triangles.indices.len());
     for (t, tri) in triangles.indices.chunks_exact(3).enumerate() {
         if parts[t].is_none() {
@@ -62,15 +68,38 @@ fn diagonals(triangles: &Triangles, parts: &[Option<Vec<u32>>]) -> Vec<(usize, u
             edges.push((u.min(v), u.max(v), t));
         }
     }
-    edges.sort_unstable();
-    let mut pairs: Vec<(usize, usize)> = edges
+    let vertices = triangles.vertices.len();
+    let edges = counting_sort(&edges, vertices, |e| e.1 as usize);
+    let edges = counting_sort(&edges, vertices, |e| e.0 as usize);
+    let pairs: Vec<(usize, usize)> = edges
         .windows(2)
         .filter(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1) && w[0].2 != w[1].2)
         .map(|w| (w[0].2.min(w[1].2), w[0].2.max(w[1].2)))
         .collect();
-    pairs.sort_unstable();
+    let count = parts.len();
+    let pairs = counting_sort(&pairs, count, |p| p.1);
+    let mut pairs = counting_sort(&pairs, count, |p| p.0);
     pairs.dedup();
     pairs
+}
+
+/// `items` in the order of `key` (each below `buckets`), items of equal
+/// keys in their order in `items`.
+fn counting_sort<T: Copy>(items: &[T], buckets: usize, key: impl Fn(&T) -> usize) -> Vec<T> {
+    let mut start = vec![0usize; buckets + 1];
+    for item in items {
+        start[key(item) + 1] += 1;
+    }
+    for b in 0..buckets {
+        start[b + 1] += start[b];
+    }
+    let mut sorted = items.to_vec();
+    for item in items {
+        let at = &mut start[key(item)];
+        sorted[*at] = *item;
+        *at += 1;
+    }
+    sorted
 }
 
 /// The root of `i`'s set, halving the path on the way.
@@ -129,6 +158,95 @@ mod tests {
             vertices: vertices.iter().map(|&(x, y)| Point::new(x, y)).collect(),
             indices: indices.to_vec(),
         }
+    }
+
+    /// `diagonals` as it was, by `sort_unstable`: what the counting sorts
+    /// must reproduce.
+    fn diagonals_by_comparison(
+        triangles: &Triangles,
+        parts: &[Option<Vec<u32>>],
+    ) -> Vec<(usize, usize)> {
+        let mut edges = Vec::new();
+        for (t, tri) in triangles.indices.chunks_exact(3).enumerate() {
+            if parts[t].is_some() {
+                for k in 0..3 {
+                    let (u, v) = (tri[k], tri[(k + 1) % 3]);
+                    edges.push((u.min(v), u.max(v), t));
+                }
+            }
+        }
+        edges.sort_unstable();
+        let mut pairs: Vec<(usize, usize)> = edges
+            .windows(2)
+            .filter(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1) && w[0].2 != w[1].2)
+            .map(|w| (w[0].2.min(w[1].2), w[0].2.max(w[1].2)))
+            .collect();
+        pairs.sort_unstable();
+        pairs.dedup();
+        pairs
+    }
+
+    #[test]
+    fn diagonals_by_counting_sort_equal_those_by_comparison() {
+        use crate::{Fracture, Glass, Model, Pane, Strike};
+        let cases = [
+            (Pane::default(), Point::new(0.7, 0.7), 30.0, 3),
+            (
+                Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated),
+                Point::new(0.5, 0.6),
+                45.0,
+                40,
+            ),
+            (
+                Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered),
+                Point::new(0.15, 0.1),
+                100.0,
+                30,
+            ),
+        ];
+        let (mut shared, mut holes) = (0, false);
+        for (pane, at, velocity, seed) in cases {
+            let fracture = Fracture::of(
+                &pane,
+                &Strike::new(at, velocity, seed),
+                &Model::splitter_2004(),
+            )
+            .unwrap();
+            for fragment in fracture.fragments() {
+                holes |= !fragment.holes.is_empty();
+                let t = &fragment.triangles;
+                let vertex = |i: u32| t.vertices[i as usize];
+                let parts: Vec<Option<Vec<u32>>> = t
+                    .indices
+                    .chunks_exact(3)
+                    .map(|c| {
+                        (orient(vertex(c[0]), vertex(c[1]), vertex(c[2])) > 0.0).then(|| c.to_vec())
+                    })
+                    .collect();
+                let expected = diagonals_by_comparison(t, &parts);
+                shared += expected.len();
+                assert_eq!(diagonals(t, &parts), expected);
+            }
+        }
+        assert!(shared > 1000 && holes, "too few diagonals or no holes");
+        // A degenerate triangle is no part, and an edge of three triangles
+        // pairs neighbours only, as before.
+        let fan = mesh(
+            &[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (2.0, 0.0)],
+            &[0, 1, 2, 0, 2, 3, 1, 0, 2, 0, 1, 4],
+        );
+        let parts: Vec<Option<Vec<u32>>> = fan
+            .indices
+            .chunks_exact(3)
+            .map(|c| {
+                let p = |i: u32| fan.vertices[i as usize];
+                (orient(p(c[0]), p(c[1]), p(c[2])) > 0.0).then(|| c.to_vec())
+            })
+            .collect();
+        assert_eq!(
+            diagonals(&fan, &parts),
+            diagonals_by_comparison(&fan, &parts)
+        );
     }
 
     #[test]

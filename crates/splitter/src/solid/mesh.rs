@@ -2,6 +2,7 @@
 
 use crate::fragments::Fragment;
 use crate::pane::Pane;
+use std::mem::MaybeUninit;
 
 /// A triangle mesh with flat-shaded faces, in the pane frame (metres).
 ///
@@ -65,84 +66,121 @@ impl ShardMesh {
     /// first vertex: [`super::ShardBuffers`] builds many shards this way
     /// into one set of arrays.
     ///
-    /// The arrays grow by the shard's exact size at once, then every
-    /// vertex and index is written in place: front and back from one pass
-    /// over the face's vertices, four vertices and two triangles per edge
-    /// for the walls. The bulk readout of 40 000 dice is mostly this loop.
+    /// The arrays reserve the shard's exact size, then every vertex and
+    /// index is written once, in place, into the reserved (not yet
+    /// initialised) memory: front and back from one pass over the face's
+    /// vertices, four vertices and two triangles per edge for the walls.
+    /// Nothing is zeroed first (a `resize` per shard was a `memory.fill`
+    /// call per array and shard in wasm). The bulk readout of 40 000 dice
+    /// is mostly this loop.
     pub(crate) fn append(&mut self, fragment: &Fragment, pane: &Pane) {
         let (vertices, indices) = ShardMesh::counts(fragment);
-        let (v0, i0) = (self.vertex_count(), self.indices.len());
-        self.positions.resize(3 * (v0 + vertices), 0.0);
-        self.normals.resize(3 * (v0 + vertices), 0.0);
-        self.uvs.resize(2 * (v0 + vertices), 0.0);
-        self.indices.resize(i0 + indices, 0);
-        let mut out = Writer {
-            positions: &mut self.positions[3 * v0..],
-            normals: &mut self.normals[3 * v0..],
-            uvs: &mut self.uvs[2 * v0..],
+        self.positions.reserve(3 * vertices);
+        self.normals.reserve(3 * vertices);
+        self.uvs.reserve(2 * vertices);
+        self.indices.reserve(indices);
+        let out = Writer {
+            positions: &mut self.positions.spare_capacity_mut()[..3 * vertices],
+            normals: &mut self.normals.spare_capacity_mut()[..3 * vertices],
+            uvs: &mut self.uvs.spare_capacity_mut()[..2 * vertices],
         };
-        let index = &mut self.indices[i0..];
-        let half = (0.5 * pane.thickness) as f32;
-        let face = &fragment.triangles;
-        let k = face.vertices.len();
-        // Front vertices 0..k at +t/2, back vertices k..2k at −t/2: the
-        // same corners and uvs.
-        for (i, p) in face.vertices.iter().enumerate() {
-            let (x, y) = (p.x as f32, p.y as f32);
-            let uv = [(p.x / pane.width) as f32, (p.y / pane.height) as f32];
-            out.put(i, [x, y, half], [0.0, 0.0, 1.0], uv);
-            out.put(k + i, [x, y, -half], [0.0, 0.0, -1.0], uv);
-        }
-        // The triangles are counter-clockwise seen from +z; the back face
-        // is seen from −z, so its winding flips.
-        let n = face.indices.len();
-        let back = k as u32;
-        for j in (0..n).step_by(3) {
-            let (a, b, c) = (face.indices[j], face.indices[j + 1], face.indices[j + 2]);
-            index[j..j + 3].copy_from_slice(&[a, b, c]);
-            index[n + j..n + j + 3].copy_from_slice(&[back + a, back + c, back + b]);
-        }
-        let along_scale = 1.0 / pane.width.max(pane.height);
-        let (mut v, mut at) = (2 * k, 2 * n);
-        for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
-            // Rings keep the material on their left (outer
-            // counter-clockwise, holes clockwise), so the outward normal
-            // of the edge a → b points to its right.
-            let mut along = 0.0;
-            for i in 0..ring.len() {
-                let (a, b) = (ring[i], ring[if i + 1 < ring.len() { i + 1 } else { 0 }]);
-                let d = b - a;
-                let length = d.length();
-                let normal = [(d.y / length) as f32, (-d.x / length) as f32, 0.0];
-                let u0 = (along * along_scale) as f32;
-                let u1 = ((along + length) * along_scale) as f32;
-                along += length;
-                let (ax, ay, bx, by) = (a.x as f32, a.y as f32, b.x as f32, b.y as f32);
-                out.put(v, [ax, ay, -half], normal, [u0, 0.0]);
-                out.put(v + 1, [bx, by, -half], normal, [u1, 0.0]);
-                out.put(v + 2, [bx, by, half], normal, [u1, 1.0]);
-                out.put(v + 3, [ax, ay, half], normal, [u0, 1.0]);
-                let w = v as u32;
-                index[at..at + 6].copy_from_slice(&[w, w + 1, w + 2, w, w + 2, w + 3]);
-                (v, at) = (v + 4, at + 6);
-            }
+        let index = &mut self.indices.spare_capacity_mut()[..indices];
+        let written = write(fragment, pane, out, index);
+        // Checked, not assumed: `write` puts vertices 0, 1, … and indices
+        // 0, 1, … in order without gaps, so these counts reaching the
+        // reserved ones means every reserved element was written.
+        assert_eq!(written, (vertices, indices), "a shard's mesh size");
+        // SAFETY: the first `3 * vertices` (positions, normals),
+        // `2 * vertices` (uvs) and `indices` spare elements were all
+        // initialised by `write` (checked just above), and are within the
+        // capacity reserved above.
+        unsafe {
+            self.positions.set_len(self.positions.len() + 3 * vertices);
+            self.normals.set_len(self.normals.len() + 3 * vertices);
+            self.uvs.set_len(self.uvs.len() + 2 * vertices);
+            self.indices.set_len(self.indices.len() + indices);
         }
     }
 }
 
-/// One shard's part of a mesh's arrays, written vertex by vertex.
+/// Writes `fragment`'s closed surface into `out` and `index`, vertex by
+/// vertex and index by index from the first, with no gaps; returns how
+/// many vertices and indices it wrote.
+fn write(
+    fragment: &Fragment,
+    pane: &Pane,
+    mut out: Writer<'_>,
+    index: &mut [MaybeUninit<u32>],
+) -> (usize, usize) {
+    let half = (0.5 * pane.thickness) as f32;
+    let face = &fragment.triangles;
+    let k = face.vertices.len();
+    // Front vertices 0..k at +t/2, back vertices k..2k at −t/2: the
+    // same corners and uvs.
+    for (i, p) in face.vertices.iter().enumerate() {
+        let (x, y) = (p.x as f32, p.y as f32);
+        let uv = [(p.x / pane.width) as f32, (p.y / pane.height) as f32];
+        out.put(i, [x, y, half], [0.0, 0.0, 1.0], uv);
+        out.put(k + i, [x, y, -half], [0.0, 0.0, -1.0], uv);
+    }
+    // The triangles are counter-clockwise seen from +z; the back face
+    // is seen from −z, so its winding flips.
+    let n = face.indices.len();
+    let back = k as u32;
+    for j in (0..n).step_by(3) {
+        let (a, b, c) = (face.indices[j], face.indices[j + 1], face.indices[j + 2]);
+        fill(&mut index[j..j + 3], [a, b, c]);
+        fill(&mut index[n + j..n + j + 3], [back + a, back + c, back + b]);
+    }
+    let along_scale = 1.0 / pane.width.max(pane.height);
+    let (mut v, mut at) = (2 * k, 2 * n);
+    for ring in std::iter::once(&fragment.outer).chain(&fragment.holes) {
+        // Rings keep the material on their left (outer
+        // counter-clockwise, holes clockwise), so the outward normal
+        // of the edge a → b points to its right.
+        let mut along = 0.0;
+        for i in 0..ring.len() {
+            let (a, b) = (ring[i], ring[if i + 1 < ring.len() { i + 1 } else { 0 }]);
+            let d = b - a;
+            let length = d.length();
+            let normal = [(d.y / length) as f32, (-d.x / length) as f32, 0.0];
+            let u0 = (along * along_scale) as f32;
+            let u1 = ((along + length) * along_scale) as f32;
+            along += length;
+            let (ax, ay, bx, by) = (a.x as f32, a.y as f32, b.x as f32, b.y as f32);
+            out.put(v, [ax, ay, -half], normal, [u0, 0.0]);
+            out.put(v + 1, [bx, by, -half], normal, [u1, 0.0]);
+            out.put(v + 2, [bx, by, half], normal, [u1, 1.0]);
+            out.put(v + 3, [ax, ay, half], normal, [u0, 1.0]);
+            let w = v as u32;
+            fill(&mut index[at..at + 6], [w, w + 1, w + 2, w, w + 2, w + 3]);
+            (v, at) = (v + 4, at + 6);
+        }
+    }
+    (v, at)
+}
+
+/// Initialises `slots` with `values` (of the same length).
+fn fill<T: Copy, const N: usize>(slots: &mut [MaybeUninit<T>], values: [T; N]) {
+    for (slot, value) in slots.iter_mut().zip(values) {
+        slot.write(value);
+    }
+}
+
+/// One shard's part of a mesh's arrays (reserved, not yet initialised),
+/// written vertex by vertex.
 struct Writer<'a> {
-    positions: &'a mut [f32],
-    normals: &'a mut [f32],
-    uvs: &'a mut [f32],
+    positions: &'a mut [MaybeUninit<f32>],
+    normals: &'a mut [MaybeUninit<f32>],
+    uvs: &'a mut [MaybeUninit<f32>],
 }
 
 impl Writer<'_> {
     /// Vertex `i` (counted from the shard's first): position, normal, uv.
     fn put(&mut self, i: usize, position: [f32; 3], normal: [f32; 3], uv: [f32; 2]) {
-        self.positions[3 * i..3 * i + 3].copy_from_slice(&position);
-        self.normals[3 * i..3 * i + 3].copy_from_slice(&normal);
-        self.uvs[2 * i..2 * i + 2].copy_from_slice(&uv);
+        fill(&mut self.positions[3 * i..3 * i + 3], position);
+        fill(&mut self.normals[3 * i..3 * i + 3], normal);
+        fill(&mut self.uvs[2 * i..2 * i + 2], uv);
     }
 }
 
