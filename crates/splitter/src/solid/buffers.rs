@@ -203,33 +203,12 @@ impl FromIterator<Shard> for ShardBuffers {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Fracture, Glass, Model, Point, Strike};
+    use crate::solid::reference_fractures::reference_fractures;
 
     #[test]
     fn built_in_place_equals_collected_shard_by_shard() {
-        let cases = [
-            (Pane::default(), Point::new(0.7, 0.7), 30.0, 3),
-            (
-                Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated),
-                Point::new(0.5, 0.6),
-                45.0,
-                40,
-            ),
-            (
-                Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered),
-                Point::new(0.15, 0.1),
-                100.0,
-                30,
-            ),
-        ];
         let mut holes = false;
-        for (pane, at, velocity, seed) in cases {
-            let mut fracture = Fracture::of(
-                &pane,
-                &Strike::new(at, velocity, seed),
-                &Model::splitter_2004(),
-            )
-            .unwrap();
+        for (pane, mut fracture) in reference_fractures() {
             assert!(fracture.fragments().len() > 10);
             holes |= fracture.fragments().iter().any(|f| !f.holes.is_empty());
             let collected: ShardBuffers = fracture.shards().collect();

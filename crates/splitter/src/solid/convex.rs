@@ -188,30 +188,9 @@ mod tests {
 
     #[test]
     fn diagonals_by_counting_sort_equal_those_by_comparison() {
-        use crate::{Fracture, Glass, Model, Pane, Strike};
-        let cases = [
-            (Pane::default(), Point::new(0.7, 0.7), 30.0, 3),
-            (
-                Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated),
-                Point::new(0.5, 0.6),
-                45.0,
-                40,
-            ),
-            (
-                Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered),
-                Point::new(0.15, 0.1),
-                100.0,
-                30,
-            ),
-        ];
+        use crate::solid::reference_fractures::reference_fractures;
         let (mut shared, mut holes) = (0, false);
-        for (pane, at, velocity, seed) in cases {
-            let fracture = Fracture::of(
-                &pane,
-                &Strike::new(at, velocity, seed),
-                &Model::splitter_2004(),
-            )
-            .unwrap();
+        for (_, fracture) in reference_fractures() {
             for fragment in fracture.fragments() {
                 holes |= !fragment.holes.is_empty();
                 let t = &fragment.triangles;

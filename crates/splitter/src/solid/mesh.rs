@@ -188,7 +188,7 @@ impl Writer<'_> {
 mod tests {
     use super::*;
     use crate::geometry::Point;
-    use crate::{Fracture, Glass, Model, Strike};
+    use crate::solid::reference_fractures::reference_fractures;
 
     /// The mesh as it was built before the in-place writer, vertex by
     /// vertex from the f64 geometry: what `append` must reproduce bit for
@@ -240,25 +240,8 @@ mod tests {
 
     #[test]
     fn written_in_place_equals_built_vertex_by_vertex() {
-        let cases = [
-            (Pane::default(), Point::new(0.7, 0.7), 30.0, 3),
-            (
-                Pane::new(1.0, 1.2, 0.0068).with_glass(Glass::Laminated),
-                Point::new(0.5, 0.6),
-                45.0,
-                40,
-            ),
-            (
-                Pane::new(0.4, 0.3, 0.006).with_glass(Glass::Tempered),
-                Point::new(0.15, 0.1),
-                100.0,
-                30,
-            ),
-        ];
         let mut holes = false;
-        for (pane, at, velocity, seed) in cases {
-            let strike = Strike::new(at, velocity, seed);
-            let fracture = Fracture::of(&pane, &strike, &Model::splitter_2004()).unwrap();
+        for (pane, fracture) in reference_fractures() {
             let mut all = ShardMesh::default();
             let mut expected = ShardMesh::default();
             for fragment in fracture.fragments() {

@@ -10,6 +10,8 @@ mod convex;
 mod convex_buffers;
 mod mass;
 mod mesh;
+#[cfg(test)]
+mod reference_fractures;
 
 pub use buffers::ShardBuffers;
 pub use convex::convex_parts;
