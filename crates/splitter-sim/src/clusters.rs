@@ -45,6 +45,7 @@ use rapier3d::prelude::{
 };
 use splitter::{Fragment, Point, Strike};
 
+use crate::environment::PanePose;
 use crate::floor;
 use crate::mass::{centroid, prism_mass};
 use crate::material::{GLASS_DENSITY, GLASS_FRICTION, GLASS_RESTITUTION, TIME_STEP};
@@ -186,8 +187,9 @@ impl Dice {
     }
 
     /// Adds `fallen` dice (a tempered pane's pieces, just knocked out) as
-    /// clusters starting in the pane at `pane_origin` (world, metres) with
-    /// velocity `push` (m/s), pushed by `strike`'s projectile when given.
+    /// clusters starting in the pane at `pose` (the pane frame in the
+    /// world) with velocity `push` (m/s, world frame), pushed by `strike`'s
+    /// projectile (along the pane's −z turned by `pose`) when given.
     /// `seed` seeds the clusters' growth. Returns how many dice fell.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn add(
@@ -198,7 +200,7 @@ impl Dice {
         (push, strike): ([f64; 3], Option<&Strike>),
         seed: u64,
         settings: &Settings,
-        pane_origin: [f64; 3],
+        pose: &PanePose,
     ) -> usize {
         let first = self.ids.len();
         let fresh: Vec<&Fragment> = fallen.iter().filter(|f| f.area > 0.0).collect();
@@ -226,12 +228,11 @@ impl Dice {
                 .collect();
             pushes(&fresh, &masses, strike, settings)
         });
-        let o = pane_origin;
-        let placed = Pose::from_translation(Vector::new(o[0] as f32, o[1] as f32, o[2] as f32));
+        let placed = pose.to_rapier();
         for dice in groups {
             let velocity = Velocity {
                 linear: Vector::new(push[0] as f32, push[1] as f32, push[2] as f32),
-                angular: self.rng.spin(),
+                angular: placed.rotation * self.rng.spin(),
             };
             let Some(index) = self.insert(physics, dice, &placed, velocity, false, settings) else {
                 continue;
@@ -241,16 +242,9 @@ impl Dice {
                 let rb = &mut physics.bodies[cluster.handle];
                 for &d in &cluster.dice {
                     let kick = kicks[d as usize - first];
-                    let at = Vector::new(
-                        (kick.at.x + o[0]) as f32,
-                        (kick.at.y + o[1]) as f32,
-                        o[2] as f32,
-                    );
-                    rb.apply_impulse_at_point(
-                        Vector::new(0.0, 0.0, -kick.impulse as f32),
-                        at,
-                        true,
-                    );
+                    let at = pose.apply([kick.at.x, kick.at.y, 0.0]);
+                    let impulse = pose.rotate([0.0, 0.0, -kick.impulse]);
+                    rb.apply_impulse_at_point(vec3(impulse), vec3(at), true);
                 }
             }
         }
@@ -668,6 +662,10 @@ impl SplitMix {
             v.swap(i, j);
         }
     }
+}
+
+fn vec3(v: [f64; 3]) -> Vector {
+    Vector::new(v[0] as f32, v[1] as f32, v[2] as f32)
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@
 
 use core::fmt;
 
-use rapier3d::prelude::{ColliderBuilder, Pose, Rotation, SharedShape, TriMeshFlags, Vector};
+use rapier3d::prelude::{ColliderBuilder, Pose, Rotation, SharedShape, Vector};
 
 /// Largest distance from the world's origin of any point given, metres:
 /// rapier works in f32, which resolves about 1 mm at 10 km.
@@ -20,12 +20,14 @@ const UNIT_TOLERANCE: f64 = 1e-3;
 /// Most vertices (and most triangles) in one mesh.
 const MAX_MESH_SIZE: usize = 10_000_000;
 /// Contact skin of a triangle mesh, metres (at least; more when the
-/// settings' `contact_skin` is larger): a mesh has no inside, and a shard
-/// lying flat on one sank until its mid-plane crossed the triangles
-/// (rapier holds a face with at most four contact points), then fell
-/// through (seen at 132 m below a floor mesh after 6 s). With 2 mm the
-/// same shard rests 1.9 mm above it.
+/// settings' `contact_skin` is larger): shards rest up to this far above
+/// a mesh, and a resting corner's soft-contact sinking stays above its
+/// surface.
 pub(crate) const MESH_SKIN: f32 = 0.002;
+/// How deep the solid behind each triangle of a mesh is, metres (at most
+/// the triangle's longest edge): deeper than a landing shard's corner goes
+/// in one step (2–9 cm measured on the room's floor, `crate::floor`).
+pub(crate) const MESH_DEPTH: f64 = 0.1;
 /// Largest gravity, m/s² (any direction).
 const MAX_GRAVITY: f64 = 1e3;
 
@@ -105,18 +107,15 @@ pub struct Plane {
     pub normal: [f64; 3],
 }
 
-/// A static triangle mesh (a floor, a terrain, furniture). The shards
-/// collide with the front of its triangles, the side from which their
-/// corners run counter-clockwise: contacts from behind are dropped, so a
-/// shard that sinks into a floor mesh is pushed back up (parry's
-/// `FIX_INTERNAL_EDGES`, which also keeps shards sliding over the edges
-/// between triangles from bumping), and the mesh has a contact skin of
-/// 2 mm, so shards rest up to 2 mm above it. Duplicate vertices are
-/// merged and degenerate triangles dropped.
-///
-/// Not solid: a thin shard lying flat on a mesh can still sink through
-/// it (2 of about 150 after 6 s on a 10 m floor mesh of two triangles, the
-/// pane struck at 30 m/s); prefer a plane or a box for a floor.
+/// A static triangle mesh (a floor, a terrain, furniture). Its triangles'
+/// fronts are the sides from which their corners run counter-clockwise;
+/// behind each is solid: the triangle becomes a convex prism reaching
+/// 0.1 m (at most its longest edge) behind its front, so a shard that a
+/// landing step takes deep into it is pushed back out through the front
+/// (a zero-thickness triangle let shards through). The mesh has a contact
+/// skin of 2 mm, so shards rest up to 2 mm above it. Triangles without an
+/// area are dropped. A closed mesh thinner than 0.1 m has prisms reaching
+/// out through its far side.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleMesh {
     /// Vertex positions, metres.
@@ -237,15 +236,14 @@ impl Environment {
             out.push(ColliderBuilder::new(shape).translation(vec3(p.point)));
         }
         for (i, m) in self.meshes.iter().enumerate() {
-            let vertices = m.vertices.iter().map(|&v| vec3(v)).collect();
-            let flags =
-                TriMeshFlags::FIX_INTERNAL_EDGES | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES;
-            let shape = SharedShape::trimesh_with_flags(vertices, m.indices.clone(), flags)
-                .map_err(|e| EnvironmentError::Mesh {
+            let prisms = solid_behind(m);
+            if prisms.is_empty() {
+                return Err(EnvironmentError::Mesh {
                     what: format!("meshes[{i}]"),
-                    problem: e.to_string(),
-                })?;
-            out.push(ColliderBuilder::new(shape));
+                    problem: "no triangle has an area".into(),
+                });
+            }
+            out.push(ColliderBuilder::new(SharedShape::compound(prisms)));
         }
         Ok(out)
     }
@@ -414,6 +412,60 @@ fn mesh(i: usize, m: &TriangleMesh) -> Result<TriangleMesh, EnvironmentError> {
         }
     }
     Ok(m.clone())
+}
+
+/// A mesh made solid: each triangle with an area becomes the convex prism
+/// between it and its copy moved [`MESH_DEPTH`] (at most its longest edge)
+/// behind it, placed at its centroid (f32 keeps full precision near it).
+///
+/// Why not parry's triangle mesh: its triangles have no inside. A shard
+/// whose landing step (or slap down from a corner) takes it more than half
+/// its thickness into a triangle gets the shorter way out, through the
+/// back: with `FIX_INTERNAL_EDGES` (one-sided) that contact is dropped,
+/// two-sided it pushes the shard on down; either way it falls through (3
+/// of 276 shards on a two-triangle floor, 1 of 276 over a box mesh;
+/// `examples/mesh_probe.rs`). Rapier's continuous collision detection
+/// cannot stop it: it skips a pair that starts the step touching, as a
+/// shard that landed on one corner does; soft CCD's longer prediction
+/// counts linear motion only, and a landing shard spins at 50–200 rad/s.
+/// Behind a prism's face there are [`MESH_DEPTH`] of solid, so the way out
+/// stays the front.
+fn solid_behind(m: &TriangleMesh) -> Vec<(Pose, SharedShape)> {
+    let mut prisms = Vec::with_capacity(m.indices.len());
+    for t in &m.indices {
+        let [a, b, c] = t.map(|k| m.vertices[k as usize]);
+        let centre = [0, 1, 2].map(|k| (a[k] + b[k] + c[k]) / 3.0);
+        let local = |p: [f64; 3]| [0, 1, 2].map(|k| p[k] - centre[k]);
+        let [a, b, c] = [local(a), local(b), local(c)];
+        let (u, v) = (
+            [0, 1, 2].map(|k| b[k] - a[k]),
+            [0, 1, 2].map(|k| c[k] - a[k]),
+        );
+        let n = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let twice_area = libm::sqrt(n.iter().map(|x| x * x).sum());
+        let longest = [u, v, [0, 1, 2].map(|k| c[k] - b[k])]
+            .iter()
+            .map(|e| libm::sqrt(e.iter().map(|x| x * x).sum()))
+            .fold(0.0, f64::max);
+        // Slivers (height under a micrometre) make no solid.
+        if twice_area <= 1e-6 * longest {
+            continue;
+        }
+        let depth = MESH_DEPTH.min(longest);
+        let back = n.map(|x| -x / twice_area * depth);
+        let points: Vec<Vector> = [a, b, c]
+            .into_iter()
+            .flat_map(|p| [vec3(p), vec3([0, 1, 2].map(|k| p[k] + back[k]))])
+            .collect();
+        if let Some(prism) = SharedShape::convex_hull(&points) {
+            prisms.push((Pose::from_translation(vec3(centre)), prism));
+        }
+    }
+    prisms
 }
 
 fn vec3(v: [f64; 3]) -> Vector {

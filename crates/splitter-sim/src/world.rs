@@ -386,11 +386,11 @@ impl World {
         });
         if fracture.pane().glass == Glass::Tempered {
             let seed = fracture.strikes().last().map_or(0, |s| s.strike.seed);
-            let (physics, s, o) = (&mut self.physics, &self.settings, self.room.pane_origin);
+            let (physics, s, pose) = (&mut self.physics, &self.settings, &self.pose);
             let thickness = fracture.pane().thickness;
             return self
                 .dice
-                .add(physics, new, thickness, (push, strike), seed, s, o);
+                .add(physics, new, thickness, (push, strike), seed, s, pose);
         }
         let thickness = fracture.pane().thickness;
         let pieces: Vec<(&Fragment, Point, SharedShape)> = new
@@ -715,7 +715,7 @@ impl World {
         }
         for statics in self.environment.iter().flat_map(|(_, c)| c) {
             let mut collider = room_collider(statics.clone(), s);
-            if collider.shape.as_trimesh().is_some() {
+            if collider.shape.as_compound().is_some() {
                 collider = collider.contact_skin(s.contact_skin.max(MESH_SKIN));
             }
             physics.insert_collider(collider, Some(fixed));
