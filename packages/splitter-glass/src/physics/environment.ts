@@ -43,9 +43,10 @@ export interface StaticPlane {
 
 /** A static triangle mesh. Shards collide with the front of its
  * triangles (the side from which their corners run counter-clockwise)
- * and rest up to 2 mm above them (its contact skin). Not solid: a thin
- * shard lying flat can still sink through; a floor is best a plane or a
- * box. */
+ * and rest up to 2 mm above them (its contact skin). Solid behind the
+ * front: each triangle is a prism reaching 0.1 m (at most its longest
+ * edge) behind it, so a closed mesh thinner than that has solid poking
+ * out of its far side. */
 export interface StaticMesh {
   /** x y z per vertex, metres (e.g. a BufferGeometry's position array, in
    * world coordinates). */
