@@ -605,6 +605,14 @@ mod tests {
         fracture.strike(&strike).unwrap();
         let mut sim = splitter_sim::World::new(fracture.pane()).unwrap();
         assert_eq!(sim.struck(&mut fracture, &strike), loose as usize);
+        assert_same_after_steps(&mut world, &mut sim);
+        // Nothing new to release: nothing more falls.
+        assert_eq!(world.struck_with(&mut pane).unwrap(), 0);
+    }
+
+    /// Steps `world` and splitter-sim's `sim` 30 times each and checks that
+    /// their body transforms are the same bit for bit.
+    fn assert_same_after_steps(world: &mut World, sim: &mut splitter_sim::World) {
         for _ in 0..30 {
             world.step();
             sim.step();
@@ -612,8 +620,6 @@ mod tests {
         let mut expected = Vec::new();
         sim.transforms_into(&mut expected);
         assert_eq!(world.body_transforms(), expected);
-        // Nothing new to release: nothing more falls.
-        assert_eq!(world.struck_with(&mut pane).unwrap(), 0);
     }
 
     #[test]
@@ -664,12 +670,6 @@ mod tests {
         let n = world.struck_with(&mut pane).unwrap();
         assert!(n > 10, "{n}");
         assert_eq!(sim.struck(&mut fracture, &strike), n as usize);
-        for _ in 0..30 {
-            world.step();
-            sim.step();
-        }
-        let mut expected = Vec::new();
-        sim.transforms_into(&mut expected);
-        assert_eq!(world.body_transforms(), expected);
+        assert_same_after_steps(&mut world, &mut sim);
     }
 }

@@ -368,8 +368,7 @@ impl FrameChain {
     /// vertex ids; `None` when two crossings on a side are within `band`
     /// (metres).
     fn along(crossings: &mut [Vec<(f64, u32)>; 4], vertices: usize, band: f64) -> Option<Self> {
-        let total = vertices;
-        let mut next = vec![(NONE, NONE); total];
+        let mut next = vec![(NONE, NONE); vertices];
         let mut sides: [Vec<u32>; 4] = Default::default();
         let mut next_edge = 4u32;
         for i in 0..4 {
